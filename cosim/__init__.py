@@ -1,0 +1,1 @@
+"""SUMO co-simulation: ego fleets that record nearby tracks into per-vehicle datasets."""

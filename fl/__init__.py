@@ -1,0 +1,1 @@
+"""Federated learning: the server loop, client selection strategies, the local update, runtimes."""

@@ -1,0 +1,24 @@
+"""HiVT, its losses and metrics, and the scene representation every data source emits."""
+
+from .preprocess import Lane, scene_from_world
+from .scene import (
+    FUTURE_STEPS,
+    HISTORY_STEPS,
+    LOCAL_RADIUS,
+    TOTAL_STEPS,
+    TURN_LEFT,
+    TURN_NONE,
+    TURN_RIGHT,
+    Scene,
+    SceneBatch,
+    SceneError,
+    collate,
+)
+from .scene_io import atomic_path, atomic_write_text, load_batch, load_scenes, save_scenes
+from .synthetic import synthetic_scene, synthetic_scenes
+
+__all__ = [
+    "FUTURE_STEPS", "HISTORY_STEPS", "LOCAL_RADIUS", "TOTAL_STEPS", "TURN_LEFT", "TURN_NONE", "TURN_RIGHT",
+    "Lane", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_write_text", "collate",
+    "load_batch", "load_scenes", "save_scenes", "scene_from_world", "synthetic_scene", "synthetic_scenes",
+]

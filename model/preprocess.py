@@ -1,0 +1,170 @@
+"""World-frame tracks and lanes to a :class:`Scene`, exactly as HiVT's Argoverse preprocessing.
+
+Every producer (the Argoverse reader, the SUMO recorder, the synthetic generator) ends here,
+so the frame, masks, headings and lane-agent edges are made by one piece of code. The steps
+and their float32 arithmetic follow HiVT's ``process_argoverse``/``get_lane_features``:
+the origin is the AV at the current step, the frame is rotated by the AV heading (from its
+last two observed positions), an agent unseen at the current step or with fewer than two
+observed steps gets no future to predict, and a lane vector is linked to an agent present at
+the current step when the vector's start lies within ``radius`` of it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+import torch
+
+from .scene import HISTORY_STEPS, LOCAL_RADIUS, TOTAL_STEPS, TURN_NONE, TURN_RIGHT, Scene, SceneError
+
+
+@dataclass(frozen=True)
+class Lane:
+    """One lane's centerline (world frame, >= 2 points) and its categorical features."""
+
+    centerline: np.ndarray  # [P, 2]
+    is_intersection: bool = False
+    turn_direction: int = TURN_NONE
+    traffic_control: bool = False
+
+
+def scene_from_world(
+    scene_id: str,
+    source: str,
+    tracks: np.ndarray,
+    observed: np.ndarray,
+    av_index: int,
+    agent_index: int,
+    lanes: Sequence[Lane],
+    radius: float = LOCAL_RADIUS,
+    timestamp: float = 0.0,
+    meta: Mapping[str, str] | None = None,
+) -> Scene:
+    """Build a scene from world-frame tracks.
+
+    Parameters
+    ----------
+    tracks : [N, 50, 2] world positions (any float dtype; cast to float32 first, as HiVT does);
+        values at unobserved steps are ignored.
+    observed : [N, 50] bool, True where the agent was seen. Every agent must be seen at some
+        observed step (producers drop the others, as HiVT does); the AV at steps 18 and 19.
+    lanes : the lanes selected around the agents (the producer's lane query).
+    """
+    tracks = np.asarray(tracks)
+    observed = np.asarray(observed, dtype=bool)
+    if tracks.ndim != 3 or tracks.shape[1:] != (TOTAL_STEPS, 2):
+        raise SceneError(f"scene {scene_id!r}: field 'tracks' must have shape [N, {TOTAL_STEPS}, 2], got {tracks.shape}")
+    if observed.shape != tracks.shape[:2]:
+        raise SceneError(f"scene {scene_id!r}: field 'observed' must have shape {tracks.shape[:2]}, got {observed.shape}")
+    n = tracks.shape[0]
+    for name, idx in (("av_index", av_index), ("agent_index", agent_index)):
+        if not 0 <= idx < n:
+            raise SceneError(f"scene {scene_id!r}: field {name!r} = {idx} is not an agent row in [0, {n})")
+    if not observed[:, :HISTORY_STEPS].any(axis=1).all():
+        raise SceneError(f"scene {scene_id!r}: field 'observed': every agent must be seen in the first {HISTORY_STEPS} steps")
+    if not (observed[av_index, HISTORY_STEPS - 2] and observed[av_index, HISTORY_STEPS - 1]):
+        raise SceneError(f"scene {scene_id!r}: field 'observed': the AV must be seen at steps {HISTORY_STEPS - 2} and {HISTORY_STEPS - 1}")
+    xy = torch.from_numpy(np.where(observed[..., None], tracks, 0.0).astype(np.float32))
+    if not bool(torch.isfinite(xy).all()):
+        raise SceneError(f"scene {scene_id!r}: field 'tracks' holds NaN or infinite values at observed steps")
+
+    origin = xy[av_index, HISTORY_STEPS - 1].clone()
+    heading = origin - xy[av_index, HISTORY_STEPS - 2]
+    theta = torch.atan2(heading[1], heading[0])
+    rotate_mat = torch.stack(
+        [torch.stack([torch.cos(theta), -torch.sin(theta)]), torch.stack([torch.sin(theta), torch.cos(theta)])]
+    )
+    obs = torch.from_numpy(observed)
+    positions = torch.where(obs.unsqueeze(-1), torch.matmul(xy - origin, rotate_mat), torch.zeros(()))
+
+    padding_mask = ~obs
+    hist = obs[:, :HISTORY_STEPS]
+    # the last two observed history steps of each agent give its heading
+    steps = torch.arange(HISTORY_STEPS).expand(n, HISTORY_STEPS)
+    masked = torch.where(hist, steps, torch.full_like(steps, -1))
+    last2 = masked.topk(2, dim=1).values  # [N, 2]: last, second last (or -1)
+    enough = last2[:, 1] >= 0
+    rows = torch.arange(n)
+    heading_vec = positions[rows, last2[:, 0].clamp(min=0)] - positions[rows, last2[:, 1].clamp(min=0)]
+    rotate_angles = torch.where(enough, torch.atan2(heading_vec[:, 1], heading_vec[:, 0]), torch.zeros(()))
+    no_prediction = padding_mask[:, HISTORY_STEPS - 1] | ~enough
+    padding_mask[no_prediction, HISTORY_STEPS:] = True
+
+    bos_mask = torch.zeros(n, HISTORY_STEPS, dtype=torch.bool)
+    bos_mask[:, 0] = ~padding_mask[:, 0]
+    bos_mask[:, 1:] = padding_mask[:, : HISTORY_STEPS - 1] & ~padding_mask[:, 1:HISTORY_STEPS]
+
+    lane_positions, lane_vectors, flags = _lane_vectors(scene_id, lanes, origin, rotate_mat)
+    present = torch.nonzero(obs[:, HISTORY_STEPS - 1]).squeeze(1)
+    if lane_positions.shape[0] and present.numel():
+        dist = torch.linalg.vector_norm(
+            lane_positions.unsqueeze(1) - positions[present, HISTORY_STEPS - 1].unsqueeze(0), dim=-1
+        )  # [L, P]
+        lane_rows, agent_cols = torch.nonzero(dist < radius, as_tuple=True)
+        lane_actor_index = torch.stack([lane_rows, present[agent_cols]])
+    else:
+        lane_actor_index = torch.zeros(2, 0, dtype=torch.int64)
+
+    return Scene(
+        scene_id=scene_id,
+        source=source,
+        positions=positions,
+        padding_mask=padding_mask,
+        bos_mask=bos_mask,
+        rotate_angles=rotate_angles,
+        agent_index=int(agent_index),
+        av_index=int(av_index),
+        lane_positions=lane_positions,
+        lane_vectors=lane_vectors,
+        is_intersections=flags[0],
+        turn_directions=flags[1],
+        traffic_controls=flags[2],
+        lane_actor_index=lane_actor_index,
+        origin=origin,
+        theta=float(theta),
+        timestamp=timestamp,
+        meta=dict(meta or {}),
+    )
+
+
+def _lane_vectors(
+    scene_id: str, lanes: Sequence[Lane], origin: torch.Tensor, rotate_mat: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor, tuple[torch.Tensor, torch.Tensor, torch.Tensor]]:
+    """All lanes' centerline segments in the scene frame, with per-segment flags."""
+    if not lanes:
+        empty = torch.zeros(0, 2)
+        return empty, empty.clone(), (
+            torch.zeros(0, dtype=torch.bool),
+            torch.zeros(0, dtype=torch.int64),
+            torch.zeros(0, dtype=torch.bool),
+        )
+    counts, parts = [], []
+    for i, lane in enumerate(lanes):
+        line = np.asarray(lane.centerline)
+        if line.ndim != 2 or line.shape[0] < 2 or line.shape[1] < 2:
+            raise SceneError(f"scene {scene_id!r}: lane {i}: field 'centerline' must have shape [P >= 2, 2], got {line.shape}")
+        if not TURN_NONE <= lane.turn_direction <= TURN_RIGHT:
+            raise SceneError(f"scene {scene_id!r}: lane {i}: field 'turn_direction' must be 0, 1 or 2")
+        parts.append(torch.from_numpy(np.ascontiguousarray(line[:, :2], dtype=np.float32)))
+        counts.append(line.shape[0] - 1)
+    points = torch.matmul(torch.cat(parts) - origin, rotate_mat)
+    # segment starts are every point but each lane's last; ends every point but each lane's first
+    ends = torch.cumsum(torch.tensor(counts) + 1, 0)
+    is_last = torch.zeros(points.shape[0], dtype=torch.bool)
+    is_last[ends - 1] = True
+    starts = points[~is_last]
+    is_first = torch.zeros_like(is_last)
+    is_first[ends - torch.tensor(counts) - 1] = True
+    vectors = points[~is_first] - starts
+    count_t = torch.tensor(counts)
+
+    def per_segment(values: list, dtype: torch.dtype) -> torch.Tensor:
+        return torch.repeat_interleave(torch.tensor(values, dtype=dtype), count_t)
+
+    return starts, vectors, (
+        per_segment([bool(l.is_intersection) for l in lanes], torch.bool),
+        per_segment([int(l.turn_direction) for l in lanes], torch.int64),
+        per_segment([bool(l.traffic_control) for l in lanes], torch.bool),
+    )

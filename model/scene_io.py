@@ -1,0 +1,90 @@
+"""Scene shards on disk, and atomic writes.
+
+A shard is one ``.npz`` file holding many scenes packed as a :class:`SceneBatch` (a handful
+of arrays, not one file per scene), so a client's local dataset is a few files that load
+fast. Every write goes to a temporary file in the same folder and is renamed into place, so
+a crash leaves either the old file or the new one, never half of one.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Iterator, Sequence
+
+import numpy as np
+import torch
+
+from .scene import Scene, SceneBatch, SceneError, collate
+
+SHARD_FORMAT = "fltp-scenes-v1"
+
+
+@contextmanager
+def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; on success it replaces ``path`` atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    tmp_path = Path(tmp)
+    try:
+        yield tmp_path
+        with open(tmp_path, "rb+") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp_path, path)
+    finally:
+        tmp_path.unlink(missing_ok=True)
+
+
+def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
+    with atomic_path(path) as tmp:
+        tmp.write_text(text)
+
+
+def save_scenes(path: str | os.PathLike[str], scenes: Sequence[Scene]) -> None:
+    """Write scenes as one shard (atomically)."""
+    batch = collate(scenes)
+    arrays = {
+        name: getattr(batch, name).numpy()
+        for name in (
+            "positions", "padding_mask", "bos_mask", "rotate_angles", "lane_positions", "lane_vectors",
+            "is_intersections", "turn_directions", "traffic_controls", "lane_actor_index",
+            "agent_index", "av_index", "agent_ptr", "lane_ptr", "origin", "theta", "timestamp",
+        )
+    }
+    header = {"format": SHARD_FORMAT, "scene_ids": batch.scene_ids, "sources": batch.sources, "metas": batch.metas}
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as f:
+            np.savez(f, header=np.array(json.dumps(header)), **arrays)
+
+
+def load_batch(path: str | os.PathLike[str]) -> SceneBatch:
+    """Read a shard as one batch."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            header = json.loads(str(data["header"]))
+            arrays = {k: torch.from_numpy(data[k]) for k in data.files if k != "header"}
+    except (OSError, ValueError, KeyError, json.JSONDecodeError) as exc:
+        raise SceneError(f"{path}: not a readable scene shard ({exc}); re-create it") from exc
+    if header.get("format") != SHARD_FORMAT:
+        raise SceneError(f"{path}: field 'format' is {header.get('format')!r}, expected {SHARD_FORMAT!r}")
+    counts = arrays["agent_ptr"][1:] - arrays["agent_ptr"][:-1]
+    lane_counts = arrays["lane_ptr"][1:] - arrays["lane_ptr"][:-1]
+    scenes = torch.arange(len(counts))
+    return SceneBatch(
+        **arrays,
+        agent_batch=torch.repeat_interleave(scenes, counts),
+        lane_batch=torch.repeat_interleave(scenes, lane_counts),
+        scene_ids=tuple(header["scene_ids"]),
+        sources=tuple(header["sources"]),
+        metas=tuple(header["metas"]),
+    )
+
+
+def load_scenes(path: str | os.PathLike[str]) -> list[Scene]:
+    """Read a shard back into validated scenes."""
+    return load_batch(path).split()

@@ -1,0 +1,1 @@
+"""Shipped SUMO scenarios (networks, demand, configs) and the scenario generator."""
