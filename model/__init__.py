@@ -1,5 +1,8 @@
 """HiVT, its losses and metrics, and the scene representation every data source emits."""
 
+from .losses import LossTerms, hivt_loss
+from .metrics import TargetMetrics, TargetValues, target_values
+from .outputs import Prediction
 from .preprocess import Lane, scene_from_world
 from .scene import (
     FUTURE_STEPS,
@@ -19,6 +22,7 @@ from .synthetic import synthetic_scene, synthetic_scenes
 
 __all__ = [
     "FUTURE_STEPS", "HISTORY_STEPS", "LOCAL_RADIUS", "TOTAL_STEPS", "TURN_LEFT", "TURN_NONE", "TURN_RIGHT",
-    "Lane", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_write_text", "collate",
+    "Lane", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_write_text", "collate",
     "load_batch", "load_scenes", "save_scenes", "scene_from_world", "synthetic_scene", "synthetic_scenes",
+    "TargetMetrics", "TargetValues", "hivt_loss", "target_values",
 ]

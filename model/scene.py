@@ -242,6 +242,16 @@ class SceneBatch:
         missing = (self.padding_mask[:, HISTORY_STEPS - 1 : HISTORY_STEPS] | self.padding_mask[:, HISTORY_STEPS:])
         return torch.where(missing.unsqueeze(-1), torch.zeros_like(fut), fut - current)
 
+    def agent_rotations(self) -> Tensor:
+        """[N, 2, 2] HiVT's per-agent ``rotate_mat``: ``v @ R`` turns an AV-frame vector into the
+        agent's own frame (its heading along +x)."""
+        cos, sin = torch.cos(self.rotate_angles), torch.sin(self.rotate_angles)
+        return torch.stack([torch.stack([cos, -sin], -1), torch.stack([sin, cos], -1)], -2)
+
+    def local_future_targets(self) -> Tensor:
+        """[N, 30, 2] :meth:`future_targets` in each agent's own frame: what HiVT regresses."""
+        return torch.bmm(self.future_targets(), self.agent_rotations())
+
     def split(self) -> list[Scene]:
         """The scenes this batch was made of (on the CPU)."""
         b = self.to("cpu")
