@@ -17,6 +17,9 @@ package_dir = {f"fltp.{f}": f for f in FOLDERS}
 setup(
     packages=packages,
     package_dir=package_dir,
-    package_data={"fltp.scenarios": ["**/*.xml", "**/*.sumocfg", "**/*.toml", "**/*.json"]},
+    package_data={
+        "fltp.scenarios": ["**/*.xml", "**/*.sumocfg", "**/*.toml", "**/*.json"],
+        "fltp.fl": ["reference/*.csv"],
+    },
     include_package_data=True,
 )

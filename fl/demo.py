@@ -1,0 +1,125 @@
+"""``fltp demo --out DIR``: the main job end to end in minutes on a small CPU.
+
+A shipped SUMO scenario runs with a small ego fleet that records per-ego datasets; then
+FLTP, ALFLTP-AU, ALFLTP-NLL and the local-only baseline train a small HiVT on them for a
+few rounds, and a report compares them (curves, selection heatmaps, table, a scene with
+its predicted modes, the fleet's data).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+from pathlib import Path
+from typing import Any
+
+log = logging.getLogger(__name__)
+
+#: the small defaults: a few minutes on 2 CPU cores
+DEMO_DEFAULTS: dict[str, Any] = {
+    "scenario": "grid", "egos": 10, "duration": 150.0, "stride": 2.0, "rounds": 6, "seed": 0,
+}
+DEMO_MODEL = {"embed_dim": 32, "num_heads": 4, "num_temporal_layers": 2, "num_global_layers": 1, "dropout": 0.1}
+DEMO_RUNS = (
+    ("FLTP", {"strategy": "fltp"}, ""),
+    ("ALFLTP-AU", {"strategy": "alfltp", "strategy_params": {"metric": "au"}}, ""),
+    ("ALFLTP-NLL", {"strategy": "alfltp", "strategy_params": {"metric": "nll"}}, ""),
+    ("Client 0 w/o FL", {"strategy": "fltp"}, "local_only"),
+)
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "demo", help="the main job: a SUMO fleet, four strategies, a report (minutes on a CPU)",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description=__doc__,
+        epilog="examples:\n  fltp demo --out runs/demo\n  fltp demo --out runs/demo --scenario town --egos 16 --rounds 10",
+    )
+    p.add_argument("--out", required=True, help="folder for the recording, the runs and the report")
+    p.add_argument("--scenario", default=DEMO_DEFAULTS["scenario"], help="shipped scenario (default grid)")
+    p.add_argument("--egos", type=int, default=DEMO_DEFAULTS["egos"], help="equipped vehicles (default 10)")
+    p.add_argument("--duration", type=float, default=DEMO_DEFAULTS["duration"], help="simulated seconds (default 150)")
+    p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 6)")
+    p.add_argument("--seed", type=int, default=DEMO_DEFAULTS["seed"])
+    p.add_argument("--device", default="cpu")
+    p.set_defaults(func=_demo)
+
+
+def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: float = 150.0, rounds: int = 6,
+             seed: int = 0, device: str = "cpu", stride: float = 2.0, progress: bool = True) -> Path:
+    """Record, train every strategy, report; returns the report's path. Resumable: a
+    finished recording or run is kept and skipped when run again."""
+    from tqdm.auto import tqdm
+
+    from fltp.cosim.fleet import Fleet
+    from fltp.cosim.schema import FleetConfig
+
+    from .experiment import config_from_dict, run_experiment
+    from .report import write_report
+
+    out = Path(out)
+    recording = out / "recording"
+    if not (recording / "fleet.json").exists():
+        cfg = FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride)
+        with Fleet(cfg, out=recording) as fleet:
+            with tqdm(total=int(duration * 10), unit="step", desc=f"simulate {scenario}", disable=not progress) as bar:
+                fleet.run(duration, progress=bar.update)
+    run_dirs = []
+    for label, fl_table, baseline in DEMO_RUNS:
+        run_dir = out / "runs" / label.lower().replace(" ", "-").replace("/", "")
+        doc = {
+            "name": label, "baseline": baseline,
+            "data": {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4},
+            "model": dict(DEMO_MODEL),
+            "fl": {**fl_table, "rounds": rounds, "f1": 0.3, "f2": 0.6, "epochs": 1, "batch_size": 16,
+                   "eval_every": 1, "seed": seed, "device": device, "progress": progress},
+        }
+        config = config_from_dict(doc, where="demo")
+        done = (run_dir / "rounds.csv").exists()
+        run_experiment(config, run_dir, resume=done)
+        run_dirs.append(run_dir)
+    extra = _scene_section(out, run_dirs[0], recording, device)
+    return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds",
+                        extra_sections=extra)
+
+
+def _scene_section(out: Path, run_dir: Path, recording: Path, device: str) -> list[str]:
+    """A validation scene with FLTP's predicted modes, and the fleet's data."""
+    import torch
+
+    from fltp.model import collate
+    from fltp.model.plots import plot_scene
+
+    from .evaluate import load_model
+    from .experiment import load_config, sumo_recording
+
+    plots = out / "plots"
+    plots.mkdir(parents=True, exist_ok=True)
+    section = ["## A scene and the fleet\n"]
+    _, validation = sumo_recording(load_config(run_dir / "config.toml").data)
+    if validation:
+        model = load_model(run_dir).to(device).eval()
+        batch = collate(validation[:1]).to(device)
+        with torch.no_grad():
+            pred = model(batch)
+        path = plots / "scene_prediction.png"
+        plot_scene(batch, 0, pred, path, title=f"FLTP on {batch.scene_ids[0]}")
+        section.append(f"![scene](plots/{path.name})\n")
+    try:
+        from fltp.cosim.plots import plot_fleet_map, plot_growth
+    except ImportError:
+        return section
+    for name, fn in (("fleet_map.png", plot_fleet_map), ("dataset_growth.png", plot_growth)):
+        fn(recording, plots / name)
+        section.append(f"![{name[:-4]}](plots/{name})\n")
+    return section
+
+
+def _demo(args: argparse.Namespace) -> int:
+    from .config import resolve_device
+
+    resolve_device(args.device)
+    path = run_demo(args.out, args.scenario, args.egos, args.duration, args.rounds, args.seed, args.device,
+                    progress=not getattr(args, "quiet", False))
+    print(f"demo report: {path}")
+    return 0

@@ -1,0 +1,304 @@
+"""An experiment: a TOML config of data, model and federated run, resolved into clients, a
+validation set and a model, then run into a run directory.
+
+```toml
+name = "ALFLTP-AU"          # label in reports (default: from the strategy)
+baseline = ""               # "", "local_only" or "centralised"
+
+[data]
+source = "sumo"             # synthetic | sumo | argoverse
+dir = "runs/sim"            # sumo: a recording from 'fltp simulate'
+
+[model]
+preset = "hivt64"           # then any HiVTConfig field, e.g. embed_dim = 32
+
+[fl]
+strategy = "alfltp"
+rounds = 20
+```
+
+Overrides from the command line are ``table.key=value`` with a TOML value
+(``fl.rounds=5``, ``model.dropout=0.2``, ``data.source="synthetic"``); unknown tables and
+keys fail with the nearest valid name. Precedence: command line > file > defaults.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import logging
+import os
+import sys
+import zlib
+from dataclasses import asdict, dataclass, field, fields
+from functools import partial
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from fltp.model import Scene, atomic_write_text, synthetic_scenes
+from fltp.model.hivt import HiVT, HiVTConfig
+
+from .baselines import run_centralised, run_local_only
+from .clients import ClientData, ClientPool, InMemoryClient, LazyClient
+from .config import FederatedConfig
+from .report import EXPERIMENT_FILE
+from .server import RunResult, run_federated
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+log = logging.getLogger(__name__)
+
+TOP_KEYS = ("name", "baseline", "baseline_client", "data", "model", "fl", "cosim")
+BASELINES = ("", "local_only", "centralised")
+SOURCES = ("synthetic", "sumo", "argoverse")
+
+
+def _nearest(key: str, valid: Sequence[str]) -> str:
+    near = difflib.get_close_matches(key, list(valid), n=1)
+    return f"; did you mean {near[0]!r}?" if near else ""
+
+
+def _check_keys(table: Mapping[str, Any], valid: Sequence[str], where: str) -> None:
+    for key in table:
+        if key not in valid:
+            raise ValueError(f"unknown key {key!r} in {where}{_nearest(key, valid)} (valid: {', '.join(valid)})")
+
+
+@dataclass(frozen=True)
+class DataConfig:
+    """Where the clients' data and the validation set come from."""
+
+    source: str = "synthetic"
+    # synthetic: generated scenes, client sizes drawn in [scenes_min, scenes_max]
+    clients: int = 8
+    scenes_min: int = 8
+    scenes_max: int = 40
+    validation_scenes: int = 32
+    seed: int = 0
+    # sumo: a recording folder ('fltp simulate --out DIR'); egos held out for validation
+    dir: str = ""
+    validation_fraction: float = 0.2
+    min_scenes: int = 1  # clients with fewer scenes are left out
+    # argoverse: a partition manifest ('fltp argoverse partition') and the validation cache
+    partition: str = ""
+    cache: str = ""
+    validation_cache: str = ""
+    validation_limit: int = 0  # 0 = the whole validation set
+
+    def __post_init__(self) -> None:
+        if self.source not in SOURCES:
+            raise ValueError(f"[data] source {self.source!r} is not one of {', '.join(SOURCES)}{_nearest(self.source, SOURCES)}")
+        if not 0.0 <= self.validation_fraction < 1.0:
+            raise ValueError(f"[data] validation_fraction must be in [0, 1), got {self.validation_fraction}")
+        if self.source == "sumo" and not self.dir:
+            raise ValueError("[data] source = \"sumo\" needs dir = a recording folder (make one with 'fltp simulate ... --out DIR')")
+        if self.source == "argoverse" and not (self.partition and self.cache):
+            raise ValueError("[data] source = \"argoverse\" needs partition and cache (see 'fltp argoverse prepare|partition')")
+
+
+@dataclass(frozen=True)
+class ExperimentConfig:
+    name: str = ""
+    baseline: str = ""
+    baseline_client: str = ""
+    data: DataConfig = field(default_factory=DataConfig)
+    model: Mapping[str, Any] = field(default_factory=lambda: {"preset": "hivt64"})
+    fl: FederatedConfig = field(default_factory=FederatedConfig)
+    cosim: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.baseline not in BASELINES:
+            raise ValueError(f"baseline {self.baseline!r} is not one of local_only, centralised{_nearest(self.baseline, BASELINES)}")
+        self.hivt_config()  # validates [model]
+
+    def hivt_config(self) -> HiVTConfig:
+        table = dict(self.model)
+        preset = table.pop("preset", None)
+        valid = ["preset", *(f.name for f in fields(HiVTConfig))]
+        _check_keys(table, valid, "[model]")
+        if preset is not None:
+            if preset not in HiVTConfig.PRESETS:
+                raise ValueError(f"[model] preset {preset!r} is not one of {', '.join(HiVTConfig.PRESETS)}{_nearest(str(preset), list(HiVTConfig.PRESETS))}")
+            return HiVTConfig.preset(preset, **table)
+        return HiVTConfig(**table)
+
+    @property
+    def label(self) -> str:
+        return self.name
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "name": self.name, "baseline": self.baseline, "baseline_client": self.baseline_client,
+            "data": asdict(self.data), "model": dict(self.model), "fl": self.fl.to_dict(), "cosim": dict(self.cosim),
+        }
+
+
+def _parse_value(text: str) -> Any:
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text  # a bare word: take it as a string
+
+
+def apply_overrides(doc: Mapping[str, Any], overrides: Sequence[str]) -> dict[str, Any]:
+    """``table.key=value`` strings merged over a config document."""
+    out = {k: dict(v) if isinstance(v, Mapping) else v for k, v in doc.items()}
+    for item in overrides:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise ValueError(f"--set {item!r}: expected key=value, e.g. fl.rounds=5")
+        parts = key.strip().split(".")
+        if parts[0] not in TOP_KEYS:
+            raise ValueError(f"--set {item!r}: unknown table or key {parts[0]!r}{_nearest(parts[0], TOP_KEYS)}")
+        target = out
+        for part in parts[:-1]:
+            target = target.setdefault(part, {})
+            if not isinstance(target, dict):
+                raise ValueError(f"--set {item!r}: {part!r} is not a table")
+        target[parts[-1]] = _parse_value(value.strip())
+    return out
+
+
+def config_from_dict(doc: Mapping[str, Any], where: str = "config") -> ExperimentConfig:
+    _check_keys(doc, TOP_KEYS, where)
+    data = dict(doc.get("data", {}))
+    _check_keys(data, [f.name for f in fields(DataConfig)], "[data]")
+    fl_table = dict(doc.get("fl", {}))
+    model = dict(doc.get("model", {"preset": "hivt64"}))
+    return ExperimentConfig(
+        name=str(doc.get("name", "")),
+        baseline=str(doc.get("baseline", "")),
+        baseline_client=str(doc.get("baseline_client", "")),
+        data=DataConfig(**data),
+        model=model,
+        fl=FederatedConfig.from_dict(fl_table),
+        cosim=dict(doc.get("cosim", {})),
+    )
+
+
+def load_config(path: str | os.PathLike[str] | None, overrides: Sequence[str] = ()) -> ExperimentConfig:
+    """Read a TOML config (or start from defaults with ``path=None``) and apply overrides."""
+    doc: dict[str, Any] = {}
+    if path is not None:
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no such config file")
+        try:
+            doc = tomllib.loads(path.read_text())
+        except tomllib.TOMLDecodeError as exc:
+            raise ValueError(f"{path}: not valid TOML ({exc})") from exc
+    return config_from_dict(apply_overrides(doc, overrides), where=str(path or "config"))
+
+
+def write_config(path: str | os.PathLike[str], config: ExperimentConfig) -> None:
+    """The resolved config as TOML (what ran, defaults included)."""
+    import tomli_w
+
+    def clean(v: Any) -> Any:
+        if isinstance(v, Mapping):
+            return {k: clean(x) for k, x in v.items() if x is not None}
+        if isinstance(v, tuple):
+            return [clean(x) for x in v]
+        return v
+
+    atomic_write_text(path, tomli_w.dumps(clean(config.to_dict())))
+
+
+# ----------------------------------------------------------------------------- data sources
+
+
+def _held_out(client_id: str, fraction: float, seed: int) -> bool:
+    """Whether a client belongs to the validation side: a stable hash of (seed, id)."""
+    return (zlib.crc32(f"{seed}:{client_id}".encode()) % 10_000) < fraction * 10_000
+
+
+def synthetic_data(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
+    """Clients of generated scenes whose sizes differ (K_c drawn per client)."""
+    import numpy as np
+
+    rng = np.random.default_rng(cfg.seed)
+    clients: list[ClientData] = []
+    for c in range(cfg.clients):
+        count = int(rng.integers(cfg.scenes_min, cfg.scenes_max + 1))
+        clients.append(InMemoryClient(f"client{c}", synthetic_scenes(count, seed=cfg.seed * 7919 + c + 1, source=f"SYN{c % 2}")))
+    validation = synthetic_scenes(cfg.validation_scenes, seed=cfg.seed * 7919 + 10_007, source="SYN")
+    return clients, validation
+
+
+def sumo_recording(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
+    """A recorded fleet: the egos as clients, a stable share of egos held out for validation."""
+    from fltp.cosim.dataset import open_recording
+
+    datasets = open_recording(cfg.dir)
+    clients: list[ClientData] = []
+    validation: list[Scene] = []
+    for ego, ds in datasets.items():
+        if _held_out(ego, cfg.validation_fraction, cfg.seed):
+            validation.extend(ds.scenes())
+        elif ds.num_scenes >= cfg.min_scenes:
+            clients.append(LazyClient(ego, ds.num_scenes, ds.scenes))
+    if not clients:
+        raise ValueError(f"{cfg.dir}: no ego has >= {cfg.min_scenes} scenes outside the validation share; simulate longer or with more egos")
+    if not validation and cfg.validation_fraction > 0:
+        raise ValueError(f"{cfg.dir}: no ego fell into the validation share ({cfg.validation_fraction}); raise data.validation_fraction or record more egos")
+    return clients, validation
+
+
+def argoverse_data(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
+    """An Argoverse partition (client -> scene ids) over the preprocessed shards."""
+    from fltp.fl.data import open_partition_clients, load_cached_scenes
+
+    clients = open_partition_clients(cfg.partition, cfg.cache)
+    validation: list[Scene] = []
+    if cfg.validation_cache:
+        validation = load_cached_scenes(cfg.validation_cache, limit=cfg.validation_limit or None)
+    return clients, validation
+
+
+def build_data(cfg: DataConfig) -> tuple[list[ClientData] | ClientPool, list[Scene]]:
+    if cfg.source == "synthetic":
+        return synthetic_data(cfg)
+    if cfg.source == "sumo":
+        return sumo_recording(cfg)
+    return argoverse_data(cfg)
+
+
+# ----------------------------------------------------------------------------- running
+
+
+def run_experiment(
+    config: ExperimentConfig,
+    out: str | os.PathLike[str],
+    resume: bool = False,
+    clients: list[ClientData] | ClientPool | None = None,
+    validation: Sequence[Scene] | None = None,
+    **kwargs: Any,
+) -> RunResult:
+    """Run one experiment into ``out`` (``config.toml``, ``experiment.json``, the run files).
+
+    ``clients``/``validation`` replace the ones ``config.data`` describes (online runs pass
+    a growing pool)."""
+    out = Path(out)
+    if clients is None:
+        clients, built_validation = build_data(config.data)
+        validation = built_validation if validation is None else validation
+    factory = partial(HiVT, config.hivt_config())
+    if not resume and (out / "rounds.csv").exists():
+        raise ValueError(f"{out} already holds a run; use --resume to continue it or choose another --out")
+    out.mkdir(parents=True, exist_ok=True)
+    write_config(out / "config.toml", config)
+    atomic_write_text(out / EXPERIMENT_FILE, json.dumps({"label": config.name, "baseline": config.baseline}, indent=1))
+    fl = config.fl
+    if config.baseline == "local_only":
+        pool = list(clients) if not hasattr(clients, "available") else list(clients.available(1))  # type: ignore[union-attr]
+        chosen = next((c for c in pool if c.client_id == config.baseline_client), None) if config.baseline_client else pool[0]
+        if chosen is None:
+            raise ValueError(f"baseline_client {config.baseline_client!r} is not a client (first ones: {[c.client_id for c in pool[:5]]})")
+        return run_local_only(fl, chosen, list(validation or []), out, factory, resume, **kwargs)
+    if config.baseline == "centralised":
+        pool = list(clients) if not hasattr(clients, "available") else list(clients.available(1))  # type: ignore[union-attr]
+        return run_centralised(fl, pool, list(validation or []), out, factory, resume, **kwargs)
+    return run_federated(fl, clients, list(validation or []), out, factory, resume, **kwargs)

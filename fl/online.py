@@ -1,0 +1,111 @@
+"""Online federated training on a running SUMO fleet: the simulation advances between rounds.
+
+Before round ``r`` the fleet has simulated ``warmup + (r - 1) * advance`` seconds; each
+ego's dataset (and so K_c) has grown, egos that left the network are no longer available,
+and vehicles equipped meanwhile are new clients. A share of egos is held out: the scenes
+they recorded during the warm-up are the validation set. ``clients.csv`` in the run
+directory logs every client's size and availability per round.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import logging
+from dataclasses import fields
+from pathlib import Path
+from typing import Any, Sequence
+
+from fltp.model import Scene, atomic_write_text
+
+from .clients import ClientData, LazyClient
+from .experiment import ExperimentConfig, _held_out, run_experiment
+from .server import RunResult
+
+log = logging.getLogger(__name__)
+
+ONLINE_KEYS = ("warmup", "advance", "min_scenes")
+
+
+class FleetPool:
+    """A :class:`~fltp.fl.clients.ClientPool` over a live :class:`~fltp.cosim.fleet.Fleet`."""
+
+    def __init__(self, fleet: Any, warmup: float, advance: float, validation_fraction: float, seed: int,
+                 min_scenes: int = 1, log_path: Path | None = None) -> None:
+        self.fleet = fleet
+        self.advance_s = float(advance)
+        self.fraction = validation_fraction
+        self.seed = seed
+        self.min_scenes = int(min_scenes)
+        self.log_path = log_path
+        self._round = 1
+        self._rows: list[dict[str, Any]] = []
+        fleet.advance(warmup)
+        self.validation: list[Scene] = [
+            s for ego, ds in fleet.clients().items() if self._held(ego) for s in ds.scenes()
+        ]
+        self._log(1)
+
+    def _held(self, ego: str) -> bool:
+        return _held_out(ego, self.fraction, self.seed)
+
+    def _log(self, round_num: int) -> None:
+        for ego, ds in self.fleet.clients().items():
+            self._rows.append({"round": round_num, "client": ego, "num_scenes": ds.num_scenes,
+                               "available": bool(ds.available), "validation": self._held(ego),
+                               "sim_time": round(float(self.fleet.time), 1)})
+        if self.log_path is not None:
+            buf = io.StringIO()
+            writer = csv.DictWriter(buf, fieldnames=list(self._rows[0]), lineterminator="\n")
+            writer.writeheader()
+            writer.writerows(self._rows)
+            atomic_write_text(self.log_path, buf.getvalue())
+
+    def available(self, round_num: int) -> Sequence[ClientData]:
+        while self._round < round_num:
+            self.fleet.advance(self.advance_s)
+            self._round += 1
+            self._log(self._round)
+        return [
+            LazyClient(ego, ds.num_scenes, ds.scenes)
+            for ego, ds in self.fleet.clients(available_only=True).items()
+            if not self._held(ego) and ds.num_scenes >= self.min_scenes
+        ]
+
+
+def fleet_config(table: dict[str, Any]):
+    """[cosim] minus the online keys, as a FleetConfig (unknown keys fail with the nearest)."""
+    from fltp.cosim.schema import FleetConfig, TargetConfig
+
+    from .experiment import _check_keys
+
+    valid = [f.name for f in fields(FleetConfig)] + list(ONLINE_KEYS)
+    _check_keys(table, valid, "[cosim]")
+    kwargs = {k: v for k, v in table.items() if k not in ONLINE_KEYS}
+    if "scenario" not in kwargs:
+        raise ValueError("[cosim] needs scenario = a shipped name (see 'fltp scenarios list') or a .sumocfg")
+    if isinstance(kwargs.get("target"), dict):
+        kwargs["target"] = TargetConfig(**kwargs["target"])
+    for key in ("equip_classes", "sumo_args"):
+        if key in kwargs:
+            kwargs[key] = tuple(kwargs[key])
+    if kwargs.get("egos") is None and kwargs.get("penetration") is None:
+        kwargs["egos"] = 10
+    return FleetConfig(**kwargs)
+
+
+def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False) -> RunResult:
+    """Simulate and train interleaved. Resuming re-simulates the same fleet (same seed, same
+    datasets) up to the checkpointed round, then goes on."""
+    from fltp.cosim.fleet import Fleet
+
+    table = dict(config.cosim)
+    warmup = float(table.get("warmup", 120.0))
+    advance = float(table.get("advance", 30.0))
+    out = Path(out)
+    with Fleet(fleet_config(table), out=out / "fleet") as fleet:
+        pool = FleetPool(fleet, warmup, advance, config.data.validation_fraction, config.data.seed,
+                         int(table.get("min_scenes", 1)), log_path=out / "clients.csv")
+        if not pool.validation:
+            log.warning("no held-out ego recorded a scene during the warm-up; evaluation is off")
+        return run_experiment(config, out, resume=resume, clients=pool, validation=pool.validation)

@@ -1,0 +1,224 @@
+"""Reports over run directories: round-wise curves, selection heatmaps, tables, ``report.md``.
+
+Runs are grouped by label (the experiment's name, else the strategy with its metric and
+f2, e.g. ``ALFLTP-AU(f2=0.15)``); runs of one label with different seeds become a mean
+curve with a min-max band. The table sets each label's validation metrics at chosen rounds
+beside the paper's own numbers where the label is one of the paper's.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from fltp.model import atomic_path, atomic_write_text  # noqa: E402
+
+from .run_dir import MANIFEST_FILE, ROUNDS_FILE, read_rounds  # noqa: E402
+
+EXPERIMENT_FILE = "experiment.json"
+CURVES = (
+    ("train_reg", "training $L_{reg}$"),
+    ("val_min_ade", "minADE (m)"),
+    ("val_min_fde", "minFDE (m)"),
+    ("val_mr", "MR"),
+    ("val_nll", "NLL"),
+)
+TABLE_METRICS = ("nll", "min_ade", "min_fde", "mr")
+
+
+def paper_results() -> pd.DataFrame:
+    """The paper's table (Argoverse validation set, f1 = 0.1), kept as reference data."""
+    with resources.files("fltp.fl").joinpath("reference/paper_results.csv").open() as f:
+        return pd.read_csv(f)
+
+
+@dataclass(frozen=True)
+class Run:
+    path: Path
+    label: str
+    seed: int
+    rounds: pd.DataFrame
+
+
+def run_label(manifest: dict, experiment: dict | None = None) -> str:
+    """A run's display label, in the paper's naming where it applies."""
+    if experiment and experiment.get("label"):
+        return str(experiment["label"])
+    cfg = manifest.get("config", {})
+    strategy = str(cfg.get("strategy", "?"))
+    params = dict(cfg.get("strategy_params") or {})
+    lower = strategy.lower()
+    if lower.startswith("alfltp"):
+        metric = str(params.get("metric") or (lower.split("-")[1] if "-" in lower else "nll")).upper()
+        return f"ALFLTP-{metric}(f2={float(cfg.get('f2', 0)):.2f})"
+    names = {"fltp": "FLTP", "uniform": "FedAvg-uniform", "power_of_choice": "Power-of-Choice",
+             "loss_softmax": "Loss-softmax", "fixed": "Client 0 w/o FL"}
+    return names.get(lower, strategy)
+
+
+def load_run(path: str | os.PathLike[str]) -> Run:
+    path = Path(path)
+    if not (path / ROUNDS_FILE).exists():
+        raise FileNotFoundError(f"{path}: no {ROUNDS_FILE}; is this a run directory (fltp train --out ...)?")
+    manifest = json.loads((path / MANIFEST_FILE).read_text()) if (path / MANIFEST_FILE).exists() else {}
+    experiment = json.loads((path / EXPERIMENT_FILE).read_text()) if (path / EXPERIMENT_FILE).exists() else None
+    seed = int(manifest.get("config", {}).get("seed", 0))
+    return Run(path=path, label=run_label(manifest, experiment), seed=seed, rounds=read_rounds(path))
+
+
+def _curve(runs: Sequence[Run], column: str) -> pd.DataFrame:
+    """Per round: mean, min and max over the runs' values of ``column``."""
+    frames = [r.rounds[["round", column]].dropna().set_index("round")[column].rename(i) for i, r in enumerate(runs) if column in r.rounds]
+    if not frames:
+        return pd.DataFrame(columns=["mean", "min", "max"])
+    table = pd.concat(frames, axis=1)
+    return pd.DataFrame({"mean": table.mean(axis=1), "min": table.min(axis=1), "max": table.max(axis=1)})
+
+
+def plot_curves(groups: dict[str, list[Run]], out: Path) -> list[Path]:
+    """One PNG per metric, a line per label with a band over seeds; and a combined figure."""
+    paths = []
+    fig_all, axes = plt.subplots(1, len(CURVES), figsize=(4.2 * len(CURVES), 3.4))
+    for ax_all, (column, title) in zip(axes, CURVES):
+        fig, ax = plt.subplots(figsize=(5, 3.6))
+        drawn = False
+        for label, runs in groups.items():
+            curve = _curve(runs, column)
+            if curve.empty:
+                continue
+            for a in (ax, ax_all):
+                a.plot(curve.index, curve["mean"], label=label, marker="o" if len(curve) < 30 else None, ms=3)
+                if len(runs) > 1:
+                    a.fill_between(curve.index, curve["min"], curve["max"], alpha=0.2)
+            drawn = True
+        for a in (ax, ax_all):
+            a.set_xlabel("round")
+            a.set_title(title)
+            a.grid(alpha=0.3)
+        if drawn:
+            ax.legend(fontsize=7)
+            path = out / f"{column}.png"
+            fig.tight_layout()
+            fig.savefig(path, dpi=110)
+            paths.append(path)
+        plt.close(fig)
+    axes[0].legend(fontsize=7)
+    fig_all.tight_layout()
+    combined = out / "curves.png"
+    fig_all.savefig(combined, dpi=100)
+    plt.close(fig_all)
+    return [combined, *paths]
+
+
+def plot_selection(run: Run, path: Path) -> Path | None:
+    """Client x round heatmap: 1 = candidate only, 2 = selected (trained)."""
+    df = run.rounds[run.rounds["round"] > 0]
+    if df.empty:
+        return None
+    ids = sorted({c for col in ("candidates", "selected") for cell in df[col] for c in cell}, key=_natural)
+    if not ids:
+        return None
+    index = {c: i for i, c in enumerate(ids)}
+    grid = np.zeros((len(ids), len(df)))
+    for j, (_, row) in enumerate(df.iterrows()):
+        for c in row["candidates"]:
+            grid[index[c], j] = max(grid[index[c], j], 1)
+        for c in row["selected"]:
+            grid[index[c], j] = 2
+    fig, ax = plt.subplots(figsize=(min(12, 2 + 0.25 * len(df)), min(10, 1.5 + 0.18 * len(ids))))
+    cmap = matplotlib.colors.ListedColormap(["#f4f4f4", "#9ecae1", "#08519c"])
+    ax.imshow(grid, aspect="auto", cmap=cmap, vmin=0, vmax=2, interpolation="nearest")
+    ax.set_xlabel("round")
+    ax.set_ylabel("client")
+    ax.set_xticks(range(len(df)), [str(r) for r in df["round"]], fontsize=6)
+    ax.set_yticks(range(len(ids)), ids, fontsize=6)
+    ax.set_title(f"{run.label}: candidates (light) and selected (dark)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _natural(key: str) -> tuple:
+    digits = "".join(ch for ch in key if ch.isdigit())
+    return (key.rstrip("0123456789"), int(digits) if digits else -1, key)
+
+
+def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = None) -> pd.DataFrame:
+    """Validation metrics per label at the given rounds (default: the last evaluated round),
+    mean over seeds, beside the paper's numbers where they exist."""
+    paper = paper_results()
+    rows = []
+    for label, runs in groups.items():
+        evaluated = sorted(set.intersection(*[set(r.rounds.dropna(subset=["val_min_fde"])["round"]) for r in runs]) or {0})
+        wanted = [r for r in (rounds or [evaluated[-1]]) if r in evaluated]
+        for rnd in wanted:
+            row = {"model": label, "round": int(rnd), "seeds": len(runs)}
+            for m in TABLE_METRICS:
+                vals = [float(r.rounds.loc[r.rounds["round"] == rnd, f"val_{m}"].iloc[0]) for r in runs]
+                row[m] = float(np.mean(vals))
+            ref = paper[(paper["model"] == label) & ((paper["round"] == rnd) | paper["round"].isna())]
+            for m in TABLE_METRICS:
+                row[f"paper_{m}"] = float(ref[m].iloc[0]) if len(ref) else math.nan
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _markdown(df: pd.DataFrame) -> str:
+    if df.empty:
+        return "_no evaluated rounds_\n"
+    cols = list(df.columns)
+    fmt = lambda v: "" if isinstance(v, float) and math.isnan(v) else (f"{v:.3f}" if isinstance(v, float) else str(v))  # noqa: E731
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    lines += ["| " + " | ".join(fmt(v) for v in row) + " |" for row in df.itertuples(index=False)]
+    return "\n".join(lines) + "\n"
+
+
+def write_report(
+    run_dirs: Sequence[str | os.PathLike[str]],
+    out: str | os.PathLike[str],
+    rounds: Sequence[int] | None = None,
+    title: str = "fltp report",
+    extra_sections: Sequence[str] = (),
+) -> Path:
+    """Plots under ``out/plots``, ``out/summary.csv`` and ``out/report.md``; returns the report path."""
+    out = Path(out)
+    plots = out / "plots"
+    plots.mkdir(parents=True, exist_ok=True)
+    runs = [load_run(p) for p in run_dirs]
+    groups: dict[str, list[Run]] = {}
+    for run in runs:
+        groups.setdefault(run.label, []).append(run)
+    curve_paths = plot_curves(groups, plots)
+    selection_paths = [p for run in runs if (p := plot_selection(run, plots / f"selection_{run.path.name}.png"))]
+    table = summary_table(groups, rounds)
+    with atomic_path(out / "summary.csv") as tmp:
+        table.to_csv(tmp, index=False)
+    rel = lambda p: os.path.relpath(p, out)  # noqa: E731
+    md = [f"# {title}\n", "## What ran\n"]
+    for label, group in groups.items():
+        last = max(int(r.rounds["round"].max()) for r in group)
+        md.append(f"- **{label}**: {len(group)} run(s), seeds {sorted(r.seed for r in group)}, {last} rounds "
+                  f"({', '.join(f'`{r.path.name}`' for r in group)})")
+    md += ["", "## Validation metrics (target agent)\n", _markdown(table)]
+    md.append("`paper_*` columns: the paper's Argoverse v1.1 validation numbers for the same model and round, "
+              "where the label is one of the paper's.\n")
+    md += ["## Round-wise curves\n", *[f"![{p.stem}]({rel(p)})\n" for p in curve_paths]]
+    if selection_paths:
+        md += ["## Client selection\n", *[f"![{p.stem}]({rel(p)})\n" for p in selection_paths]]
+    md += list(extra_sections)
+    report = out / "report.md"
+    atomic_write_text(report, "\n".join(md))
+    return report
