@@ -256,12 +256,14 @@ class SceneBatch:
         """The scenes this batch was made of (on the CPU)."""
         b = self.to("cpu")
         scenes = []
+        edges = b.lane_actor_index
+        # collate lays each scene's edges out contiguously, in scene order
+        edge_ptr = torch.zeros(b.num_scenes + 1, dtype=torch.int64)
+        edge_ptr[1:] = torch.cumsum(torch.bincount(b.agent_batch[edges[1]], minlength=b.num_scenes), 0)
         for s in range(b.num_scenes):
             a0, a1 = int(b.agent_ptr[s]), int(b.agent_ptr[s + 1])
             l0, l1 = int(b.lane_ptr[s]), int(b.lane_ptr[s + 1])
-            edges = b.lane_actor_index
-            in_scene = (edges[1] >= a0) & (edges[1] < a1)
-            local_edges = edges[:, in_scene] - torch.tensor([[l0], [a0]])
+            local_edges = edges[:, int(edge_ptr[s]) : int(edge_ptr[s + 1])] - torch.tensor([[l0], [a0]])
             scenes.append(
                 Scene(
                     scene_id=b.scene_ids[s],
