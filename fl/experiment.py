@@ -41,7 +41,7 @@ from fltp.model.hivt import HiVT, HiVTConfig
 from .baselines import run_centralised, run_local_only
 from .clients import ClientData, ClientPool, InMemoryClient, LazyClient
 from .config import FederatedConfig
-from .report import EXPERIMENT_FILE
+from .report import EXPERIMENT_FILE, write_report
 from .server import RunResult, run_federated
 
 if sys.version_info >= (3, 11):
@@ -53,7 +53,7 @@ log = logging.getLogger(__name__)
 
 TOP_KEYS = ("name", "baseline", "baseline_client", "data", "model", "fl", "cosim")
 BASELINES = ("", "local_only", "centralised")
-SOURCES = ("synthetic", "sumo", "argoverse")
+SOURCES = ("synthetic", "sumo", "argoverse", "sumo-online")
 
 
 def _nearest(key: str, valid: Sequence[str]) -> str:
@@ -71,6 +71,7 @@ def _check_keys(table: Mapping[str, Any], valid: Sequence[str], where: str) -> N
 class DataConfig:
     """Where the clients' data and the validation set come from."""
 
+    #: synthetic | sumo (a recording) | argoverse | sumo-online (the live [cosim] fleet of 'fltp run')
     source: str = "synthetic"
     # synthetic: generated scenes, client sizes drawn in [scenes_min, scenes_max]
     clients: int = 8
@@ -248,17 +249,24 @@ def sumo_recording(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
 
 
 def argoverse_data(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
-    """An Argoverse partition (client -> scene ids) over the preprocessed shards."""
-    from fltp.fl.data import open_partition_clients, load_cached_scenes
+    """An Argoverse partition (client -> scene ids) over the preprocessed shards; the
+    validation set from a cache of the val split."""
+    from itertools import islice
 
-    clients = open_partition_clients(cfg.partition, cfg.cache)
+    from fltp.fl.data import iter_cached, open_partition
+
+    clients: list[ClientData] = [
+        LazyClient(cid, len(data), data.load) for cid, data in open_partition(cfg.partition, cfg.cache).items()
+    ]
     validation: list[Scene] = []
     if cfg.validation_cache:
-        validation = load_cached_scenes(cfg.validation_cache, limit=cfg.validation_limit or None)
+        validation = list(islice(iter_cached(cfg.validation_cache), cfg.validation_limit or None))
     return clients, validation
 
 
 def build_data(cfg: DataConfig) -> tuple[list[ClientData] | ClientPool, list[Scene]]:
+    if cfg.source == "sumo-online":
+        raise ValueError("[data] source = \"sumo-online\" takes its clients from a live fleet: use 'fltp run', not 'fltp train'")
     if cfg.source == "synthetic":
         return synthetic_data(cfg)
     if cfg.source == "sumo":
@@ -291,14 +299,17 @@ def run_experiment(
     out.mkdir(parents=True, exist_ok=True)
     write_config(out / "config.toml", config)
     atomic_write_text(out / EXPERIMENT_FILE, json.dumps({"label": config.name, "baseline": config.baseline}, indent=1))
-    fl = config.fl
+    fl, val = config.fl, list(validation or [])
+    if config.baseline:
+        pool = list(clients.available(1)) if hasattr(clients, "available") else list(clients)  # type: ignore[union-attr]
     if config.baseline == "local_only":
-        pool = list(clients) if not hasattr(clients, "available") else list(clients.available(1))  # type: ignore[union-attr]
         chosen = next((c for c in pool if c.client_id == config.baseline_client), None) if config.baseline_client else pool[0]
         if chosen is None:
             raise ValueError(f"baseline_client {config.baseline_client!r} is not a client (first ones: {[c.client_id for c in pool[:5]]})")
-        return run_local_only(fl, chosen, list(validation or []), out, factory, resume, **kwargs)
-    if config.baseline == "centralised":
-        pool = list(clients) if not hasattr(clients, "available") else list(clients.available(1))  # type: ignore[union-attr]
-        return run_centralised(fl, pool, list(validation or []), out, factory, resume, **kwargs)
-    return run_federated(fl, clients, list(validation or []), out, factory, resume, **kwargs)
+        result = run_local_only(fl, chosen, val, out, factory, resume, **kwargs)
+    elif config.baseline == "centralised":
+        result = run_centralised(fl, pool, val, out, factory, resume, **kwargs)
+    else:
+        result = run_federated(fl, clients, val, out, factory, resume, **kwargs)
+    write_report([out], out, title=f"fltp run: {config.name or config.fl.strategy}")
+    return result

@@ -99,6 +99,8 @@ def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False) 
     datasets) up to the checkpointed round, then goes on."""
     from fltp.cosim.fleet import Fleet
 
+    if config.data.source != "sumo-online":
+        raise ValueError(f"'fltp run' trains on the live fleet of [cosim]: set [data] source = \"sumo-online\" (got {config.data.source!r})")
     table = dict(config.cosim)
     warmup = float(table.get("warmup", 120.0))
     advance = float(table.get("advance", 30.0))

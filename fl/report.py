@@ -157,13 +157,13 @@ def _natural(key: str) -> tuple:
 
 
 def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = None) -> pd.DataFrame:
-    """Validation metrics per label at the given rounds (default: the last evaluated round),
-    mean over seeds, beside the paper's numbers where they exist."""
+    """Validation metrics per label at the given rounds (those it has; else its last evaluated
+    round), mean over seeds, beside the paper's numbers where they exist."""
     paper = paper_results()
     rows = []
     for label, runs in groups.items():
         evaluated = sorted(set.intersection(*[set(r.rounds.dropna(subset=["val_min_fde"])["round"]) for r in runs]) or {0})
-        wanted = [r for r in (rounds or [evaluated[-1]]) if r in evaluated]
+        wanted = [r for r in (rounds or []) if r in evaluated] or [evaluated[-1]]
         for rnd in wanted:
             row = {"model": label, "round": int(rnd), "seeds": len(runs)}
             for m in TABLE_METRICS:

@@ -1,4 +1,5 @@
-"""``fltp argoverse prepare|partition``: cache Argoverse v1.1 as scenes, and split it over clients."""
+"""``fltp argoverse prepare|partition|reproduce``: cache Argoverse v1.1 as scenes, split it over
+clients, and run the paper's experiments on it (``reproduce`` lives in :mod:`fltp.fl.reproduce`)."""
 
 from __future__ import annotations
 
@@ -56,6 +57,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     q.add_argument("--by-client", default=None, metavar="DIR",
                    help="also copy the scenes into a cache with one client per shard at DIR")
     q.set_defaults(func=_partition)
+
+    from ..reproduce import register as register_reproduce
+
+    register_reproduce(sub)
 
 
 def _prepare(args: argparse.Namespace) -> int:

@@ -1,0 +1,148 @@
+"""The paper's Argoverse experiments, one command each or all at once.
+
+Setup (the paper's): HiVT-64, AdamW lr 5e-4, weight decay 1e-4, dropout 0.1, B 32, E 4,
+250 rounds, C = 100 clients (50 PIT + 50 MIA), f1 = 0.1; FLTP, ALFLTP-NLL and ALFLTP-AU
+with f2 = 0.15 and 0.30, client 0 without FL, and centralised HiVT. Before a run starts a
+compute estimate is printed: scene passes (scenes x epochs x rounds) and the time they take
+at the speed of a short measured warm-up on this machine, since the full reproduction is
+GPU-days. ``fltp report`` then sets the runs beside the paper's table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import time
+from pathlib import Path
+from typing import Any
+
+log = logging.getLogger(__name__)
+
+PAPER_FL = {"rounds": 250, "f1": 0.1, "epochs": 4, "batch_size": 32, "lr": 5e-4, "weight_decay": 1e-4, "eval_every": 10}
+PAPER_EXPERIMENTS: dict[str, dict[str, Any]] = {
+    "fltp": {"name": "FLTP", "fl": {"strategy": "fltp"}},
+    "alfltp-nll-0.15": {"name": "ALFLTP-NLL(f2=0.15)", "fl": {"strategy": "alfltp", "f2": 0.15, "strategy_params": {"metric": "nll"}}},
+    "alfltp-nll-0.30": {"name": "ALFLTP-NLL(f2=0.30)", "fl": {"strategy": "alfltp", "f2": 0.30, "strategy_params": {"metric": "nll"}}},
+    "alfltp-au-0.15": {"name": "ALFLTP-AU(f2=0.15)", "fl": {"strategy": "alfltp", "f2": 0.15, "strategy_params": {"metric": "au"}}},
+    "alfltp-au-0.30": {"name": "ALFLTP-AU(f2=0.30)", "fl": {"strategy": "alfltp", "f2": 0.30, "strategy_params": {"metric": "au"}}},
+    "client0": {"name": "Client 0 w/o FL", "baseline": "local_only", "fl": {"strategy": "fltp"}},
+    "centralised": {"name": "Centralized HiVT", "baseline": "centralised", "fl": {"strategy": "fltp"}},
+}
+REPORT_ROUNDS = (50, 150, 250)
+
+
+def experiment_doc(key: str, partition: str, cache: str, validation_cache: str, device: str, seed: int = 0) -> dict[str, Any]:
+    """The full config document of one paper experiment."""
+    if key not in PAPER_EXPERIMENTS:
+        raise ValueError(f"unknown experiment {key!r}; choose one of {', '.join(PAPER_EXPERIMENTS)} or all")
+    spec = PAPER_EXPERIMENTS[key]
+    fl = {**PAPER_FL, **spec["fl"], "seed": seed, "device": device}
+    fl["strategy_params"] = dict(fl.get("strategy_params", {}))
+    return {
+        "name": spec["name"],
+        "baseline": spec.get("baseline", ""),
+        "data": {"source": "argoverse", "partition": partition, "cache": cache, "validation_cache": validation_cache, "seed": seed},
+        "model": {"preset": "hivt64", "dropout": 0.1},
+        "fl": fl,
+    }
+
+
+def compute_estimate(config: Any, clients: list, measure_steps: int = 3) -> dict[str, float]:
+    """Scene passes of the run and the time they would take at a measured training speed."""
+    import torch
+
+    from fltp.model import collate
+    from fltp.model.hivt import HiVT
+    from fltp.model.losses import hivt_loss
+
+    fl = config.fl
+    sizes = [c.num_scenes for c in clients]
+    total = sum(sizes)
+    if config.baseline == "centralised":
+        per_round = total
+    elif config.baseline == "local_only":
+        per_round = sizes[0]
+    else:
+        per_round = int(fl.f1 * len(clients)) * (total / max(len(clients), 1))
+    passes = per_round * fl.epochs * fl.rounds
+    sample = next(c for c in clients if c.num_scenes).scenes()[: fl.batch_size]
+    device = torch.device(fl.device)
+    model = HiVT(config.hivt_config()).to(device).train()
+    opt = torch.optim.AdamW(model.parameters(), lr=fl.lr)
+    batch = collate(sample).to(device)
+    times = []
+    for _ in range(measure_steps + 1):
+        t0 = time.perf_counter()
+        opt.zero_grad()
+        hivt_loss(model(batch), batch).total.backward()
+        opt.step()
+        if device.type == "cuda":
+            torch.cuda.synchronize()
+        times.append(time.perf_counter() - t0)
+    speed = len(sample) / (sorted(times[1:])[len(times[1:]) // 2])
+    return {"scene_passes": float(passes), "train_scenes_per_s": speed, "hours": passes / speed / 3600.0}
+
+
+def run_paper(keys: list[str], out: Path, partition: str, cache: str, validation_cache: str, device: str,
+              overrides: list[str], seed: int = 0, estimate_only: bool = False) -> list[Path]:
+    from .experiment import apply_overrides, build_data, config_from_dict, run_experiment
+
+    run_dirs = []
+    for key in keys:
+        config = config_from_dict(apply_overrides(experiment_doc(key, partition, cache, validation_cache, device, seed), overrides))
+        clients, validation = build_data(config.data)
+        est = compute_estimate(config, list(clients))
+        print(f"{config.name}: {len(clients)} clients, {est['scene_passes']:.3g} scene passes "
+              f"({config.fl.rounds} rounds x E {config.fl.epochs}); at {est['train_scenes_per_s']:.1f} scenes/s "
+              f"on {config.fl.device} about {est['hours']:.1f} h")
+        run_dir = out / key
+        run_dirs.append(run_dir)
+        if estimate_only:
+            continue
+        run_experiment(config, run_dir, resume=(run_dir / "rounds.csv").exists(), clients=clients, validation=validation)
+    return run_dirs
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Adds ``reproduce`` under ``fltp argoverse``."""
+    p = subparsers.add_parser(
+        "reproduce", help="run the paper's experiments (one, or all) and report them",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description=__doc__,
+        epilog="examples:\n  fltp argoverse reproduce --experiment fltp --cache cache/train "
+        "--partition cache/train/partition-city.json --val-cache cache/val --out runs/paper --device cuda\n"
+        "  fltp argoverse reproduce --experiment all ... --estimate-only",
+    )
+    p.add_argument("--experiment", default="all", help=f"one of {', '.join(PAPER_EXPERIMENTS)}, or all")
+    p.add_argument("--cache", required=True, help="prepared training cache ('fltp argoverse prepare --split train')")
+    p.add_argument("--partition", required=True, help="partition manifest ('fltp argoverse partition --scheme city')")
+    p.add_argument("--val-cache", required=True, help="prepared validation cache ('fltp argoverse prepare --split val')")
+    p.add_argument("--out", required=True, help="folder of the run directories and the report")
+    p.add_argument("--device", default="cuda" if _cuda() else "cpu", help="torch device (default: cuda when present)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config value, e.g. --set fl.rounds=10")
+    p.add_argument("--estimate-only", action="store_true", help="print the compute estimates and stop")
+    p.set_defaults(func=_reproduce)
+
+
+def _cuda() -> bool:
+    import torch
+
+    return torch.cuda.is_available()
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    from .config import resolve_device
+    from .report import write_report
+
+    resolve_device(args.device)
+    keys = list(PAPER_EXPERIMENTS) if args.experiment == "all" else [args.experiment]
+    out = Path(args.out)
+    run_dirs = run_paper(keys, out, args.partition, args.cache, args.val_cache, args.device, args.overrides,
+                         args.seed, args.estimate_only)
+    if not args.estimate_only:
+        path = write_report(run_dirs, out, rounds=list(REPORT_ROUNDS), title="The paper's Argoverse experiments")
+        print(f"report: {path}")
+    return 0
+
