@@ -1,0 +1,210 @@
+"""The configuration of a federated run: one dataclass that a TOML ``[fl]`` table maps onto.
+
+Precedence is the caller's: ``FederatedConfig.from_dict(toml_table).merged(cli_overrides)``.
+Unknown keys raise with the nearest valid key; so do unknown strategy parameters.
+
+```toml
+[fl]
+strategy = "alfltp"
+rounds = 250
+f1 = 0.1
+f2 = 0.15
+eval_every = 5
+
+[fl.strategy_params]
+metric = "au"          # "nll" or "au"
+reading = "candidates" # or "literal"
+```
+"""
+
+from __future__ import annotations
+
+import difflib
+import inspect
+import os
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields, replace
+from typing import Any
+
+import torch
+
+from .local_update import LocalUpdateConfig
+
+#: one line per field, for --help and error messages
+FIELD_HELP: dict[str, str] = {
+    "strategy": "client selection strategy: fltp, alfltp (alfltp-nll, alfltp-au), uniform, power_of_choice, loss_softmax, fixed",
+    "strategy_params": "extra strategy parameters, e.g. {metric = \"au\", reading = \"literal\"}",
+    "rounds": "number of communication rounds R",
+    "f1": "client sampling rate: floor(f1 * C) clients train per round",
+    "f2": "candidate sampling rate (ALFLTP, Power-of-Choice): floor(f2 * C) clients are valued",
+    "epochs": "local epochs E",
+    "batch_size": "local minibatch size B",
+    "lr": "AdamW learning rate",
+    "weight_decay": "AdamW weight decay (on HiVT's decay group only)",
+    "betas": "AdamW betas",
+    "eps": "AdamW epsilon",
+    "eval_every": "evaluate the global model every k rounds (and after the last); 0 = never",
+    "eval_batch_size": "batch size for evaluation and value queries",
+    "seed": "seed of every random choice (selection, initial model, local updates)",
+    "device": "torch device: cpu, cuda, cuda:1",
+    "workers": "0 = clients run one after another here; N = in N worker processes",
+    "timeout": "seconds a client task may take before it is left out of the round; 0 = no limit",
+    "progress": "show a progress bar over rounds",
+}
+
+#: fields that may differ when a run is resumed (they do not change its results)
+RESUMABLE_CHANGES = frozenset({"rounds", "workers", "device", "timeout", "progress", "eval_batch_size"})
+
+
+def _nearest(key: str, valid: list[str]) -> str:
+    near = difflib.get_close_matches(key, valid, n=1)
+    return f"; did you mean {near[0]!r}?" if near else ""
+
+
+@dataclass(frozen=True)
+class FederatedConfig:
+    """A federated run (paper defaults)."""
+
+    strategy: str = "fltp"
+    strategy_params: Mapping[str, Any] = field(default_factory=dict)
+    rounds: int = 250
+    f1: float = 0.1
+    f2: float = 0.15
+    epochs: int = 4
+    batch_size: int = 32
+    lr: float = 5e-4
+    weight_decay: float = 1e-4
+    betas: tuple[float, float] = (0.9, 0.999)
+    eps: float = 1e-8
+    eval_every: int = 1
+    eval_batch_size: int = 32
+    seed: int = 0
+    device: str = "cpu"
+    workers: int = 0
+    timeout: float = 0.0
+    progress: bool = True
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "strategy_params", dict(self.strategy_params))
+        object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
+        ints = ("rounds", "epochs", "batch_size", "eval_every", "eval_batch_size", "seed", "workers")
+        for name in ints:
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ValueError(f"[fl] {name} must be an integer, got {value!r}")
+        for name in ("f1", "f2", "lr", "weight_decay", "eps", "timeout"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"[fl] {name} must be a number, got {value!r}")
+            object.__setattr__(self, name, float(value))
+        if not isinstance(self.progress, bool):
+            raise ValueError(f"[fl] progress must be true or false, got {self.progress!r}")
+        if self.rounds < 1:
+            raise ValueError(f"[fl] rounds must be >= 1, got {self.rounds}")
+        for name in ("f1", "f2"):
+            if not 0.0 < getattr(self, name) <= 1.0:
+                raise ValueError(f"[fl] {name} must be in (0, 1], got {getattr(self, name)}")
+        if self.eval_every < 0 or self.workers < 0 or self.timeout < 0:
+            raise ValueError("[fl] eval_every, workers and timeout must be >= 0")
+        if len(self.betas) != 2 or not all(0.0 <= b < 1.0 for b in self.betas):
+            raise ValueError(f"[fl] betas must be two numbers in [0, 1), got {self.betas}")
+        self.local_update()  # validates epochs, batch_size, lr, weight_decay
+        self.build_strategy()  # validates the strategy name and parameters
+
+    # --- building from and to dicts ---
+
+    @classmethod
+    def field_names(cls) -> list[str]:
+        return [f.name for f in fields(cls)]
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], table: str = "fl") -> FederatedConfig:
+        """Build from a TOML table; unknown keys raise with the nearest valid one."""
+        valid = cls.field_names()
+        for key in data:
+            if key not in valid:
+                raise ValueError(f"unknown key {key!r} in [{table}]{_nearest(key, valid)} (valid: {', '.join(valid)})")
+        return cls(**dict(data))
+
+    @classmethod
+    def from_toml(cls, path: str | os.PathLike[str], table: str = "fl") -> FederatedConfig:
+        try:
+            import tomllib
+        except ModuleNotFoundError:  # Python 3.10
+            import tomli as tomllib  # type: ignore[no-redef]
+
+        with open(path, "rb") as f:
+            doc = tomllib.load(f)
+        return cls.from_dict(doc.get(table, {}), table=table)
+
+    def merged(self, overrides: Mapping[str, Any]) -> FederatedConfig:
+        """A copy with ``overrides`` applied (e.g. from the command line); unknown keys raise."""
+        data = self.to_dict()
+        valid = self.field_names()
+        for key in overrides:
+            if key not in valid:
+                raise ValueError(f"unknown key {key!r} in [fl]{_nearest(key, valid)}")
+        data.update(overrides)
+        return FederatedConfig.from_dict(data)
+
+    def to_dict(self) -> dict[str, Any]:
+        data = asdict(self)
+        data["betas"] = list(self.betas)
+        data["strategy_params"] = dict(self.strategy_params)
+        return data
+
+    # --- what the server needs ---
+
+    def local_update(self) -> LocalUpdateConfig:
+        return LocalUpdateConfig(
+            epochs=self.epochs, batch_size=self.batch_size, lr=self.lr, weight_decay=self.weight_decay,
+            betas=self.betas, eps=self.eps, device=self.device,
+        )
+
+    def strategy_arguments(self) -> dict[str, Any]:
+        """strategy_params plus f1 and f2 where the strategy takes them and they are not set."""
+        from .strategies import strategy_parameters
+
+        accepted = strategy_parameters(self.strategy)
+        params = dict(self.strategy_params)
+        for name in ("f1", "f2"):
+            if name in accepted and name not in params:
+                params[name] = getattr(self, name)
+        return params
+
+    def build_strategy(self):
+        from .strategies import build_strategy
+
+        return build_strategy(self.strategy, self.strategy_arguments())
+
+    def with_(self, **changes: Any) -> FederatedConfig:
+        return replace(self, **changes)
+
+
+def resolve_device(name: str) -> torch.device:
+    """The torch device for ``name``; a clear error if it is not there."""
+    try:
+        device = torch.device(name)
+    except (RuntimeError, TypeError) as exc:
+        raise ValueError(f"[fl] device {name!r} is not a torch device (use cpu, cuda or cuda:N)") from exc
+    if device.type == "cuda":
+        if not torch.cuda.is_available():
+            raise RuntimeError(
+                f"--device {name}: CUDA is not available here (torch {torch.__version__} sees no GPU "
+                "or was built without CUDA); use --device cpu"
+            )
+        if device.index is not None and device.index >= torch.cuda.device_count():
+            raise RuntimeError(f"--device {name}: only {torch.cuda.device_count()} CUDA device(s) here")
+    elif device.type == "mps":
+        if not (getattr(torch.backends, "mps", None) and torch.backends.mps.is_available()):
+            raise RuntimeError(f"--device {name}: MPS is not available here; use --device cpu")
+    elif device.type != "cpu":
+        raise ValueError(f"[fl] device {name!r}: use cpu, cuda or cuda:N")
+    return device
+
+
+def signature_defaults(obj: Any) -> dict[str, Any]:
+    """Default keyword values of a callable (for documentation)."""
+    return {
+        k: v.default for k, v in inspect.signature(obj).parameters.items() if v.default is not inspect.Parameter.empty
+    }

@@ -1,0 +1,145 @@
+"""The fltp ClientApp: unpack a message, call the framework-free handler, pack the reply.
+
+Three message types (see :mod:`fltp.fl.runtimes.flower`): ``query.info`` answers which
+client this node serves and its size K_c; ``query.values`` runs
+:func:`~fltp.fl.messages.handle_query`; ``train`` runs
+:func:`~fltp.fl.messages.handle_train`. Both go through
+:func:`~fltp.fl.runtimes.call_client`, so an exception or a blown time budget comes back
+as a :class:`~fltp.fl.messages.Failure` exactly as in-process.
+
+The node's data comes from its node config (:mod:`.data`); the model from the
+description the server sends with each task (:mod:`.models`). ``torch-threads`` in the
+node config (default 1; 0 leaves torch alone) sets torch's threads: simulation runs one
+client per CPU.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import torch
+from fltp.fl.clients import ClientData
+from fltp.fl.messages import Failure, TrainReply, handle_query, handle_train
+from fltp.fl.runtimes import call_client
+from fltp.fl.runtimes.flower import (
+    NodeInfo,
+    query_task_from,
+    record_weights,
+    reply_config,
+    train_task_from,
+    weights_record,
+)
+from flwr.app import ConfigRecord, Context, Message, RecordDict
+from flwr.clientapp import ClientApp
+from torch import nn
+
+from .data import client_from_config
+from .models import build_model
+
+DataFn = Callable[[Context], tuple[ClientData, "int | None", str]]
+
+_MODELS: dict[str, nn.Module] = {}  # per process: model description -> working copy
+_CLIENTS: dict[str, tuple[ClientData, int | None, str]] = {}  # per process: node config -> client
+_THREADS: list[int] = []
+
+
+def _versions() -> dict[str, str]:
+    from importlib.metadata import PackageNotFoundError, version
+
+    out = {}
+    for name in ("fltp", "flwr", "torch"):
+        try:
+            out[name] = version(name)
+        except PackageNotFoundError:
+            out[name] = "unknown"
+    return out
+
+
+def _set_threads(context: Context) -> None:
+    threads = int(context.node_config.get("torch-threads", 1))
+    if threads > 0 and _THREADS != [threads]:
+        torch.set_num_threads(threads)
+        _THREADS[:] = [threads]
+
+
+def config_data(context: Context) -> tuple[ClientData, int | None, str]:
+    """The client this node serves, from its node config and the run config (cached per
+    process, except for data that can grow: an ego's recording is re-read each time)."""
+    key = json.dumps([sorted(context.node_config.items()), sorted(context.run_config.items())], default=str)
+    if key not in _CLIENTS:
+        _CLIENTS[key] = client_from_config(context.node_config, context.run_config)
+    return _CLIENTS[key]
+
+
+def _model(description: str, factory: Callable[[], nn.Module] | None) -> nn.Module:
+    key = description if factory is None else f"factory:{id(factory)}"
+    if key not in _MODELS:
+        if factory is None and not description:
+            raise ValueError("the task carries no model description and this ClientApp has no model factory")
+        _MODELS[key] = factory() if factory is not None else build_model(description)
+    return _MODELS[key]
+
+
+def _reply(msg: Message, reply: Any) -> Message:
+    content = RecordDict({"reply": ConfigRecord(reply_config(reply))})
+    if isinstance(reply, TrainReply):
+        content["weights"] = weights_record(reply.weights)
+    return Message(content, reply_to=msg)
+
+
+def _run_task(
+    msg: Message, context: Context, kind: str, data_fn: DataFn, factory: Callable[[], nn.Module] | None
+) -> Message:
+    t0 = time.monotonic()
+    cfg = msg.content["task"]
+    task = train_task_from(cfg) if kind == "train" else query_task_from(cfg)
+    try:
+        _set_threads(context)
+        client, _, _ = data_fn(context)
+        if client.client_id != task.client_id:
+            raise ValueError(f"this node serves client {client.client_id!r}, not {task.client_id!r}")
+        model = _model(str(cfg.get("model", "")), factory)
+        weights = record_weights(msg.content["arrays"])
+    except Exception as exc:  # noqa: BLE001 - reported as the client's failure, not a crashed ClientApp
+        return _reply(msg, Failure(task.client_id, "error", f"{type(exc).__name__}: {exc}", time.monotonic() - t0))
+    fn = handle_train if kind == "train" else handle_query
+    return _reply(msg, call_client(fn, model, weights, client, task))
+
+
+def make_client_app(
+    data: DataFn | None = None, model_factory: Callable[[], nn.Module] | None = None
+) -> ClientApp:
+    """A ClientApp; ``data(context) -> (client, partition id, source)`` replaces the node
+    config lookup and ``model_factory`` the model description (both for Python use, e.g.
+    a simulation over clients built in code). Both must be picklable for Ray."""
+    data_fn = data or config_data
+    client_app = ClientApp()
+
+    @client_app.query("info")
+    def info(msg: Message, context: Context) -> Message:
+        client, pid, source = data_fn(context)
+        node = NodeInfo(client.client_id, int(client.num_scenes), pid, source, _versions())
+        return Message(RecordDict({"reply": ConfigRecord(node.config())}), reply_to=msg)
+
+    @client_app.query("values")
+    def values(msg: Message, context: Context) -> Message:
+        return _run_task(msg, context, "query", data_fn, model_factory)
+
+    @client_app.train()
+    def train(msg: Message, context: Context) -> Message:
+        return _run_task(msg, context, "train", data_fn, model_factory)
+
+    return client_app
+
+
+def describe_node(node_config: Mapping[str, Any]) -> str:
+    """One line on what a node config serves (for logs and docs)."""
+    client, pid, source = client_from_config(node_config)
+    return f"{source} client {client.client_id!r} ({client.num_scenes} scenes, partition id {pid})"
+
+
+#: the ClientApp ``flwr run`` loads (``fltp.fl.flower_app.client_app:app``)
+app = make_client_app()

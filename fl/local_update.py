@@ -1,0 +1,267 @@
+"""The client's side, as pure functions of (model, weights, scenes, config, seed).
+
+* :func:`local_update`: ClientUpdate of Algorithm 1. It starts from the global weights with
+  a fresh AdamW state and runs E epochs over shuffled minibatches of B scenes, minimising
+  L_reg + L_cls (``fltp.model.losses.hivt_loss``). Weight decay follows HiVT's
+  ``configure_optimizers``: weights of Linear, Conv, MultiheadAttention, LSTM and GRU
+  layers decay; biases, LayerNorm/BatchNorm/Embedding weights and bare parameters do not.
+* :func:`client_values`: ALFLTP's G_c(D_c, w), the mean over the client's scenes of the
+  target agent's NLL and AU (and the mean training loss, for Power-of-Choice), in eval mode
+  without gradients.
+* :func:`evaluate`: target-agent metrics (``TargetMetrics``) over a validation set.
+
+``model`` is a working copy: its parameters are overwritten with ``weights`` first, so the
+caller can reuse one module for every client.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import OrderedDict
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from fltp.model import Scene, SceneBatch, collate
+from torch import Tensor, nn
+
+StateDict = Mapping[str, Tensor]
+
+#: layers whose weights decay (HiVT's whitelist)
+DECAY_MODULES: tuple[type[nn.Module], ...] = (
+    nn.Linear, nn.Conv1d, nn.Conv2d, nn.Conv3d, nn.MultiheadAttention, nn.LSTM, nn.GRU,
+)
+
+
+class ClientTimeout(RuntimeError):
+    """The client ran past its time budget."""
+
+
+@dataclass(frozen=True)
+class LocalUpdateConfig:
+    """ClientUpdate's hyper-parameters (paper defaults)."""
+
+    epochs: int = 4  # E
+    batch_size: int = 32  # B
+    lr: float = 5e-4  # eta
+    weight_decay: float = 1e-4  # lambda
+    betas: tuple[float, float] = (0.9, 0.999)
+    eps: float = 1e-8
+    device: str = "cpu"
+
+    def __post_init__(self) -> None:
+        if self.epochs < 1 or self.batch_size < 1:
+            raise ValueError(f"epochs and batch_size must be >= 1, got {self.epochs} and {self.batch_size}")
+        if self.lr <= 0 or self.weight_decay < 0:
+            raise ValueError(f"lr must be > 0 and weight_decay >= 0, got {self.lr} and {self.weight_decay}")
+        object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
+
+
+@dataclass(frozen=True)
+class TrainStats:
+    """What one local update reports besides its weights."""
+
+    reg: float  # mean L_reg over the steps
+    cls: float  # mean L_cls over the steps
+    steps: int
+    seconds: float  # the client's own training time
+
+    @property
+    def loss(self) -> float:
+        return self.reg + self.cls
+
+
+@dataclass(frozen=True)
+class LocalResult:
+    weights: OrderedDict[str, Tensor]  # on the CPU
+    num_scenes: int  # K_c
+    stats: TrainStats
+
+
+@dataclass(frozen=True)
+class ClientValues:
+    """A client's values under a model: means over its scenes."""
+
+    nll: float  # target-agent Laplace NLL of the best mode (G with u = NLL)
+    au: float  # target-agent mean Laplace scale of the best mode (G with u = AU)
+    loss: float  # L_reg + L_cls, batches weighted by their scene counts
+    num_scenes: int
+    seconds: float = 0.0
+
+
+def parameter_groups(model: nn.Module, weight_decay: float) -> list[dict]:
+    """AdamW groups as HiVT's ``configure_optimizers`` builds them: (decay, no decay).
+
+    A parameter decays if its name contains "weight" (not "bias") and the module that owns
+    it is one of :data:`DECAY_MODULES`; everything else (biases, norm and embedding weights,
+    bare parameters such as learned tokens) does not.
+    """
+    decay: dict[str, nn.Parameter] = {}
+    no_decay: dict[str, nn.Parameter] = {}
+    seen: set[int] = set()
+    for module_name, module in model.named_modules():
+        for param_name, param in module.named_parameters(recurse=False):
+            if id(param) in seen or not param.requires_grad:
+                continue
+            seen.add(id(param))
+            full = f"{module_name}.{param_name}" if module_name else param_name
+            if "bias" not in param_name and "weight" in param_name and isinstance(module, DECAY_MODULES):
+                decay[full] = param
+            else:
+                no_decay[full] = param
+    return [
+        {"params": [decay[k] for k in sorted(decay)], "weight_decay": weight_decay, "names": sorted(decay)},
+        {"params": [no_decay[k] for k in sorted(no_decay)], "weight_decay": 0.0, "names": sorted(no_decay)},
+    ]
+
+
+def make_optimizer(model: nn.Module, config: LocalUpdateConfig) -> torch.optim.AdamW:
+    groups = [{k: v for k, v in g.items() if k != "names"} for g in parameter_groups(model, config.weight_decay)]
+    return torch.optim.AdamW(groups, lr=config.lr, betas=config.betas, eps=config.eps, weight_decay=config.weight_decay)
+
+
+def cpu_state(model: nn.Module) -> OrderedDict[str, Tensor]:
+    """A detached CPU copy of the model's state dict."""
+    return OrderedDict((k, v.detach().to("cpu", copy=True)) for k, v in model.state_dict().items())
+
+
+def load_weights(model: nn.Module, weights: StateDict) -> None:
+    model.load_state_dict(weights, strict=True)
+
+
+def batches(scenes: Sequence[Scene], batch_size: int, order: Sequence[int] | None = None) -> Iterator[SceneBatch]:
+    """Collated minibatches of ``batch_size`` scenes (the last may be smaller)."""
+    idx = list(range(len(scenes))) if order is None else list(order)
+    for start in range(0, len(idx), batch_size):
+        yield collate([scenes[i] for i in idx[start : start + batch_size]])
+
+
+def local_update(
+    model: nn.Module,
+    weights: StateDict,
+    scenes: Sequence[Scene],
+    config: LocalUpdateConfig,
+    seed: int,
+    deadline: float | None = None,
+) -> LocalResult:
+    """E epochs of AdamW from ``weights`` over ``scenes``; deterministic given ``seed`` (it
+    seeds torch's global generator, which dropout draws from, and the shuffling).
+
+    ``deadline`` (a ``time.monotonic()`` value) is checked before every step and raises
+    :class:`ClientTimeout` once passed.
+    """
+    from fltp.model.losses import hivt_loss
+
+    if not scenes:
+        raise ValueError("local_update: the client has no scenes")
+    if deadline is not None and time.monotonic() > deadline:  # before touching torch's RNG
+        raise ClientTimeout("ran past its time budget before training")
+    t0 = time.perf_counter()
+    device = torch.device(config.device)
+    model.to(device)
+    load_weights(model, weights)
+    model.train()
+    optimizer = make_optimizer(model, config)
+    torch.manual_seed(seed)
+    shuffle = np.random.default_rng(seed)
+    reg_sum = cls_sum = 0.0
+    steps = 0
+    for _ in range(config.epochs):
+        for batch in batches(scenes, config.batch_size, shuffle.permutation(len(scenes))):
+            if deadline is not None and time.monotonic() > deadline:
+                raise ClientTimeout(f"ran past its time budget after {steps} steps")
+            batch = batch.to(device)
+            terms = hivt_loss(model(batch), batch)
+            optimizer.zero_grad(set_to_none=True)
+            terms.total.backward()
+            optimizer.step()
+            reg_sum += float(terms.reg.detach())
+            cls_sum += float(terms.cls.detach())
+            steps += 1
+    weights_out = cpu_state(model)
+    seconds = time.perf_counter() - t0
+    return LocalResult(
+        weights=weights_out,
+        num_scenes=len(scenes),
+        stats=TrainStats(reg=reg_sum / steps, cls=cls_sum / steps, steps=steps, seconds=seconds),
+    )
+
+
+@torch.no_grad()
+def client_values(
+    model: nn.Module,
+    weights: StateDict | None,
+    scenes: Sequence[Scene],
+    batch_size: int = 32,
+    device: str = "cpu",
+    deadline: float | None = None,
+) -> ClientValues:
+    """G_c(D_c, w) for NLL and AU (means over scenes whose target has a valid future) and the
+    mean loss, in eval mode without gradients."""
+    from fltp.model.losses import hivt_loss
+    from fltp.model.metrics import target_values
+
+    if not scenes:
+        raise ValueError("client_values: the client has no scenes")
+    t0 = time.perf_counter()
+    dev = torch.device(device)
+    model.to(dev)
+    if weights is not None:
+        load_weights(model, weights)
+    model.eval()
+    nll_sum = au_sum = loss_sum = 0.0
+    counted = 0
+    for batch in batches(scenes, batch_size):
+        if deadline is not None and time.monotonic() > deadline:
+            raise ClientTimeout("ran past its time budget while computing values")
+        batch = batch.to(dev)
+        pred = model(batch)
+        tv = target_values(pred, batch)
+        valid = tv.valid
+        nll_sum += float(tv.nll[valid].sum())
+        au_sum += float(tv.au[valid].sum())
+        counted += int(valid.sum())
+        loss_sum += float(hivt_loss(pred, batch).total) * batch.num_scenes
+    n = len(scenes)
+    return ClientValues(
+        nll=nll_sum / counted if counted else math.nan,
+        au=au_sum / counted if counted else math.nan,
+        loss=loss_sum / n,
+        num_scenes=n,
+        seconds=time.perf_counter() - t0,
+    )
+
+
+@torch.no_grad()
+def evaluate(
+    model: nn.Module,
+    weights: StateDict | None,
+    data: Sequence[Scene] | Sequence[SceneBatch],
+    batch_size: int = 32,
+    device: str = "cpu",
+) -> dict[str, float]:
+    """``TargetMetrics`` (nll, au, min_ade, min_fde, mr, brier_min_fde, coverage_50/90) and
+    the mean loss over ``data``: scenes, or batches already collated."""
+    from fltp.model.losses import hivt_loss
+    from fltp.model.metrics import TargetMetrics
+
+    dev = torch.device(device)
+    model.to(dev)
+    if weights is not None:
+        load_weights(model, weights)
+    model.eval()
+    metrics = TargetMetrics()
+    loss_sum, n = 0.0, 0
+    items = list(data)
+    it = items if items and isinstance(items[0], SceneBatch) else batches(items, batch_size)  # type: ignore[arg-type]
+    for batch in it:
+        batch = batch.to(dev)
+        pred = model(batch)
+        metrics.update(pred, batch)
+        loss_sum += float(hivt_loss(pred, batch).total) * batch.num_scenes
+        n += batch.num_scenes
+    out = metrics.compute()
+    out["loss"] = loss_sum / n if n else math.nan
+    return out

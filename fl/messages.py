@@ -1,0 +1,113 @@
+"""The messages a runtime moves between the server and the clients.
+
+The server builds tasks, a runtime delivers them to clients and brings back replies or
+failures; it decides nothing. Two kinds of task: ``query`` (ALFLTP's value phase,
+Power-of-Choice's loss probe) and ``train`` (one local update). :func:`handle_train` and
+:func:`handle_query` are the framework-free client handlers every runtime calls on the
+client's side (the in-process runtime directly, a Flower ``ClientApp`` after unpacking).
+"""
+
+from __future__ import annotations
+
+import time
+from collections import OrderedDict
+from dataclasses import dataclass
+from typing import Literal, Union
+
+from torch import Tensor, nn
+
+from .clients import ClientData
+from .local_update import (
+    ClientTimeout,
+    ClientValues,
+    LocalUpdateConfig,
+    StateDict,
+    TrainStats,
+    client_values,
+    local_update,
+)
+
+FailureKind = Literal["error", "timeout", "nonfinite", "shape"]
+
+
+@dataclass(frozen=True)
+class TrainTask:
+    """Train client ``client_id`` on its first ``num_scenes`` scenes from the sent weights."""
+
+    round: int
+    client_id: str
+    num_scenes: int  # K_c when the round selected it
+    seed: int  # torch seed of this client-round
+    update: LocalUpdateConfig
+    timeout: float | None = None  # seconds; None = no limit
+
+
+@dataclass(frozen=True)
+class QueryTask:
+    """Compute client ``client_id``'s values under the sent weights."""
+
+    round: int
+    client_id: str
+    num_scenes: int
+    batch_size: int = 32
+    device: str = "cpu"
+    timeout: float | None = None
+
+
+@dataclass(frozen=True)
+class TrainReply:
+    client_id: str
+    weights: OrderedDict[str, Tensor]
+    num_scenes: int
+    stats: TrainStats
+
+
+@dataclass(frozen=True)
+class QueryReply:
+    client_id: str
+    values: ClientValues
+
+
+@dataclass(frozen=True)
+class Failure:
+    """A task that produced nothing usable; the round goes on without it."""
+
+    client_id: str
+    kind: FailureKind
+    message: str
+    seconds: float = 0.0
+
+    def describe(self) -> str:
+        return f"{self.kind}: {self.message}"
+
+
+Reply = Union[TrainReply, QueryReply, Failure]
+
+
+def _deadline(timeout: float | None) -> float | None:
+    return None if not timeout else time.monotonic() + float(timeout)
+
+
+def _round_scenes(client: ClientData, num_scenes: int):
+    scenes = list(client.scenes())
+    if len(scenes) < num_scenes:
+        raise ValueError(f"client has {len(scenes)} scenes, the round selected it with {num_scenes}")
+    return scenes[:num_scenes]
+
+
+def handle_train(model: nn.Module, weights: StateDict, client: ClientData, task: TrainTask) -> TrainReply:
+    """The client's side of a train task: read its round's scenes, run the local update."""
+    deadline = _deadline(task.timeout)
+    scenes = _round_scenes(client, task.num_scenes)
+    if deadline is not None and time.monotonic() > deadline:
+        raise ClientTimeout("ran past its time budget while loading its scenes")
+    result = local_update(model, weights, scenes, task.update, task.seed, deadline=deadline)
+    return TrainReply(task.client_id, result.weights, result.num_scenes, result.stats)
+
+
+def handle_query(model: nn.Module, weights: StateDict, client: ClientData, task: QueryTask) -> QueryReply:
+    """The client's side of a value query."""
+    deadline = _deadline(task.timeout)
+    scenes = _round_scenes(client, task.num_scenes)
+    values = client_values(model, weights, scenes, task.batch_size, task.device, deadline=deadline)
+    return QueryReply(task.client_id, values)

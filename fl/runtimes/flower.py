@@ -1,0 +1,527 @@
+"""The Flower runtime: delivers the server's tasks as Flower messages over a ``Grid``.
+
+The server (:mod:`fltp.fl.server`) decides; this runtime only moves messages. Three kinds
+go to a SuperNode, each answered by the ClientApp in :mod:`fltp.fl.flower_app.client_app`:
+
+* ``query.info`` (the hello): the node names the client it serves, its partition id (if
+  any) and its size K_c. :class:`FlowerPool` asks every node at the start of each round,
+  so the server samples over client ids in a fixed order (never over Flower node ids,
+  which are random 64-bit integers) and sees datasets that grow between rounds;
+* ``query.values``: ALFLTP's value phase (a :class:`~fltp.fl.messages.QueryTask`);
+* ``train``: one local update (a :class:`~fltp.fl.messages.TrainTask`).
+
+On the wire a task is a ``ConfigRecord`` ("task") plus the global weights as an
+``ArrayRecord`` ("arrays", shared by every message of a phase, so a SuperLink stores
+them once); a reply is a ``ConfigRecord`` ("reply") plus, for training, the new weights.
+Seeds are 63-bit and fit Flower's signed 64-bit integers; node ids never enter a record.
+
+Failures: a message the Grid does not accept (an unknown or departed node is dropped
+without a word), an error reply (the node went offline, the ClientApp raised) and a reply
+that has not come back in time each become a :class:`~fltp.fl.messages.Failure` of that
+client ("error" or "timeout"), so the round goes on without it, as in-process.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from collections import OrderedDict
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import torch
+
+from ..clients import ClientData
+from ..local_update import ClientValues, LocalUpdateConfig, StateDict, TrainStats
+from ..messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
+
+log = logging.getLogger(__name__)
+
+#: message types (Flower's "<category>.<action>"; "train" is "train.default")
+INFO = "query.info"
+VALUES = "query.values"
+TRAIN = "train"
+
+#: the version of the record layout below; a node that speaks another is left out
+WIRE_FORMAT = "fltp-flower-v1"
+
+#: seconds a reply may take past its task's own limit (transfer, queueing)
+DEFAULT_GRACE = 30.0
+
+
+class WireError(ValueError):
+    """A record does not hold what the fltp wire format says it should."""
+
+
+# --- weights -------------------------------------------------------------------------------
+
+
+def weights_record(weights: StateDict) -> Any:
+    """The weights as a Flower ``ArrayRecord`` (keys and order kept, dtypes exact)."""
+    from flwr.app import Array, ArrayRecord
+
+    record = ArrayRecord()
+    for name, tensor in weights.items():
+        if tensor.dtype == torch.bfloat16:
+            raise WireError(f"weight {name!r}: bfloat16 has no NumPy dtype and cannot be sent; cast the model to float32")
+        # copy(order="C") keeps 0-d tensors 0-d (np.ascontiguousarray would make them 1-d)
+        record[name] = Array(tensor.detach().cpu().numpy().copy(order="C"))
+    return record
+
+
+def record_weights(record: Any) -> OrderedDict[str, torch.Tensor]:
+    """An ``ArrayRecord`` back as a CPU state dict (tensors own their memory)."""
+    out: OrderedDict[str, torch.Tensor] = OrderedDict()
+    for name in record:
+        out[name] = torch.from_numpy(np.array(record[name].numpy(), copy=True))
+    return out
+
+
+# --- tasks ---------------------------------------------------------------------------------
+
+
+def _opt(value: float | None) -> float:
+    return float(value) if value else 0.0
+
+
+def _none_if_zero(value: Any) -> float | None:
+    value = float(value)
+    return value if value > 0 else None
+
+
+def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
+    """A task as ``ConfigRecord`` values (``model``: an optional model description for
+    the ClientApp, e.g. JSON)."""
+    base: dict[str, Any] = {
+        "format": WIRE_FORMAT,
+        "round": int(task.round),
+        "client-id": str(task.client_id),
+        "num-scenes": int(task.num_scenes),
+        "timeout": _opt(task.timeout),
+        "model": model,
+    }
+    if isinstance(task, TrainTask):
+        u = task.update
+        base.update(
+            {
+                "seed": int(task.seed),
+                "epochs": int(u.epochs),
+                "batch-size": int(u.batch_size),
+                "lr": float(u.lr),
+                "weight-decay": float(u.weight_decay),
+                "betas": [float(b) for b in u.betas],
+                "eps": float(u.eps),
+                "device": str(u.device),
+            }
+        )
+    else:
+        base.update({"batch-size": int(task.batch_size), "device": str(task.device)})
+    return base
+
+
+def _check_format(cfg: Mapping[str, Any], what: str) -> None:
+    if cfg.get("format") != WIRE_FORMAT:
+        raise WireError(f"{what}: wire format {cfg.get('format')!r}, expected {WIRE_FORMAT!r} (mismatched fltp versions?)")
+
+
+def train_task_from(cfg: Mapping[str, Any]) -> TrainTask:
+    _check_format(cfg, "train task")
+    update = LocalUpdateConfig(
+        epochs=int(cfg["epochs"]), batch_size=int(cfg["batch-size"]), lr=float(cfg["lr"]),
+        weight_decay=float(cfg["weight-decay"]), betas=tuple(float(b) for b in cfg["betas"]),  # type: ignore[arg-type]
+        eps=float(cfg["eps"]), device=str(cfg["device"]),
+    )
+    return TrainTask(
+        int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["seed"]), update,
+        _none_if_zero(cfg["timeout"]),
+    )
+
+
+def query_task_from(cfg: Mapping[str, Any]) -> QueryTask:
+    _check_format(cfg, "query task")
+    return QueryTask(
+        int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["batch-size"]),
+        str(cfg["device"]), _none_if_zero(cfg["timeout"]),
+    )
+
+
+# --- replies -------------------------------------------------------------------------------
+
+
+def reply_config(reply: TrainReply | QueryReply | Failure) -> dict[str, Any]:
+    """A reply (or a client-side failure) as ``ConfigRecord`` values."""
+    base: dict[str, Any] = {"format": WIRE_FORMAT, "client-id": str(reply.client_id)}
+    if isinstance(reply, Failure):
+        base.update({"kind": "failure", "failure": reply.kind, "message": reply.message, "seconds": float(reply.seconds)})
+    elif isinstance(reply, TrainReply):
+        s = reply.stats
+        base.update(
+            {"kind": "train", "num-scenes": int(reply.num_scenes), "reg": float(s.reg), "cls": float(s.cls),
+             "steps": int(s.steps), "seconds": float(s.seconds)}
+        )
+    else:
+        v = reply.values
+        base.update(
+            {"kind": "values", "nll": float(v.nll), "au": float(v.au), "loss": float(v.loss),
+             "num-scenes": int(v.num_scenes), "seconds": float(v.seconds)}
+        )
+    return base
+
+
+def reply_from(cfg: Mapping[str, Any], weights: Any = None) -> TrainReply | QueryReply | Failure:
+    """The reply a ``ConfigRecord`` (and, for training, an ``ArrayRecord``) holds."""
+    _check_format(cfg, "reply")
+    cid = str(cfg["client-id"])
+    kind = cfg["kind"]
+    if kind == "failure":
+        fkind = str(cfg["failure"])
+        if fkind not in ("error", "timeout", "nonfinite", "shape"):
+            fkind = "error"
+        return Failure(cid, fkind, str(cfg["message"]), float(cfg["seconds"]))  # type: ignore[arg-type]
+    if kind == "train":
+        if weights is None:
+            raise WireError(f"train reply of client {cid!r} holds no weights")
+        stats = TrainStats(float(cfg["reg"]), float(cfg["cls"]), int(cfg["steps"]), float(cfg["seconds"]))
+        return TrainReply(cid, record_weights(weights), int(cfg["num-scenes"]), stats)
+    if kind == "values":
+        values = ClientValues(
+            float(cfg["nll"]), float(cfg["au"]), float(cfg["loss"]), int(cfg["num-scenes"]), float(cfg["seconds"])
+        )
+        return QueryReply(cid, values)
+    raise WireError(f"reply of client {cid!r} has unknown kind {kind!r}")
+
+
+@dataclass(frozen=True)
+class NodeInfo:
+    """What a node says in reply to the hello: the client it serves."""
+
+    client_id: str
+    num_scenes: int
+    partition_id: int | None = None  # None: the node's data is not a numbered partition
+    source: str = ""  # where its data comes from, e.g. "partition", "ego", "shards"
+    versions: Mapping[str, str] = field(default_factory=dict)
+
+    def config(self) -> dict[str, Any]:
+        return {
+            "format": WIRE_FORMAT, "client-id": self.client_id, "num-scenes": int(self.num_scenes),
+            "partition-id": -1 if self.partition_id is None else int(self.partition_id),
+            "source": self.source, "versions": json.dumps(dict(self.versions), sort_keys=True),
+        }
+
+    @classmethod
+    def from_config(cls, cfg: Mapping[str, Any]) -> NodeInfo:
+        _check_format(cfg, "hello reply")
+        pid = int(cfg["partition-id"])
+        return cls(
+            str(cfg["client-id"]), int(cfg["num-scenes"]), None if pid < 0 else pid, str(cfg.get("source", "")),
+            json.loads(str(cfg.get("versions") or "{}")),
+        )
+
+
+# --- the clients the server sees -----------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RemoteClient:
+    """A client whose data stays on its SuperNode: an id, its size this round, its node."""
+
+    client_id: str
+    num_scenes: int
+    node_id: int  # the Flower node id (random; only for addressing, never for choosing)
+    partition_id: int | None = None
+
+    def scenes(self) -> Sequence[Any]:
+        raise RuntimeError(f"client {self.client_id!r}: its scenes stay on its SuperNode (node {self.node_id})")
+
+
+def pool_order(client: RemoteClient) -> tuple[int, int, str]:
+    """The order clients are offered to the strategy: numbered partitions by partition id
+    (the order of an in-process client list built by partition id), then the others by id."""
+    if client.partition_id is None:
+        return (1, 0, client.client_id)
+    return (0, client.partition_id, client.client_id)
+
+
+class FlowerPool:
+    """The clients the SuperNodes serve, asked afresh (the hello) every ``every`` rounds.
+
+    Satisfies :class:`~fltp.fl.clients.ClientPool`. Nodes that do not answer the hello in
+    time are not available until the next hello. ``every=1`` (default) follows datasets
+    that grow and nodes that come and go round by round; ``every=0`` asks once (the first
+    round this process runs), which saves a message per node per round (in a deployment,
+    a ClientApp process start each) when the federation is fixed.
+    """
+
+    def __init__(self, runtime: FlowerRuntime, every: int = 1) -> None:
+        if every < 0:
+            raise ValueError(f"every must be >= 0, got {every}")
+        self.runtime = runtime
+        self.every = int(every)
+        self._asked: int | None = None  # the round of the last hello
+        self._clients: list[RemoteClient] = []
+
+    def _due(self, round_num: int) -> bool:
+        if self._asked is None:
+            return True
+        if self.every == 0 or round_num == self._asked:
+            return False
+        return round_num - self._asked >= self.every or round_num < self._asked
+
+    def available(self, round_num: int) -> Sequence[ClientData]:
+        if self._due(round_num):
+            self._clients = self.runtime.discover(round_num)
+            self._asked = round_num
+        return list(self._clients)  # type: ignore[arg-type]
+
+
+# --- the runtime ---------------------------------------------------------------------------
+
+
+@dataclass
+class ExchangeStats:
+    """Counters over a run (for benchmarks and logs)."""
+
+    sent: int = 0
+    replies: int = 0
+    dropped: int = 0  # not accepted by the Grid
+    errors: int = 0  # error replies
+    timeouts: int = 0  # no reply in time
+    seconds: float = 0.0  # wall time spent in exchanges
+
+
+class FlowerRuntime:
+    """Delivers tasks to SuperNodes over a Flower ``Grid``; one reply or Failure per task,
+    in task order (satisfies :class:`~fltp.fl.runtimes.Runtime`).
+
+    ``grid``: the Grid the ServerApp's main was given. ``model``: an opaque model
+    description sent with every task (the ClientApp builds its working model from it).
+    ``poll_interval``: seconds between pulls for replies at first; while none arrives the
+    wait grows by half up to ``max_poll_interval`` (a long local update then costs a pull
+    every few seconds, not ten a second). ``reply_timeout``: seconds to
+    wait for a task that carries no limit of its own (None: until the SuperLink reports
+    the node gone or the message's TTL runs out). ``grace``: seconds a reply may arrive
+    after its task's own limit; the wait counts from the push, so it also covers a task
+    queued for a free ClientApp (simulation with more selected clients than CPUs: raise
+    ``grace`` there, or the late ones are timeouts). ``hello_timeout``: seconds to wait
+    for the hello replies.
+    """
+
+    def __init__(
+        self,
+        grid: Any,
+        *,
+        model: str = "",
+        poll_interval: float = 0.1,
+        max_poll_interval: float = 2.0,
+        reply_timeout: float | None = 3600.0,
+        grace: float = DEFAULT_GRACE,
+        hello_timeout: float = 60.0,
+    ) -> None:
+        if poll_interval <= 0:
+            raise ValueError(f"poll_interval must be > 0, got {poll_interval}")
+        self.grid = grid
+        self.model = model
+        self.poll_interval = float(poll_interval)
+        self.max_poll_interval = max(float(max_poll_interval), self.poll_interval)
+        self.reply_timeout = reply_timeout
+        self.grace = float(grace)
+        self.hello_timeout = float(hello_timeout)
+        self.stats = ExchangeStats()
+        self.infos: dict[int, NodeInfo] = {}  # node id -> last hello reply
+
+    # --- nodes and clients ---
+
+    def node_ids(self) -> list[int]:
+        return sorted(int(n) for n in self.grid.get_node_ids())
+
+    def wait_for_nodes(self, min_nodes: int, timeout: float = 120.0) -> list[int]:
+        """Block until at least ``min_nodes`` nodes are connected; their ids."""
+        deadline = time.monotonic() + timeout
+        while True:
+            ids = self.node_ids()
+            if len(ids) >= min_nodes:
+                return ids
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"only {len(ids)} of {min_nodes} SuperNodes connected within {timeout:g} s")
+            time.sleep(min(1.0, self.poll_interval * 5))
+
+    def pool(self, every: int = 1) -> FlowerPool:
+        """The clients, asked with a hello every ``every`` rounds (0: once)."""
+        return FlowerPool(self, every)
+
+    def discover(self, round_num: int) -> list[RemoteClient]:
+        """Ask every connected node which client it serves; the clients in pool order."""
+        from flwr.app import ConfigRecord, Message, RecordDict
+
+        nodes = self.node_ids()
+        ttl = self.hello_timeout + self.grace
+        msgs = [
+            Message(RecordDict({"task": ConfigRecord({"format": WIRE_FORMAT, "round": int(round_num)})}), node, INFO,
+                    ttl=ttl, group_id=f"{round_num}-info")
+            for node in nodes
+        ]
+        settled = dict(self._exchange(msgs, [self.hello_timeout] * len(msgs)))
+        clients: dict[str, RemoteClient] = {}
+        for i, node in enumerate(nodes):
+            outcome, msg = settled[i]
+            if outcome != "reply":
+                log.warning("round %d: node %d did not answer the hello (%s)", round_num, node, msg)
+                continue
+            try:
+                info = NodeInfo.from_config(msg.content["reply"])
+            except (KeyError, TypeError, ValueError) as exc:
+                log.warning("round %d: node %d sent an unreadable hello reply (%s)", round_num, node, exc)
+                continue
+            self.infos[node] = info
+            if info.client_id in clients:
+                other = clients[info.client_id].node_id
+                raise RuntimeError(
+                    f"client {info.client_id!r} is served by two SuperNodes ({other} and {node}); "
+                    "give each SuperNode its own data in its node config"
+                )
+            clients[info.client_id] = RemoteClient(info.client_id, info.num_scenes, node, info.partition_id)
+        return sorted(clients.values(), key=pool_order)
+
+    # --- the Runtime interface ---
+
+    def query(
+        self, weights: StateDict, tasks: Sequence[QueryTask], clients: Mapping[str, ClientData]
+    ) -> Iterator[QueryReply | Failure]:
+        return self._deliver(VALUES, weights, tasks, clients)  # type: ignore[return-value]
+
+    def train(
+        self, weights: StateDict, tasks: Sequence[TrainTask], clients: Mapping[str, ClientData]
+    ) -> Iterator[TrainReply | Failure]:
+        return self._deliver(TRAIN, weights, tasks, clients)  # type: ignore[return-value]
+
+    def close(self) -> None:
+        """Nothing to release: the Grid belongs to the ServerApp."""
+
+    # --- internals ---
+
+    def _limit(self, task: TrainTask | QueryTask) -> float | None:
+        if task.timeout:
+            return float(task.timeout) + self.grace
+        return self.reply_timeout
+
+    def _deliver(
+        self, kind: str, weights: StateDict, tasks: Sequence[Any], clients: Mapping[str, ClientData]
+    ) -> Iterator[Any]:
+        if not tasks:
+            return
+        from flwr.app import ConfigRecord, Message, RecordDict
+
+        arrays = weights_record(weights)  # one record for every message of the phase
+        msgs: list[Any] = []
+        limits: list[float | None] = []
+        early: dict[int, Failure] = {}
+        for i, task in enumerate(tasks):
+            client = clients.get(task.client_id)
+            node = getattr(client, "node_id", None)
+            if not isinstance(node, int):
+                early[i] = Failure(task.client_id, "error", "client is not served by any SuperNode this round")
+                msgs.append(None)
+                limits.append(None)
+                continue
+            limit = self._limit(task)
+            ttl = (limit + self.grace) if limit else None
+            content = RecordDict({"arrays": arrays, "task": ConfigRecord(task_config(task, self.model))})
+            msgs.append(Message(content, node, kind, ttl=ttl, group_id=str(task.round)))
+            limits.append(limit)
+        sendable = [i for i, m in enumerate(msgs) if m is not None]
+        outcomes = self._exchange([msgs[i] for i in sendable], [limits[i] for i in sendable])
+        # yield in task order, as soon as the task and those before it are settled
+        pos = {i: k for k, i in enumerate(sendable)}
+        results: dict[int, Any] = {}
+        for i, task in enumerate(tasks):
+            if i in early:
+                yield early[i]
+                continue
+            while pos[i] not in results:
+                k, outcome = next(outcomes)
+                results[k] = outcome
+            yield self._decode(task, *results.pop(pos[i]))
+        for _ in outcomes:  # nothing is left; this closes the exchange (and its timing)
+            pass
+
+    def _decode(self, task: Any, outcome: str, msg: Any) -> Any:
+        if outcome != "reply":
+            return Failure(task.client_id, outcome, msg)  # type: ignore[arg-type]
+        try:
+            cfg = msg.content["reply"]
+            weights = msg.content.get("weights")
+            reply = reply_from(cfg, weights)
+        except (KeyError, TypeError, ValueError) as exc:
+            return Failure(task.client_id, "error", f"unreadable reply: {type(exc).__name__}: {exc}")
+        if reply.client_id != task.client_id:
+            return Failure(task.client_id, "error", f"reply names client {reply.client_id!r}")
+        want = TrainReply if isinstance(task, TrainTask) else QueryReply
+        if not isinstance(reply, (want, Failure)):
+            return Failure(task.client_id, "error", f"expected a {want.__name__}, got {type(reply).__name__}")
+        return reply
+
+    def _exchange(self, msgs: Sequence[Any], limits: Sequence[float | None]) -> Iterator[tuple[int, tuple[str, Any]]]:
+        """Push ``msgs``, then pull until each has a reply, an error or has run out of time.
+
+        Yields ``(index, (outcome, payload))`` as each settles, where outcome is "reply"
+        (payload: the reply message), "error" or "timeout" (payload: the reason). Every
+        index is yielded exactly once.
+        """
+        if not msgs:
+            return
+        t0 = time.monotonic()
+        self.stats.sent += len(msgs)
+        try:
+            pushed = list(self.grid.push_messages(msgs))
+        except Exception as exc:  # noqa: BLE001 - the SuperLink refused the whole push: every task fails
+            self.stats.dropped += len(msgs)
+            for i in range(len(msgs)):
+                yield i, ("error", f"could not send: {type(exc).__name__}: {exc}")
+            return
+        accepted = {p for p in pushed if p}
+        waiting: dict[str, int] = {}  # message id -> index
+        for i, m in enumerate(msgs):
+            mid = m.metadata.message_id
+            if mid and mid in accepted:
+                waiting[mid] = i
+            else:
+                self.stats.dropped += 1
+                yield i, ("error", f"not delivered: node {m.metadata.dst_node_id} is unknown to the SuperLink or gone")
+        deadlines = {
+            mid: (t0 + limits[i]) if limits[i] else math.inf for mid, i in waiting.items()
+        }
+        wait = self.poll_interval
+        try:
+            while waiting:
+                try:
+                    replies = list(self.grid.pull_messages(list(waiting)))
+                except Exception as exc:  # noqa: BLE001 - a failed pull is retried until the deadline
+                    log.warning("pulling replies failed (%s: %s); retrying", type(exc).__name__, exc)
+                    replies = []
+                for reply in replies:
+                    mid = reply.metadata.reply_to_message_id
+                    i = waiting.pop(mid, None)
+                    if i is None:
+                        continue
+                    if reply.has_error():
+                        self.stats.errors += 1
+                        err = reply.error
+                        yield i, ("error", f"Flower error {err.code}: {err.reason}")
+                    else:
+                        self.stats.replies += 1
+                        yield i, ("reply", reply)
+                now = time.monotonic()
+                for mid in [m for m, d in deadlines.items() if m in waiting and now > d]:
+                    i = waiting.pop(mid)
+                    self.stats.timeouts += 1
+                    yield i, ("timeout", f"no reply within {limits[i]:g} s")
+                if waiting:
+                    wait = self.poll_interval if replies else min(wait * 1.5, self.max_poll_interval)
+                    nearest = min(deadlines[m] for m in waiting) - time.monotonic()
+                    time.sleep(max(1e-3, min(wait, nearest)))
+        finally:
+            self.stats.seconds += time.monotonic() - t0

@@ -1,0 +1,438 @@
+"""The federated server loop: select, deliver, aggregate, evaluate, record, checkpoint.
+
+One round (Algorithms 1 and 2):
+
+1. the pool gives the available clients and their sizes K_c;
+2. ``strategy.select_candidates`` names the clients to value (ALFLTP from round 2,
+   Power-of-Choice); the runtime delivers the value queries;
+3. ``strategy.select_train`` names the clients to train; the runtime delivers the train
+   tasks, each seeded from (seed, round, client);
+4. the replies that pass :func:`~fltp.fl.aggregation.check_update` are averaged with
+   weights K_c (a round where none does keeps the previous global model);
+5. every ``eval_every`` rounds the global model is evaluated on the validation set;
+6. the round is appended to ``rounds.csv`` and an atomic checkpoint is written (global
+   weights, strategy state, RNG states, the round log), so a killed run resumes where it
+   stopped and ends with the same weights as an uninterrupted one.
+
+All randomness is a function of (seed, round): see :mod:`fltp.fl.rng`.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import random
+import time
+from collections import OrderedDict
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from fltp.model import Scene
+from torch import Tensor, nn
+
+from .aggregation import WeightedMean, check_update, state_bytes
+from .clients import ClientData, ClientPool, as_pool, client_infos, fingerprint
+from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
+from .local_update import batches, cpu_state, evaluate
+from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
+from .rng import client_seed, derive_seed, round_rng
+from .run_dir import (
+    checkpoint_path,
+    load_checkpoint,
+    package_versions,
+    read_manifest,
+    save_checkpoint,
+    write_manifest,
+    write_rounds,
+)
+from .runtimes import InProcessRuntime, Runtime
+from .strategies import Strategy
+
+log = logging.getLogger(__name__)
+
+ModelFactory = Callable[[], nn.Module]
+Validation = Sequence[Scene] | ClientData | None
+#: bytes a value reply costs on the wire (three float64 values)
+VALUE_REPLY_BYTES = 24
+
+
+@dataclass
+class RoundRecord:
+    """One row of ``rounds.csv``, as a dict in :attr:`row`."""
+
+    round: int
+    row: dict[str, Any]
+
+
+@dataclass
+class RunResult:
+    run_dir: Path
+    weights: OrderedDict[str, Tensor]  # the final global model, on the CPU
+    rounds: int  # rounds completed
+    history: list[dict[str, Any]]  # the rows of rounds.csv
+    initial_metrics: dict[str, float] = field(default_factory=dict)
+    final_metrics: dict[str, float] = field(default_factory=dict)
+    resumed_from: int = 0  # the round the run resumed after (0 = fresh)
+
+
+def initial_model(model_factory: ModelFactory, seed: int) -> nn.Module:
+    """The model w_0: ``model_factory()`` with torch seeded from the run's seed."""
+    torch.manual_seed(derive_seed(seed, 0, "init"))
+    return model_factory()
+
+
+#: validation sets up to this many scenes are collated once and kept; larger ones are
+#: collated batch by batch at every evaluation (and a lazy client is re-read), so memory does
+#: not double for a full Argoverse validation split
+PRECOLLATE_MAX_SCENES = 2048
+
+
+def _is_client(validation: Validation) -> bool:
+    return isinstance(validation, ClientData) and not isinstance(validation, (list, tuple))
+
+
+def _mean(values: Sequence[float]) -> float | None:
+    vals = [v for v in values if math.isfinite(v)]
+    return float(np.mean(vals)) if vals else None
+
+
+def _rng_state() -> dict[str, Any]:
+    state: dict[str, Any] = {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate()}
+    if torch.cuda.is_available():
+        state["cuda"] = torch.cuda.get_rng_state_all()
+    return state
+
+
+def _set_rng_state(state: Mapping[str, Any]) -> None:
+    if "torch" in state:
+        torch.set_rng_state(state["torch"])
+    if "numpy" in state:
+        np.random.set_state(state["numpy"])
+    if "python" in state:
+        random.setstate(state["python"])
+    if "cuda" in state and torch.cuda.is_available():
+        torch.cuda.set_rng_state_all(state["cuda"])
+
+
+def _config_differences(old: Mapping[str, Any], new: Mapping[str, Any]) -> list[str]:
+    keys = sorted(set(old) | set(new))
+    return [k for k in keys if k not in RESUMABLE_CHANGES and old.get(k) != new.get(k)]
+
+
+class FederatedServer:
+    """The server's state and one method per round; :func:`run_federated` drives it.
+
+    The strategy decides, ``runtime`` delivers; nothing here depends on where clients run.
+    """
+
+    def __init__(
+        self,
+        config: FederatedConfig,
+        pool: ClientPool,
+        validation: Validation,
+        model_factory: ModelFactory,
+        runtime: Runtime,
+        strategy: Strategy | None = None,
+    ) -> None:
+        self.config = config
+        self.pool = pool
+        self.device = resolve_device(config.device)
+        self.update_config = config.local_update()
+        self.strategy = strategy or config.build_strategy()
+        self.strategy_label = config.strategy if strategy is None else strategy.name
+        self.runtime = runtime
+        self.model = initial_model(model_factory, config.seed).to(self.device)
+        self.weights: OrderedDict[str, Tensor] = cpu_state(self.model)
+        self.model_bytes = state_bytes(self.weights)
+        self.validation = validation
+        val_scenes: Sequence[Scene] = (
+            [] if validation is None else validation.scenes() if _is_client(validation) else validation  # type: ignore[union-attr]
+        )
+        self.validation_ids = [s.scene_id for s in val_scenes]
+        self.has_validation = bool(self.validation_ids)
+        # small sets are collated once: evaluation runs many times over the same scenes
+        self.validation_batches = (
+            list(batches(val_scenes, config.eval_batch_size))
+            if 0 < len(val_scenes) <= PRECOLLATE_MAX_SCENES
+            else []
+        )
+        del val_scenes
+        self.round = 0
+        self.history: list[dict[str, Any]] = []
+        self.round1_infos: list[Any] | None = None
+
+    # --- evaluation ---
+
+    def evaluate(self) -> dict[str, float]:
+        if not self.has_validation:
+            return {}
+        if self.validation_batches:
+            data: Any = self.validation_batches
+        else:
+            data = self.validation.scenes() if _is_client(self.validation) else self.validation  # type: ignore[union-attr]
+        return evaluate(self.model, self.weights, data, self.config.eval_batch_size, str(self.device))
+
+    def _due(self, round_num: int) -> bool:
+        every = self.config.eval_every
+        return every > 0 and (round_num % every == 0 or round_num == self.config.rounds)
+
+    # --- one round ---
+
+    def run_round(self, round_num: int) -> dict[str, Any]:
+        cfg = self.config
+        t0 = time.perf_counter()
+        available = list(self.pool.available(round_num))
+        by_id = {c.client_id: c for c in available}
+        infos = client_infos(available)
+        sizes = {i.client_id: i.num_scenes for i in infos}
+        if round_num == 1:
+            self.round1_infos = infos
+        timeout = cfg.timeout or None
+        failures: dict[str, str] = {}
+        bytes_sent = bytes_received = 0
+
+        # value phase
+        candidates = self.strategy.select_candidates(round_num, infos, round_rng(cfg.seed, round_num, "candidates"))
+        self._check_ids(candidates, sizes, "select_candidates")
+        reported: dict[str, Any] = {}
+        tq = time.perf_counter()
+        if candidates:
+            tasks = [
+                QueryTask(round_num, cid, sizes[cid], cfg.eval_batch_size, cfg.device, timeout) for cid in candidates
+            ]
+            bytes_sent += self.model_bytes * len(tasks)
+            for reply in self.runtime.query(self.weights, tasks, by_id):
+                if isinstance(reply, Failure):
+                    failures[reply.client_id] = "query " + reply.describe()
+                    continue
+                if not isinstance(reply, QueryReply) or reply.client_id not in candidates:
+                    log.warning("round %d: dropping an unexpected query reply %r", round_num, type(reply).__name__)
+                    continue
+                bytes_received += VALUE_REPLY_BYTES
+                reported[reply.client_id] = reply.values
+        query_seconds = time.perf_counter() - tq
+        kind = self.strategy.value_kind
+        values: dict[str, float] = {}
+        for cid, v in reported.items():
+            value = float(getattr(v, kind)) if kind else float("nan")
+            if kind and not math.isfinite(value):
+                failures[cid] = f"query nonfinite: {kind} = {value}"
+                continue
+            values[cid] = value
+
+        # training phase
+        selected = self.strategy.select_train(round_num, infos, round_rng(cfg.seed, round_num, "train"), values)
+        self._check_ids(selected, sizes, "select_train")
+        tasks_t = [
+            TrainTask(round_num, cid, sizes[cid], client_seed(cfg.seed, round_num, cid), self.update_config, timeout)
+            for cid in selected
+        ]
+        bytes_sent += self.model_bytes * len(tasks_t)
+        mean = WeightedMean()
+        returned: list[str] = []
+        regs, clss, steps, client_seconds = [], [], 0, 0.0
+        losses: dict[str, float] = {}
+        for reply in self.runtime.train(self.weights, tasks_t, by_id):
+            if isinstance(reply, Failure):
+                failures[reply.client_id] = reply.describe()
+                log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reply.describe())
+                continue
+            if not isinstance(reply, TrainReply) or reply.client_id not in selected or reply.client_id in returned:
+                log.warning("round %d: dropping an unexpected train reply %r", round_num, type(reply).__name__)
+                continue
+            bytes_received += state_bytes(reply.weights) if isinstance(reply.weights, Mapping) else 0
+            reason = check_update(self.weights, reply.weights)
+            if reason is None and not 0 < reply.num_scenes <= sizes[reply.client_id]:
+                reason = f"shape: reported {reply.num_scenes} scenes, selected with {sizes[reply.client_id]}"
+            if reason is not None:
+                failures[reply.client_id] = reason
+                log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reason)
+                continue
+            mean.add(reply.weights, reply.num_scenes)
+            returned.append(reply.client_id)
+            regs.append(reply.stats.reg)
+            clss.append(reply.stats.cls)
+            steps += reply.stats.steps
+            client_seconds += reply.stats.seconds
+            losses[reply.client_id] = reply.stats.loss
+        if mean.count:
+            self.weights = mean.result()
+        elif selected:
+            log.warning("round %d: no client returned usable weights; keeping the previous global model", round_num)
+        self.strategy.observe(round_num, losses)
+
+        metrics = self.evaluate() if self._due(round_num) else {}
+        reg, cls = _mean(regs), _mean(clss)
+        row: dict[str, Any] = {
+            "round": round_num,
+            "strategy": self.strategy_label,
+            "num_available": len(infos),
+            "candidates": list(candidates),
+            "candidate_values": [values.get(c) for c in candidates],
+            "selected": list(selected),
+            "selected_sizes": [sizes[c] for c in selected],
+            "returned": returned,
+            "failures": failures,
+            "train_reg": reg,
+            "train_cls": cls,
+            "train_loss": None if reg is None or cls is None else reg + cls,
+            "train_steps": steps,
+            **{f"val_{k}": v for k, v in metrics.items()},
+            "bytes_sent": bytes_sent,
+            "bytes_received": bytes_received,
+            "client_seconds": client_seconds,
+            "query_seconds": query_seconds,
+            "seconds": time.perf_counter() - t0,
+        }
+        self.round = round_num
+        self.history.append(row)
+        return row
+
+    @staticmethod
+    def _check_ids(ids: Sequence[str], sizes: Mapping[str, int], where: str) -> None:
+        unknown = [c for c in ids if c not in sizes]
+        if unknown or len(set(ids)) != len(ids):
+            raise RuntimeError(f"strategy.{where} returned unknown or repeated clients: {list(ids)[:10]}")
+
+    # --- checkpoints ---
+
+    def state(self) -> dict[str, Any]:
+        return {
+            "round": self.round,
+            "weights": self.weights,
+            "strategy_name": self.strategy.name,
+            "strategy": self.strategy.state_dict(),
+            "rng": _rng_state(),
+            "history": self.history,
+            "config": self.config.to_dict(),
+            # a pool that changes over rounds (a SUMO fleet) may keep its own state
+            "pool": self.pool.state_dict() if hasattr(self.pool, "state_dict") else None,
+        }
+
+    def load_state(self, state: Mapping[str, Any]) -> None:
+        reason = check_update(self.weights, state["weights"])
+        if reason is not None:
+            raise ValueError(f"checkpoint weights do not fit the model ({reason}); was it made with another model?")
+        self.weights = OrderedDict(state["weights"])
+        self.strategy.load_state_dict(state["strategy"])
+        _set_rng_state(state.get("rng", {}))
+        self.history = list(state["history"])
+        self.round = int(state["round"])
+        if state.get("pool") is not None and hasattr(self.pool, "load_state_dict"):
+            self.pool.load_state_dict(state["pool"])
+
+
+def run_federated(
+    config: FederatedConfig,
+    clients: ClientPool | Sequence[ClientData],
+    validation: Validation,
+    run_dir: str | Path,
+    model_factory: ModelFactory,
+    resume: bool = False,
+    *,
+    runtime: Runtime | None = None,
+    strategy: Strategy | None = None,
+    callbacks: Sequence[Callable[[RoundRecord], None]] = (),
+) -> RunResult:
+    """Run (or resume) a federated training into ``run_dir``.
+
+    ``clients``: a :class:`ClientPool` or a list of clients (all available every round).
+    ``validation``: scenes (or a client) to evaluate the global model on; None = no
+    evaluation. ``model_factory``: builds the model (e.g. ``partial(HiVT, cfg)``); it is
+    called with torch seeded from the run's seed, so w_0 is reproducible; with
+    ``workers > 0`` it must be picklable. ``runtime``: default
+    :class:`~fltp.fl.runtimes.InProcessRuntime` with ``config.workers``. ``resume``: continue
+    from ``run_dir/checkpoints/last.pt`` (a fresh start if there is none); without it, a
+    run directory that already holds a run is an error. ``callbacks`` are called after each
+    round's checkpoint is written (an exception there stops the run; it can be resumed).
+    """
+    run_dir = Path(run_dir)
+    ckpt_file = checkpoint_path(run_dir)
+    if not resume and (ckpt_file.exists() or (run_dir / "rounds.csv").exists()):
+        raise ValueError(f"{run_dir} already holds a run; pass resume=True to continue it or choose a new directory")
+    pool = as_pool(clients)
+    own_runtime = runtime is None
+    runtime = runtime or InProcessRuntime(model_factory, workers=config.workers)
+    try:
+        server = FederatedServer(config, pool, validation, model_factory, runtime, strategy)
+        resumed_from = 0
+        manifest: dict[str, Any]
+        if resume and ckpt_file.exists():
+            state = load_checkpoint(ckpt_file)
+            diff = _config_differences(state["config"], config.to_dict())
+            if diff:
+                raise ValueError(
+                    f"{run_dir}: cannot resume with a different config; changed: {', '.join(diff)} "
+                    f"(only {', '.join(sorted(RESUMABLE_CHANGES))} may change)"
+                )
+            server.load_state(state)
+            resumed_from = server.round
+            manifest = read_manifest(run_dir) if (run_dir / "manifest.json").exists() else {}
+            manifest.setdefault("resumed", []).append(
+                {"after_round": resumed_from, "at": datetime.now(timezone.utc).isoformat(timespec="seconds")}
+            )
+            manifest["config"] = config.to_dict()
+            log.info("resuming %s after round %d", run_dir, resumed_from)
+        else:
+            manifest = {
+                "format": "fltp-fl-run-v1",
+                "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+                "config": config.to_dict(),
+                "strategy": {"name": server.strategy.name, "class": type(server.strategy).__name__, "params": server.strategy.params()},
+                "seeds": {"seed": config.seed, "init": derive_seed(config.seed, 0, "init")},
+                "model": {"class": type(server.model).__name__, "parameters": sum(p.numel() for p in server.model.parameters()), "bytes": server.model_bytes},
+                "data": {"validation_scenes": len(server.validation_ids)},  # completed after round 1
+                "versions": package_versions(),
+            }
+        write_manifest(run_dir, manifest)
+        initial: dict[str, float] = {}
+        if server.round == 0 and config.eval_every > 0 and server.has_validation:
+            initial = server.evaluate()
+            server.history.append({"round": 0, "strategy": server.strategy_label, **{f"val_{k}": v for k, v in initial.items()}})
+        elif server.history and server.history[0].get("round") == 0:
+            initial = {k[4:]: v for k, v in server.history[0].items() if k.startswith("val_")}
+
+        from tqdm.auto import tqdm
+
+        bar = tqdm(
+            range(server.round + 1, config.rounds + 1),
+            total=config.rounds, initial=server.round, desc=f"fl {server.strategy.name}",
+            unit="round", disable=not config.progress, leave=False,
+        )
+        for r in bar:
+            row = server.run_round(r)
+            if r == 1 and server.round1_infos is not None:
+                infos = server.round1_infos
+                manifest["data"] = {
+                    "fingerprint": fingerprint(infos, server.validation_ids),
+                    "clients_round_1": len(infos),
+                    "scenes_round_1": sum(i.num_scenes for i in infos),
+                    "validation_scenes": len(server.validation_ids),
+                }
+                write_manifest(run_dir, manifest)
+            write_rounds(run_dir, server.history)
+            save_checkpoint(ckpt_file, server.state())
+            post = {"loss": row["train_loss"]}
+            if "val_nll" in row:
+                post["val_nll"] = row["val_nll"]
+            bar.set_postfix({k: f"{v:.3f}" for k, v in post.items() if v is not None})
+            for cb in callbacks:
+                cb(RoundRecord(r, row))
+        bar.close()
+        final = {}
+        for row in reversed(server.history):
+            if row.get("round", 0) > 0 and "val_nll" in row and row["val_nll"] is not None:
+                final = {k[4:]: v for k, v in row.items() if k.startswith("val_")}
+                break
+        return RunResult(
+            run_dir=run_dir, weights=OrderedDict(server.weights), rounds=server.round, history=list(server.history),
+            initial_metrics=initial, final_metrics=final, resumed_from=resumed_from,
+        )
+    finally:
+        if own_runtime:
+            runtime.close()

@@ -1,0 +1,92 @@
+"""The selection strategy interface.
+
+A strategy decides, a runtime delivers. Each round the server asks
+
+1. ``select_candidates(round, clients, rng)``: clients to query for their values under the
+   current global model (empty: no query phase this round);
+2. the runtime delivers the value queries and returns the candidates' values;
+3. ``select_train(round, clients, rng, values)``: the clients to train this round;
+4. the runtime delivers the train tasks; the server aggregates; ``observe(round, losses)``
+   tells the strategy each trained client's training loss.
+
+``rng`` is built by the server from (seed, round, stream), so a strategy draws only from
+it and keeps no RNG of its own; what else it remembers goes through
+``state_dict()``/``load_state_dict()`` into the checkpoint.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any, ClassVar
+
+import numpy as np
+
+from ..clients import ClientInfo
+from ..sampling import num_to_select, sample_without_replacement
+
+#: the value kinds a query returns: target-agent NLL and AU (the paper's G_c) and the mean
+#: training loss L_reg + L_cls (Power-of-Choice)
+VALUE_KINDS = ("nll", "au", "loss")
+
+
+class Strategy:
+    """Base class: one round, one phase (no query), FLTP-style train selection left to
+    subclasses. Subclasses set ``name`` and override what they need."""
+
+    name: ClassVar[str] = ""
+    #: which value a query must report for this strategy (one of VALUE_KINDS) or None
+    value_kind: ClassVar[str | None] = None
+
+    def __init__(self, f1: float = 0.1) -> None:
+        if not 0.0 < f1 <= 1.0:
+            raise ValueError(f"f1 must be in (0, 1], got {f1}")
+        self.f1 = float(f1)
+
+    def num_train(self, num_clients: int) -> int:
+        return num_to_select(self.f1, num_clients)
+
+    def select_candidates(self, round_num: int, clients: Sequence[ClientInfo], rng: np.random.Generator) -> list[str]:
+        return []
+
+    def select_train(
+        self,
+        round_num: int,
+        clients: Sequence[ClientInfo],
+        rng: np.random.Generator,
+        values: Mapping[str, float] | None = None,
+    ) -> list[str]:
+        raise NotImplementedError
+
+    def select(
+        self,
+        round_num: int,
+        clients: Sequence[ClientInfo],
+        rng: np.random.Generator,
+        values: Mapping[str, float] | None = None,
+    ) -> list[str]:
+        """One-call form of :meth:`select_train` for single-phase use."""
+        return self.select_train(round_num, clients, rng, values)
+
+    def observe(self, round_num: int, losses: Mapping[str, float]) -> None:
+        """Training losses of the clients that returned this round (default: ignored)."""
+
+    def params(self) -> dict[str, Any]:
+        """The constructor parameters (recorded in the manifest)."""
+        return {"f1": self.f1}
+
+    def state_dict(self) -> dict[str, Any]:
+        return {}
+
+    def load_state_dict(self, state: Mapping[str, Any]) -> None:
+        if state:
+            raise ValueError(f"strategy {self.name!r} keeps no state, got keys {sorted(state)}")
+
+    def __repr__(self) -> str:
+        args = ", ".join(f"{k}={v!r}" for k, v in self.params().items())
+        return f"{type(self).__name__}({args})"
+
+
+def size_proportional(clients: Sequence[ClientInfo], k: int, rng: np.random.Generator) -> list[str]:
+    """``k`` client ids drawn without replacement with probabilities K_c / K (Algorithm 1)."""
+    idx = sample_without_replacement([c.num_scenes for c in clients], k, rng)
+    return [clients[i].client_id for i in idx]

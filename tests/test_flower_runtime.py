@@ -1,0 +1,332 @@
+"""The Flower runtime without a Flower server: its wire format, and its delivery over a
+Grid stand-in whose nodes run the real ClientApp in this process (fast; no Ray)."""
+
+from __future__ import annotations
+
+import json
+import math
+import uuid
+from collections import OrderedDict
+from dataclasses import replace
+
+import pytest
+import torch
+
+pytest.importorskip("flwr")
+
+from fltp.fl import (
+    ClientValues,
+    Failure,
+    FederatedConfig,
+    LocalUpdateConfig,
+    QueryReply,
+    QueryTask,
+    TrainReply,
+    TrainStats,
+    TrainTask,
+    read_rounds,
+    run_federated,
+)
+from fltp.fl.flower_app.client_app import make_client_app
+from fltp.fl.flower_app.data import client_from_config, synthetic_clients
+from fltp.fl.flower_app.models import build_model, model_factory, model_spec
+from fltp.fl.flower_app.server_app import settings_from_run_config
+from fltp.fl.runtimes.flower import (
+    FlowerRuntime,
+    NodeInfo,
+    WireError,
+    query_task_from,
+    record_weights,
+    reply_config,
+    reply_from,
+    task_config,
+    train_task_from,
+    weights_record,
+)
+from fltp.model import save_scenes, synthetic_scenes
+from flwr.app import Context, Error, Message, RecordDict
+
+TINY = model_spec("tiny")
+BIG_ID = 2**64 - 1  # node ids are unsigned 64-bit: beyond float64's exact integers
+
+
+# --- the wire format ---------------------------------------------------------------------
+
+
+def test_tasks_and_replies_round_trip():
+    update = LocalUpdateConfig(epochs=2, batch_size=3, lr=1e-3, weight_decay=0.01, betas=(0.8, 0.95), eps=1e-7)
+    t = TrainTask(4, "PIT-03", 17, 2**63 - 1, update, 12.5)
+    assert train_task_from(task_config(t)) == t
+    assert train_task_from(task_config(replace(t, timeout=None))).timeout is None
+    q = QueryTask(4, "c1", 9, 8, "cpu", None)
+    assert query_task_from(task_config(q)) == q
+    with pytest.raises(WireError, match="wire format"):
+        train_task_from({**task_config(t), "format": "other"})
+
+    w = OrderedDict(a=torch.randn(3, 2), b=torch.tensor(7, dtype=torch.int64), c=torch.zeros(0), d=torch.ones(2).half())
+    back = record_weights(weights_record(w))
+    assert list(back) == list(w) and all(torch.equal(back[k], w[k]) and back[k].dtype == w[k].dtype for k in w)
+
+    stats = TrainStats(0.5, 0.25, 3, 1.5)
+    tr = reply_from(reply_config(TrainReply("c1", w, 5, stats)), weights_record(w))
+    assert isinstance(tr, TrainReply) and tr.stats == stats and tr.num_scenes == 5
+    vr = reply_from(reply_config(QueryReply("c1", ClientValues(1.0, float("nan"), 2.0, 4, 0.1))))
+    assert isinstance(vr, QueryReply) and math.isnan(vr.values.au) and vr.values.nll == 1.0
+    f = Failure("c1", "timeout", "slow", 3.0)
+    assert reply_from(reply_config(f)) == f
+    with pytest.raises(WireError, match="no weights"):
+        reply_from(reply_config(TrainReply("c1", w, 5, stats)))
+    info = NodeInfo("c7", 12, 7, "synthetic", {"fltp": "0.1.0"})
+    assert NodeInfo.from_config(info.config()) == info
+    assert NodeInfo.from_config(replace(info, partition_id=None).config()).partition_id is None
+
+
+# --- a Grid stand-in ---------------------------------------------------------------------
+
+
+@pytest.fixture(autouse=True)
+def _task_identity():
+    """Messages take their run and sender from the process's task identity, which a
+    SuperLink (or the simulation) sets; here the test plays the SuperLink."""
+    from flwr.supercore.task_identity import TaskIdentity
+
+    saved = (TaskIdentity._task_id, TaskIdentity._run_id, TaskIdentity._node_id)
+    TaskIdentity.task_id, TaskIdentity.run_id, TaskIdentity.node_id = 1, 1, 0
+    yield
+    TaskIdentity._task_id, TaskIdentity._run_id, TaskIdentity._node_id = saved
+
+
+class LoopbackGrid:
+    """Nodes that run a ClientApp here when pulled. ``silent`` nodes never answer; ``broken``
+    nodes answer with a Flower error; ``gone`` nodes are dropped from ``push_messages``."""
+
+    def __init__(self, node_configs, client_app=None, silent=(), broken=(), gone=(), run_config=None):
+        self.app = client_app or make_client_app()
+        self.nodes = dict(node_configs)
+        self.silent, self.broken, self.gone = set(silent), set(broken), set(gone)
+        self.run_config = dict(run_config or {})
+        self.inbox: dict[str, Message] = {}
+        self.pushed = 0
+
+    def get_node_ids(self):
+        return list(self.nodes)
+
+    def push_messages(self, messages):
+        ids = []
+        for m in messages:
+            self.pushed += 1
+            if m.metadata.dst_node_id not in self.nodes or m.metadata.dst_node_id in self.gone:
+                continue  # dropped without a word, as a SuperLink does
+            mid = uuid.uuid4().hex
+            m.metadata.__dict__["_message_id"] = mid
+            self.inbox[mid] = m
+            ids.append(mid)
+        return ids
+
+    def pull_messages(self, message_ids):
+        out = []
+        for mid in list(message_ids):
+            m = self.inbox.get(mid)
+            node = m.metadata.dst_node_id
+            if node in self.silent:
+                continue
+            del self.inbox[mid]
+            if node in self.broken:
+                out.append(Message(Error(code=5, reason="node went offline"), reply_to=m))
+                continue
+            ctx = Context(run_id=1, node_id=node, node_config=self.nodes[node], state=RecordDict(),
+                          run_config=self.run_config)
+            reply = self.app(m, ctx)
+            reply.metadata.__dict__["_message_id"] = uuid.uuid4().hex
+            out.append(reply)
+        return out
+
+
+def _nodes(n, scenes=3, seed=20):
+    # node ids: random-looking unsigned 64-bit numbers, in an order unrelated to the partitions
+    ids = [BIG_ID - 7 * i for i in range(n)][::-1]
+    # torch-threads 0: these "nodes" share the test's process; leave its torch threads alone
+    return {
+        nid: {"partition-id": i, "synthetic-scenes": scenes, "synthetic-seed": seed, "torch-threads": 0}
+        for i, nid in enumerate(ids)
+    }
+
+
+CFG = FederatedConfig(
+    strategy="alfltp-au", rounds=3, f1=0.5, f2=1.0, epochs=1, batch_size=2, eval_every=3, progress=False, seed=3
+)
+
+
+def _same(a, b):
+    return a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_discovery_orders_clients_by_partition_and_reads_sizes():
+    grid = LoopbackGrid(_nodes(4))
+    clients = FlowerRuntime(grid).pool().available(1)
+    assert [c.client_id for c in clients] == ["c0", "c1", "c2", "c3"]
+    assert [c.num_scenes for c in clients] == [3, 4, 5, 3]
+    assert all(isinstance(c.node_id, int) and c.node_id > 2**63 for c in clients)
+    with pytest.raises(RuntimeError, match="its scenes stay"):
+        clients[0].scenes()
+
+
+def test_same_run_as_inprocess(tmp_path):
+    ref = run_federated(CFG, synthetic_clients(4, 3, 20), None, tmp_path / "ref", model_factory(TINY))
+    grid = LoopbackGrid(_nodes(4))
+    runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001)
+    got = run_federated(CFG, runtime.pool(), None, tmp_path / "flower", model_factory(TINY), runtime=runtime)
+    cols = ["round", "candidates", "selected", "selected_sizes", "returned", "failures", "train_loss"]
+    assert read_rounds(tmp_path / "ref")[cols].equals(read_rounds(tmp_path / "flower")[cols])
+    assert _same(ref.weights, got.weights)
+    assert runtime.stats.replies == runtime.stats.sent and runtime.stats.dropped == 0
+
+
+def test_missing_replies_become_client_failures(tmp_path):
+    nodes = _nodes(4)
+    ids = list(nodes)
+    silent, broken = ids[1], ids[2]
+    grid = LoopbackGrid(nodes)
+    runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001, hello_timeout=5.0)
+    clients = {c.client_id: c for c in runtime.pool().available(1)}
+    gone_client = replace(clients["c3"], node_id=12345)  # a node the SuperLink does not know
+    grid.silent, grid.broken = {silent}, {broken}
+    weights = build_model(TINY).state_dict()
+    update = LocalUpdateConfig(epochs=1, batch_size=2)
+    tasks = [TrainTask(1, c, clients[c].num_scenes, 1, update, 3.0) for c in ("c0", "c1", "c2", "c3")]
+    runtime.grace = 0.0
+    replies = list(runtime.train(weights, tasks, {**clients, "c3": gone_client}))
+    assert [r.client_id for r in replies] == ["c0", "c1", "c2", "c3"]  # one per task, in order
+    assert isinstance(replies[0], TrainReply)
+    assert isinstance(replies[1], Failure) and replies[1].kind == "timeout"
+    assert isinstance(replies[2], Failure) and replies[2].kind == "error" and "offline" in replies[2].message
+    assert isinstance(replies[3], Failure) and replies[3].kind == "error" and "not delivered" in replies[3].message
+    assert runtime.stats.sent == 4 + 4 and runtime.stats.dropped == 1 and runtime.stats.timeouts == 1
+
+
+def test_silent_node_is_left_out_of_the_round(tmp_path):
+    nodes = _nodes(4)
+    grid = LoopbackGrid(nodes, silent={list(nodes)[1]})
+    runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001, hello_timeout=0.3)
+    clients = runtime.pool().available(1)
+    assert [c.client_id for c in clients] == ["c0", "c2", "c3"]
+
+
+def test_client_side_errors_come_back_as_failures(tmp_path):
+    nodes = _nodes(3)
+    shard = tmp_path / "bad.npz"
+    save_scenes(shard, synthetic_scenes(2, seed=1, agents=(3, 5), lane_vectors=(20, 30)))
+    grid = LoopbackGrid(nodes)
+    runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001)
+    clients = {c.client_id: c for c in runtime.pool().available(1)}
+    weights = build_model(TINY).state_dict()
+    update = LocalUpdateConfig(epochs=1, batch_size=2)
+    # c0 is asked for more scenes than it has; c1 is asked as if it were c2 (misrouted)
+    tasks = [TrainTask(1, "c0", 99, 1, update), TrainTask(1, "c1", 4, 1, update)]
+    misrouted = {"c0": clients["c0"], "c1": replace(clients["c1"], node_id=clients["c2"].node_id)}
+    replies = list(runtime.train(weights, tasks, misrouted))
+    assert isinstance(replies[0], Failure) and replies[0].kind == "error" and "99" in replies[0].message
+    assert isinstance(replies[1], Failure) and "serves client 'c2'" in replies[1].message
+    queries = [QueryTask(1, "c1", clients["c1"].num_scenes, 4)]
+    (value,) = runtime.query(weights, queries, clients)
+    assert isinstance(value, QueryReply) and math.isfinite(value.values.nll)
+
+
+def test_node_config_data_sources(tmp_path):
+    shard = tmp_path / "ego7.npz"
+    save_scenes(shard, synthetic_scenes(3, seed=2, agents=(3, 5), lane_vectors=(20, 30)))
+    client, pid, source = client_from_config({"shards": str(shard)})
+    assert (client.client_id, client.num_scenes, pid, source) == ("ego7", 3, None, "shards")
+    client, pid, source = client_from_config({"partition-id": 2}, {"synthetic-scenes": 4})
+    assert (client.client_id, client.num_scenes, pid, source) == ("c2", 6, 2, "synthetic")
+    with pytest.raises(FileNotFoundError):
+        client_from_config({"shards": str(tmp_path / "missing.npz")})
+    from fltp.cosim.dataset import LocalDataset
+
+    ego = LocalDataset("veh 3", "sumo", root=tmp_path / "ego")
+    ego.add(synthetic_scenes(2, seed=5, agents=(3, 5), lane_vectors=(20, 30)))
+    ego.flush()
+    client, pid, source = client_from_config({"ego-dir": str(tmp_path / "ego")})
+    assert (client.client_id, client.num_scenes, pid, source) == ("veh 3", 2, None, "ego")
+    ego.add(synthetic_scenes(1, seed=6, agents=(3, 5), lane_vectors=(20, 30)))
+    ego.flush()
+    assert client.num_scenes == 3 and len(client.scenes()) == 3  # the recording grew
+    with pytest.raises(ValueError, match="names no data"):
+        client_from_config({"partition-id": 0})
+
+
+def test_run_config_maps_onto_the_fl_config(tmp_path):
+    s = settings_from_run_config(
+        {"run-dir": str(tmp_path), "fl.strategy": "alfltp", "fl.strategy-params.metric": "au", "fl.rounds": 4,
+         "fl.batch-size": 8, "model.name": "hivt", "model.embed-dim": 16, "model.num-heads": 2,
+         "validation.synthetic": 2, "min-nodes": 3}
+    )
+    cfg = s["config"]
+    assert (cfg.strategy, cfg.rounds, cfg.batch_size, dict(cfg.strategy_params)) == ("alfltp", 4, 8, {"metric": "au"})
+    assert len(s["validation"]) == 2 and s["min_nodes"] == 3
+    assert build_model(s["model"]).__class__.__name__ == "HiVT"
+    with pytest.raises(ValueError, match="unknown key"):
+        settings_from_run_config({"run-dir": "x", "fl.roundz": 3})
+    with pytest.raises(ValueError, match="unknown key"):
+        settings_from_run_config({"run-dir": "x", "rounds": 3})
+
+
+def test_hello_every_k_rounds():
+    grid = LoopbackGrid(_nodes(2))
+    runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001)
+    pool = runtime.pool(every=2)
+    for r in (1, 1, 2, 3, 4):
+        pool.available(r)
+    assert grid.pushed == 2 * 2  # rounds 1 and 3
+    once = FlowerRuntime(grid, poll_interval=0.001).pool(every=0)
+    for r in (5, 6, 7):
+        once.available(r)
+    assert grid.pushed == 2 * 3
+
+
+def test_example_app_config_and_overrides(tmp_path):
+    """The example app's run config, and the SUMO overrides fused over it as ``flwr run``
+    does (unknown keys fail there), both map onto a valid run."""
+    from pathlib import Path
+
+    import tomllib
+    from flwr.common.config import flatten_dict, fuse_dicts
+
+    app = Path(__file__).resolve().parents[1] / "examples" / "flower"
+    project = tomllib.loads((app / "pyproject.toml").read_text())
+    assert project["tool"]["flwr"]["app"]["components"] == {
+        "serverapp": "fltp.fl.flower_app.server_app:app", "clientapp": "fltp.fl.flower_app.client_app:app",
+    }
+    base = flatten_dict(project["tool"]["flwr"]["app"]["config"])
+    s = settings_from_run_config(base)
+    assert s["config"].strategy == "alfltp-nll" and len(s["validation"]) == 4
+    sumo = flatten_dict(tomllib.loads((app / "sumo-run.toml").read_text()))
+    fused = fuse_dicts(base, sumo)  # raises on a key the app does not declare
+    fused["validation.shards"] = ""  # the example's shard paths do not exist here
+    s = settings_from_run_config(fused)
+    assert (s["config"].strategy, s["config"].rounds, s["min_nodes"]) == ("alfltp-au", 250, 10)
+    assert json.loads(s["model"])["params"]["embed_dim"] == 64
+
+
+class _Stop(Exception):
+    pass
+
+
+def test_resume_over_flower_equals_uninterrupted(tmp_path):
+    cfg = CFG.with_(rounds=3)
+
+    def run(run_dir, **kw):
+        runtime = FlowerRuntime(LoopbackGrid(_nodes(4)), model=TINY, poll_interval=0.001)
+        return run_federated(cfg, runtime.pool(), None, run_dir, model_factory(TINY), runtime=runtime, **kw)
+
+    def stop_after_2(record):
+        if record.round == 2:
+            raise _Stop
+
+    full = run(tmp_path / "full")
+    with pytest.raises(_Stop):
+        run(tmp_path / "cut", callbacks=[stop_after_2])
+    resumed = run(tmp_path / "cut", resume=True)
+    assert resumed.resumed_from == 2 and _same(full.weights, resumed.weights)
+    cols = ["round", "candidates", "selected", "returned"]
+    assert read_rounds(tmp_path / "full")[cols].equals(read_rounds(tmp_path / "cut")[cols])

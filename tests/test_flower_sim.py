@@ -1,0 +1,60 @@
+"""Flower simulation (Ray backend) runs the same server loop as the in-process runtime:
+same seed and data, same clients selected every round, same final weights."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+import torch
+
+pytest.importorskip("flwr")
+pytest.importorskip("ray")
+
+from fltp.fl import FederatedConfig, read_rounds, run_federated
+from fltp.fl.flower_app.data import SYNTHETIC_KWARGS, synthetic_clients
+from fltp.fl.flower_app.models import model_factory, model_spec
+from fltp.model import synthetic_scenes
+from flower_support import flower_env, python, run_bounded, tail
+
+pytestmark = pytest.mark.slow
+
+CFG = FederatedConfig(
+    strategy="alfltp-nll", rounds=3, f1=0.5, f2=1.0, epochs=1, batch_size=2, eval_every=3, progress=False, seed=5
+)
+MODEL = model_spec("hivt", embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1, num_modes=2)
+CLIENTS, SCENES, DATA_SEED, VAL = 4, 2, 40, 3
+
+
+def test_simulation_selects_and_ends_like_inprocess(tmp_path):
+    weights = tmp_path / "flower.pt"
+    cmd = [
+        python(), "-m", "fltp.fl.flower_app.simulation", "--clients", str(CLIENTS), "--scenes", str(SCENES),
+        "--data-seed", str(DATA_SEED), "--config", json.dumps(CFG.to_dict()), "--model", MODEL,
+        "--validation", str(VAL), "--run-dir", str(tmp_path / "flower"), "--weights", str(weights),
+    ]
+    log = tmp_path / "simulation.log"
+    rc = run_bounded(cmd, flower_env(tmp_path / "flwr-home"), timeout=170, log=log)
+    assert rc == 0, tail(log)
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # as in every simulated client
+    try:
+        clients = synthetic_clients(CLIENTS, SCENES, DATA_SEED)
+        val = synthetic_scenes(VAL, seed=999, **SYNTHETIC_KWARGS)
+        ref = run_federated(CFG, clients, val, tmp_path / "inprocess", model_factory(MODEL))
+    finally:
+        torch.set_num_threads(threads)
+
+    cols = ["round", "candidates", "selected", "selected_sizes", "returned", "failures"]
+    a, b = read_rounds(tmp_path / "inprocess")[cols], read_rounds(tmp_path / "flower")[cols]
+    assert a.equals(b), f"in-process:\n{a}\nFlower:\n{b}"
+    assert any(len(c) for c in b["candidates"])  # the value phase ran over Flower too
+    got = torch.load(weights, weights_only=True)
+    assert got.keys() == ref.weights.keys()
+    for k, v in ref.weights.items():
+        assert got[k].dtype == v.dtype and got[k].shape == v.shape, k
+        torch.testing.assert_close(got[k], v, rtol=1e-4, atol=1e-5, msg=k)
+    manifest = json.loads((tmp_path / "flower" / "manifest.json").read_text())
+    assert manifest["runtime"]["name"] == "flower" and len(manifest["runtime"]["clients"]) == CLIENTS
+    assert manifest["data"]["fingerprint"] == json.loads((tmp_path / "inprocess" / "manifest.json").read_text())["data"]["fingerprint"]
