@@ -51,7 +51,8 @@ else:  # pragma: no cover
 
 log = logging.getLogger(__name__)
 
-TOP_KEYS = ("name", "baseline", "baseline_client", "data", "model", "fl", "cosim")
+TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim")
+RUNTIMES = ("inprocess", "flower-simulation")
 BASELINES = ("", "local_only", "centralised")
 SOURCES = ("synthetic", "sumo", "argoverse", "sumo-online")
 
@@ -105,6 +106,8 @@ class ExperimentConfig:
     name: str = ""
     baseline: str = ""
     baseline_client: str = ""
+    #: inprocess (this process, or a pool of workers) or flower-simulation (Flower's Ray backend)
+    runtime: str = "inprocess"
     data: DataConfig = field(default_factory=DataConfig)
     model: Mapping[str, Any] = field(default_factory=lambda: {"preset": "hivt64"})
     fl: FederatedConfig = field(default_factory=FederatedConfig)
@@ -113,6 +116,10 @@ class ExperimentConfig:
     def __post_init__(self) -> None:
         if self.baseline not in BASELINES:
             raise ValueError(f"baseline {self.baseline!r} is not one of local_only, centralised{_nearest(self.baseline, BASELINES)}")
+        if self.runtime not in RUNTIMES:
+            raise ValueError(f"runtime {self.runtime!r} is not one of {', '.join(RUNTIMES)}{_nearest(self.runtime, RUNTIMES)}")
+        if self.runtime != "inprocess" and self.baseline:
+            raise ValueError(f"baseline {self.baseline!r} runs on the inprocess runtime only (runtime = {self.runtime!r})")
         self.hivt_config()  # validates [model]
 
     def hivt_config(self) -> HiVTConfig:
@@ -132,7 +139,7 @@ class ExperimentConfig:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "name": self.name, "baseline": self.baseline, "baseline_client": self.baseline_client,
+            "name": self.name, "baseline": self.baseline, "baseline_client": self.baseline_client, "runtime": self.runtime,
             "data": asdict(self.data), "model": dict(self.model), "fl": self.fl.to_dict(), "cosim": dict(self.cosim),
         }
 
@@ -173,6 +180,7 @@ def config_from_dict(doc: Mapping[str, Any], where: str = "config") -> Experimen
         name=str(doc.get("name", "")),
         baseline=str(doc.get("baseline", "")),
         baseline_client=str(doc.get("baseline_client", "")),
+        runtime=str(doc.get("runtime", "inprocess")),
         data=DataConfig(**data),
         model=model,
         fl=FederatedConfig.from_dict(fl_table),
@@ -309,7 +317,40 @@ def run_experiment(
         result = run_local_only(fl, chosen, val, out, factory, resume, **kwargs)
     elif config.baseline == "centralised":
         result = run_centralised(fl, pool, val, out, factory, resume, **kwargs)
+    elif config.runtime == "flower-simulation":
+        result = _flower_simulation(config, clients, val, out, resume)
     else:
         result = run_federated(fl, clients, val, out, factory, resume, **kwargs)
     write_report([out], out, title=f"fltp run: {config.name or config.fl.strategy}")
     return result
+
+
+class _DataClients:
+    """Client ``partition_id`` of a data config, built where it is called (a Ray actor) and
+    picklable without the clients themselves."""
+
+    def __init__(self, data: DataConfig) -> None:
+        self.data = data
+        self._clients: list[ClientData] | None = None
+
+    def __call__(self, partition_id: int) -> ClientData:
+        if self._clients is None:
+            self._clients = list(build_data(self.data)[0])  # type: ignore[arg-type]
+        return self._clients[partition_id]
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {"data": self.data, "_clients": None}
+
+
+def _flower_simulation(config: ExperimentConfig, clients: Any, validation: list[Scene], out: Path, resume: bool) -> RunResult:
+    """The same run on Flower's simulation engine, one simulated SuperNode per client."""
+    try:
+        from .flower_app.models import model_spec
+        from .flower_app.simulation import simulate
+    except ImportError as exc:
+        raise RuntimeError("runtime = \"flower-simulation\" needs Flower: pip install 'fltp[flower]'") from exc
+    if hasattr(clients, "available"):
+        raise ValueError("runtime = \"flower-simulation\" runs on a fixed set of clients; use the inprocess runtime for live fleets")
+    spec = model_spec("hivt", **asdict(config.hivt_config()))
+    return simulate(num_clients=len(clients), config=config.fl, run_dir=out, model=spec,
+                    validation=validation or None, data=_DataClients(config.data), resume=resume)

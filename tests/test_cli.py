@@ -46,6 +46,7 @@ def test_overrides_parse_toml_values():
         ("model.preset=\"hivt65\"", "did you mean 'hivt64'"),
         ("fl.rounds", "expected key=value"),
         ("baseline=\"local\"", "baseline 'local'"),
+        ("runtime=\"flower-simulaton\"", "did you mean 'flower-simulation'"),
     ],
 )
 def test_bad_config_values_name_the_key(override, message):

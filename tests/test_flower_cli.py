@@ -1,0 +1,27 @@
+"""'fltp train' on Flower's simulation engine selects and trains as the in-process runtime does."""
+
+import pandas as pd
+import pytest
+
+pytest.importorskip("flwr")
+
+from test_cli import TINY  # noqa: E402
+
+from fltp.fl.cli import main  # noqa: E402
+
+
+def test_train_on_flower_simulation_matches_inprocess(tmp_path, monkeypatch):
+    monkeypatch.setenv("FLWR_TELEMETRY_ENABLED", "0")
+    monkeypatch.setenv("FLWR_HOME", str(tmp_path / "flwr-home"))
+    common = ["train", "--set", "fl.strategy=\"alfltp\"", "--set", "fl.seed=5"] + TINY
+    assert main(common + ["--out", str(tmp_path / "inproc")]) == 0
+    assert main(common + ["--set", "runtime=\"flower-simulation\"", "--out", str(tmp_path / "flower")]) == 0
+    a, b = (pd.read_csv(tmp_path / name / "rounds.csv") for name in ("inproc", "flower"))
+    assert a["selected"].tolist() == b["selected"].tolist()
+    assert a["candidates"].tolist() == b["candidates"].tolist()
+    assert a["val_min_fde"].round(4).tolist() == b["val_min_fde"].round(4).tolist()
+
+
+def test_baselines_refuse_the_flower_runtime(tmp_path):
+    assert main(["train", "--set", "runtime=\"flower-simulation\"", "--set", "baseline=\"local_only\"",
+                 "--out", str(tmp_path / "x")] + TINY) == 2
