@@ -1,0 +1,205 @@
+#!/usr/bin/env python
+"""Benchmark the co-simulation: bare libsumo stepping vs the same steps with a recording fleet.
+
+One run generates a large signalised grid with pedestrians, warms it up once until about
+2,000 vehicles drive, and saves SUMO's state. Then, ``--rounds`` times and alternating (so
+both see the same machine load), it loads that state and simulates the same ``--steps``:
+
+* bare: ``simulationStep`` only;
+* recording: a fleet of ``--egos`` egos (context subscriptions for vehicles and persons,
+  numpy recording, window cutting), with the windows set aside.
+
+The ratio of the medians is the recording overhead. The windows set aside are then turned
+into scenes in this one process (scenes per second per core), and one more run shows the
+fleet as the FL loop uses it, extracting in ``--workers`` processes. Usage::
+
+    tools/bench_cosim.py --json OUT.json [--egos 50] [--steps 300] [--rounds 3]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import tempfile
+import time
+from concurrent.futures import Future
+from pathlib import Path
+
+import torch
+
+PREROLL_STEPS = 60  # after loading the state, so egos have full windows when timing starts
+
+
+def _timed(fn) -> tuple[float, float]:
+    t, c = time.perf_counter(), time.process_time()
+    fn()
+    return time.perf_counter() - t, time.process_time() - c
+
+
+def bench_bare(scenario, seed: int, state: str, steps: int) -> dict:
+    from fltp.cosim.driver import SumoDriver
+
+    drv = SumoDriver(scenario, seed=seed, extra_args=("--load-state", state))
+    drv.start()
+    for _ in range(PREROLL_STEPS):
+        drv.step()
+    vehicles = drv.sumo.vehicle.getIDCount()
+
+    def run() -> None:
+        for _ in range(steps):
+            drv.step()
+
+    wall, cpu = _timed(run)
+    drv.close()
+    return {"wall_s": wall, "cpu_s": cpu, "vehicles": vehicles}
+
+
+def bench_fleet(
+    scenario_dir: str, seed: int, state: str, egos: int, steps: int, workers: int, collect: bool, breakdown: bool = False
+) -> dict:
+    from fltp.cosim.fleet import Fleet
+    from fltp.cosim.schema import FleetConfig
+
+    cfg = FleetConfig(scenario_dir, egos=egos, seed=seed, workers=workers, schedule=False,
+                      sumo_args=("--load-state", state))
+    fleet = Fleet(cfg)
+    fleet.start()
+    windows: list = []
+    if collect:
+        def submit(ws):  # set the windows aside: the recording cost alone
+            windows.extend(ws)
+            fut: Future = Future()
+            fut.set_result([])
+            return fut
+
+        fleet._extractor.submit = submit  # type: ignore[method-assign]
+    sumo = fleet.driver.sumo
+    cars = [v for v in sumo.vehicle.getIDList() if sumo.vehicle.getVehicleClass(v) == "passenger"]
+    fleet.equip(cars[:egos])
+    fleet.advance(PREROLL_STEPS * 0.1)
+    windows.clear()
+    active = len(fleet._recorder.active)
+    parts: dict[str, float] = {}
+    original_get = sumo.vehicle.getContextSubscriptionResults
+    if breakdown:  # CPU time per part; the wrappers cost a few microseconds per step
+        rec = fleet._recorder
+
+        def timed(name, fn):
+            parts[name] = 0.0
+
+            def wrapper(*a, **k):
+                c = time.process_time()
+                out = fn(*a, **k)
+                parts[name] += time.process_time() - c
+                return out
+
+            return wrapper
+
+        sumo.vehicle.getContextSubscriptionResults = timed("libsumo_results", sumo.vehicle.getContextSubscriptionResults)
+        rec.record = timed("record_total", rec.record)
+        rec.windows = timed("window_cutting", rec.windows)
+        fleet.driver.step = timed("sumo_step", fleet.driver.step)
+    holder = {}
+    wall, cpu = _timed(lambda: holder.update(u=fleet.advance(steps * 0.1)))
+    vehicles = fleet.num_vehicles
+    fleet.close()
+    if breakdown:
+        sumo.vehicle.getContextSubscriptionResults = original_get
+    return {"wall_s": wall, "cpu_s": cpu, "egos": active, "windows": windows,
+            "scenes": holder["u"].total_new_scenes, "vehicles_end": vehicles,
+            "parts_ms": {k: 1000 * v / steps for k, v in parts.items()}}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--json", required=True, help="write the results here")
+    ap.add_argument("--egos", type=int, default=50)
+    ap.add_argument("--steps", type=int, default=300, help="timed steps (0.1 s each) per run")
+    ap.add_argument("--rounds", type=int, default=3, help="alternating bare/recording runs")
+    ap.add_argument("--warmup", type=int, default=1800, help="steps before the saved state (fills the network)")
+    ap.add_argument("--demand", type=float, default=10.0, help="demand scale of the generated grid")
+    ap.add_argument("--size", type=int, default=10, help="grid junctions per side")
+    ap.add_argument("--workers", type=int, default=1, help="extraction processes in the full run (0: skip it)")
+    ap.add_argument("--seed", type=int, default=7)
+    args = ap.parse_args(argv)
+    torch.set_num_threads(1)
+
+    from fltp.cosim.driver import SumoDriver
+    from fltp.cosim.extract import windows_to_scenes
+    from fltp.cosim.fleet import lane_map_for
+    from fltp.scenarios.generate import generate
+
+    with tempfile.TemporaryDirectory(prefix="fltp-bench-") as tmp:
+        scen_dir = os.path.join(tmp, "bench")
+        scenario = generate("grid", args.seed, scen_dir, duration=900.0, demand=args.demand, size=args.size)
+        state = os.path.join(tmp, "state.xml.gz")
+        with SumoDriver(scenario, seed=args.seed) as drv:
+            for _ in range(args.warmup):
+                drv.step()
+            drv.sumo.simulation.saveState(state)
+        bare, rec = [], []
+        for _ in range(args.rounds):
+            bare.append(bench_bare(scenario, args.seed, state, args.steps))
+            rec.append(bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, workers=0, collect=True))
+        parts = bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, 0, True, breakdown=True)["parts_ms"]
+        full = None
+        if args.workers > 0:
+            full = bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, workers=args.workers, collect=False)
+        windows = rec[-1]["windows"]
+        lane_map = lane_map_for(scenario)
+        holder = {}
+        ext_wall, ext_cpu = _timed(lambda: holder.update(s=windows_to_scenes(windows, lane_map, scenario.label)))
+        scenes = holder["s"]
+
+    def med(runs: list[dict], key: str) -> float:
+        return statistics.median(r[key] for r in runs)
+
+    n = args.steps
+    result = {
+        "vehicles": bare[0]["vehicles"],
+        "vehicles_end": rec[-1]["vehicles_end"],
+        "egos": rec[-1]["egos"],
+        "steps": n,
+        "rounds": args.rounds,
+        "bare_step_ms": 1000 * med(bare, "wall_s") / n,
+        "recording_step_ms": 1000 * med(rec, "wall_s") / n,
+        "recording_overhead_ratio": med(rec, "wall_s") / med(bare, "wall_s"),
+        "recording_overhead_ratio_cpu": med(rec, "cpu_s") / med(bare, "cpu_s"),
+        "recording_overhead_ratios_per_round": [r["wall_s"] / b["wall_s"] for b, r in zip(bare, rec)],
+        "recording_breakdown_cpu_ms_per_step": {
+            "bare_sumo_step": 1000 * med(bare, "cpu_s") / n,
+            "sumo_step_with_subscriptions": parts["sumo_step"],
+            "libsumo_subscription_results_to_python": parts["libsumo_results"],
+            "fltp_recording_numpy": parts["record_total"] - parts["libsumo_results"],
+            "fltp_window_cutting": parts["window_cutting"],
+        },
+        "full_step_ms": 1000 * full["wall_s"] / n if full else None,
+        "full_overhead_ratio": full["wall_s"] / med(bare, "wall_s") if full else None,
+        "full_workers": args.workers,
+        "full_scenes": full["scenes"] if full else None,
+        "windows_recorded": len(windows),
+        "scene_extraction_per_s": len(scenes) / ext_cpu if ext_cpu > 0 else None,
+        "scene_extraction_per_s_wall": len(scenes) / ext_wall if ext_wall > 0 else None,
+        "extraction_scenes": len(scenes),
+        "mean_agents": sum(s.num_agents for s in scenes) / max(len(scenes), 1),
+        "mean_lane_vectors": sum(s.num_lanes for s in scenes) / max(len(scenes), 1),
+        "cpu_count": os.cpu_count(),
+        "load_average_1min": os.getloadavg()[0],
+        "note": (
+            "bare and recording alternate from one saved SUMO state; ratios are of the medians (wall "
+            "clock; *_cpu: this process's CPU time). recording = stepping + context subscriptions + numpy "
+            "recording + window cutting; scene extraction is timed separately in one process (per core: "
+            "CPU time); full = the fleet as the FL loop runs it, extracting in worker processes"
+        ),
+    }
+    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
