@@ -27,7 +27,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=float, required=True, help="simulated seconds")
     p.add_argument("--out", required=True, help="recording folder (one sub-folder per ego)")
     p.add_argument("--seed", type=int, default=0, help="SUMO and fleet seed (default 0)")
-    p.add_argument("--radius", type=float, default=100.0, help="sensing radius in m (default 100)")
+    p.add_argument("--radius", type=float, default=50.0, help="sensing radius in m (default 50)")
     p.add_argument("--stride", type=float, default=1.0, help="seconds between window starts (default 1)")
     p.add_argument("--noise", type=float, default=0.0, help="position noise std of other agents in m (default 0)")
     p.add_argument("--miss-rate", type=float, default=0.0, help="probability of missing an agent at a step (default 0)")

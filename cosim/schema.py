@@ -92,7 +92,7 @@ class FleetConfig:
     penetration: float | None = None
     seed: int = 0
     #: sensing radius of each ego (m): context subscriptions return everything within it
-    radius: float = 100.0
+    radius: float = 50.0
     #: seconds between the starts of consecutive windows of one ego
     stride: float = 1.0
     #: record persons (pedestrians) as well as vehicles

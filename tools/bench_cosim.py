@@ -58,12 +58,13 @@ def bench_bare(scenario, seed: int, state: str, steps: int) -> dict:
 
 
 def bench_fleet(
-    scenario_dir: str, seed: int, state: str, egos: int, steps: int, workers: int, collect: bool, breakdown: bool = False
+    scenario_dir: str, seed: int, state: str, egos: int, steps: int, workers: int, collect: bool, breakdown: bool = False,
+    radius: float = 50.0,
 ) -> dict:
     from fltp.cosim.fleet import Fleet
     from fltp.cosim.schema import FleetConfig
 
-    cfg = FleetConfig(scenario_dir, egos=egos, seed=seed, workers=workers, schedule=False,
+    cfg = FleetConfig(scenario_dir, egos=egos, seed=seed, workers=workers, schedule=False, radius=radius,
                       sumo_args=("--load-state", state))
     fleet = Fleet(cfg)
     fleet.start()
@@ -124,6 +125,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--size", type=int, default=10, help="grid junctions per side")
     ap.add_argument("--workers", type=int, default=1, help="extraction processes in the full run (0: skip it)")
     ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--radius", type=float, default=50.0, help="sensing radius of every ego (m)")
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
 
@@ -143,11 +145,11 @@ def main(argv: list[str] | None = None) -> int:
         bare, rec = [], []
         for _ in range(args.rounds):
             bare.append(bench_bare(scenario, args.seed, state, args.steps))
-            rec.append(bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, workers=0, collect=True))
-        parts = bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, 0, True, breakdown=True)["parts_ms"]
+            rec.append(bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, workers=0, collect=True, radius=args.radius))
+        parts = bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, 0, True, breakdown=True, radius=args.radius)["parts_ms"]
         full = None
         if args.workers > 0:
-            full = bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, workers=args.workers, collect=False)
+            full = bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, workers=args.workers, collect=False, radius=args.radius)
         windows = rec[-1]["windows"]
         lane_map = lane_map_for(scenario)
         holder = {}
@@ -162,6 +164,7 @@ def main(argv: list[str] | None = None) -> int:
         "vehicles": bare[0]["vehicles"],
         "vehicles_end": rec[-1]["vehicles_end"],
         "egos": rec[-1]["egos"],
+        "radius_m": args.radius,
         "steps": n,
         "rounds": args.rounds,
         "bare_step_ms": 1000 * med(bare, "wall_s") / n,
