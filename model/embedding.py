@@ -1,0 +1,279 @@
+"""HiVT's input embeddings and the small graph and dropout operations its blocks share.
+
+The embeddings keep HiVT's parameter layout (``embed.0.weight``, ``module_list.1.3.bias``,
+``aggr_embed.2.weight`` ...), so official checkpoints load unchanged, but they run in fewer
+kernels: :meth:`MultipleInputEmbedding.forward` accumulates the branch outputs in the matmuls
+(``addmm``) instead of stacking and summing them.
+
+The graph helpers work on flat edge lists: ``index`` is the target row of each edge (PyG's
+``edge_index[1]``), and a softmax over each target's incoming edges is taken as PyG's
+``softmax`` does (shift by the detached segment maximum, normalise with ``+ 1e-16``).
+
+Dropout on the CPU draws its masks from random bytes (exact drop probability, replayable from
+torch's seed) and keeps boolean masks for the backward pass; :func:`recompute` runs a block
+whose activations are cheaper to redo than to keep.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import Tensor, nn
+from torch.utils.checkpoint import checkpoint
+
+
+def init_weights(m: nn.Module) -> None:
+    """HiVT's initialisation: Xavier-uniform linear weights, zero biases, unit layer norms."""
+    if isinstance(m, nn.Linear):
+        nn.init.xavier_uniform_(m.weight)
+        if m.bias is not None:
+            nn.init.zeros_(m.bias)
+    elif isinstance(m, nn.LayerNorm):
+        nn.init.ones_(m.weight)
+        nn.init.zeros_(m.bias)
+    elif isinstance(m, nn.Embedding):
+        nn.init.normal_(m.weight, mean=0.0, std=0.02)
+
+
+def rotate(v: Tensor, cos: Tensor | None, sin: Tensor | None) -> Tensor:
+    """``v @ R`` for HiVT's ``R = [[cos, -sin], [sin, cos]]``, elementwise: [..., 2] -> [..., 2].
+
+    ``cos``/``sin`` broadcast against ``v[..., 0]``; ``None`` means no rotation.
+    """
+    if cos is None or sin is None:
+        return v
+    vx, vy = v[..., 0], v[..., 1]
+    return torch.stack((vx * cos + vy * sin, vy * cos - vx * sin), dim=-1)
+
+
+class _MaskedScale(torch.autograd.Function):
+    """``x * mask * scale`` that keeps only the boolean mask for the backward pass."""
+
+    @staticmethod
+    def forward(ctx, x: Tensor, mask: Tensor, scale: float) -> Tensor:  # type: ignore[override]
+        ctx.save_for_backward(mask)
+        ctx.scale = scale
+        return masked_scale(x, mask, scale)
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor, None, None]:  # type: ignore[override]
+        (mask,) = ctx.saved_tensors
+        return masked_scale(grad, mask, ctx.scale), None, None
+
+
+def masked_scale(x: Tensor, mask: Tensor, scale: float) -> Tensor:
+    """``x * mask * scale`` for a boolean ``mask`` (multiplying by its bytes is the fast path)."""
+    return (x * mask.view(torch.uint8)).mul_(scale)
+
+
+def keep_mask(x: Tensor, p: float) -> Tensor:
+    """Bernoulli(1 - p) keep mask shaped like ``x`` (bool).
+
+    On the CPU the draws are random bytes from a generator seeded by torch's generator (so
+    ``torch.manual_seed`` and recomputation replay them): a byte below ``floor(256 p)``
+    drops, above keeps, and the one boundary byte value drops with probability
+    ``frac(256 p)``, so each element drops with probability exactly p. About three times
+    faster than ``torch.rand`` and six times faster than ``bernoulli_``.
+    """
+    if x.device.type != "cpu":
+        return torch.rand(x.shape, device=x.device) >= p
+    seed = int(torch.randint(0, 2**62, (1,)))
+    rng = np.random.Generator(np.random.SFC64(seed))
+    draws = np.frombuffer(rng.bytes(x.numel()), dtype=np.uint8)
+    level = p * 256.0
+    boundary = int(level)
+    keep = draws > boundary
+    edge = np.flatnonzero(draws == boundary)
+    keep[edge] = rng.random(edge.size) >= level - boundary
+    return torch.from_numpy(keep).view(x.shape)
+
+
+def dropout(x: Tensor, p: float, training: bool) -> Tensor:
+    """``F.dropout`` with cheaper masks whose backward keeps a boolean mask rather than a float
+    one (CPU); on other devices the native fused kernel."""
+    if not training or p == 0.0:
+        return x
+    if x.device.type != "cpu":
+        return F.dropout(x, p, True)
+    return _MaskedScale.apply(x, keep_mask(x, p), 1.0 / (1.0 - p))
+
+
+def relu_dropout(x: Tensor, p: float, training: bool) -> Tensor:
+    """``dropout(relu(x))`` in one pass, keeping one boolean mask for the backward pass."""
+    if not training or p == 0.0:
+        return F.relu(x)
+    if x.device.type != "cpu":
+        return F.dropout(F.relu(x), p, True)
+    return _MaskedScale.apply(x, (x > 0) & keep_mask(x, p), 1.0 / (1.0 - p))
+
+
+def mlp_block(mlp: nn.Sequential, x: Tensor, training: bool) -> Tensor:
+    """HiVT's feed-forward ``Sequential(Linear, ReLU, Dropout, Linear, Dropout)``, with the
+    fused ReLU-dropout."""
+    lin1, _, drop1, lin2, drop2 = mlp
+    hidden = relu_dropout(lin1(x), drop1.p, training)
+    return dropout(lin2(hidden), drop2.p, training)
+
+
+def segment_softmax(src: Tensor, index: Tensor, num_segments: int) -> Tensor:
+    """Softmax of ``src`` [E, H] over the rows that share ``index`` [E] (one segment per target)."""
+    if src.shape[0] == 0:
+        return src
+    idx = index.unsqueeze(-1).expand_as(src)
+    seg_max = torch.full((num_segments, src.shape[1]), float("-inf"), dtype=src.dtype, device=src.device)
+    seg_max.scatter_reduce_(0, idx, src.detach(), reduce="amax", include_self=True)
+    out = (src - seg_max.index_select(0, index)).exp()
+    seg_sum = torch.zeros((num_segments, src.shape[1]), dtype=src.dtype, device=src.device)
+    seg_sum = seg_sum.index_add(0, index, out) + 1e-16
+    return out / seg_sum.index_select(0, index)
+
+
+class _EdgeAttention(torch.autograd.Function):
+    """The forward of :func:`edge_attention` with a hand-written backward that keeps only the
+    node queries, the edge keys/values, the attention weights and the dropout mask."""
+
+    @staticmethod
+    def forward(  # type: ignore[override]
+        ctx, query: Tensor, key: Tensor, value: Tensor, index: Tensor, num_heads: int, p_drop: float
+    ) -> Tensor:
+        e, d = key.shape
+        head_dim = d // num_heads
+        q = query.index_select(0, index)
+        score = (q * key).view(e, num_heads, head_dim).sum(dim=-1) / math.sqrt(head_dim)  # [E, H]
+        del q
+        alpha = segment_softmax(score, index, query.shape[0])
+        keep = keep_mask(alpha, p_drop) if p_drop > 0.0 else None
+        weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
+        msg = (value.view(e, num_heads, head_dim) * weights.unsqueeze(-1)).view(e, d)
+        ctx.save_for_backward(query, key, value, index, alpha, keep)
+        ctx.num_heads, ctx.p_drop = num_heads, p_drop
+        return torch.zeros_like(query).index_add_(0, index, msg)
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor, Tensor, Tensor, None, None, None]:  # type: ignore[override]
+        query, key, value, index, alpha, keep = ctx.saved_tensors
+        e, d = key.shape
+        h = ctx.num_heads
+        head_dim = d // h
+        weights = masked_scale(alpha, keep, 1.0 / (1.0 - ctx.p_drop)) if keep is not None else alpha
+        g = grad.index_select(0, index).view(e, h, head_dim)
+        grad_value = (g * weights.unsqueeze(-1)).view(e, d)
+        grad_weights = (g * value.view(e, h, head_dim)).sum(dim=-1)  # [E, H]
+        del g
+        if keep is not None:
+            grad_weights = masked_scale(grad_weights, keep, 1.0 / (1.0 - ctx.p_drop))
+        # softmax backward within each target's edges: alpha * (g - sum_edges(alpha * g))
+        t = alpha * grad_weights
+        seg = torch.zeros((query.shape[0], h), dtype=t.dtype, device=t.device).index_add_(0, index, t)
+        grad_score = (t - alpha * seg.index_select(0, index)).div_(math.sqrt(head_dim)).unsqueeze(-1)
+        q = query.index_select(0, index).view(e, h, head_dim)
+        grad_key = (q * grad_score).view(e, d)
+        del q
+        grad_query = torch.zeros_like(query).index_add_(0, index, (key.view(e, h, head_dim) * grad_score).view(e, d))
+        return grad_query, grad_key, grad_value, None, None, None
+
+
+def edge_attention(
+    query: Tensor,
+    key: Tensor,
+    value: Tensor,
+    index: Tensor,
+    num_heads: int,
+    p_drop: float,
+    training: bool,
+) -> Tensor:
+    """HiVT's graph attention: per-head dot products of each target's query with its edges' keys,
+    a softmax over the target's edges, dropout on the weights, and the weighted sum of the
+    edges' values.
+
+    query [R, D] per target row, key/value [E, D], index [E] target rows -> [R, D]; targets
+    without edges get zeros.
+    """
+    return _EdgeAttention.apply(query, key, value, index, num_heads, p_drop if training else 0.0)
+
+
+
+
+def group_chunks(counts: Sequence[int], limit: int) -> list[tuple[int, int]]:
+    """Split consecutive groups (of ``counts[g]`` edges each) into runs of about ``limit``
+    edges: [(first group, end group)], every group in exactly one run."""
+    chunks, start, total = [], 0, 0
+    for g, c in enumerate(counts):
+        if total and total + c > limit:
+            chunks.append((start, g))
+            start, total = g, 0
+        total += c
+    if start < len(counts):
+        chunks.append((start, len(counts)))
+    return chunks
+
+
+def recompute(fn: Callable[..., Tensor], *args: Tensor) -> Tensor:
+    """``fn(*args)``, its intermediate tensors recomputed in the backward pass instead of
+    kept (same random numbers, so dropout masks repeat)."""
+    if torch.is_grad_enabled():
+        return checkpoint(fn, *args, use_reentrant=False)
+    return fn(*args)
+
+
+class SingleInputEmbedding(nn.Module):
+    """HiVT's ``SingleInputEmbedding``: Linear-LN-ReLU-Linear-LN-ReLU-Linear-LN."""
+
+    def __init__(self, in_channel: int, out_channel: int) -> None:
+        super().__init__()
+        self.embed = nn.Sequential(
+            nn.Linear(in_channel, out_channel),
+            nn.LayerNorm(out_channel),
+            nn.ReLU(inplace=True),
+            nn.Linear(out_channel, out_channel),
+            nn.LayerNorm(out_channel),
+            nn.ReLU(inplace=True),
+            nn.Linear(out_channel, out_channel),
+            nn.LayerNorm(out_channel),
+        )
+        self.apply(init_weights)
+
+    def forward(self, x: Tensor) -> Tensor:
+        return self.embed(x)
+
+
+class MultipleInputEmbedding(nn.Module):
+    """HiVT's ``MultipleInputEmbedding``: one Linear-LN-ReLU-Linear branch per continuous input,
+    the branch outputs (and any categorical embeddings) summed, then LN-ReLU-Linear-LN."""
+
+    def __init__(self, in_channels: Sequence[int], out_channel: int) -> None:
+        super().__init__()
+        self.module_list = nn.ModuleList(
+            [
+                nn.Sequential(
+                    nn.Linear(in_channel, out_channel),
+                    nn.LayerNorm(out_channel),
+                    nn.ReLU(inplace=True),
+                    nn.Linear(out_channel, out_channel),
+                )
+                for in_channel in in_channels
+            ]
+        )
+        self.aggr_embed = nn.Sequential(
+            nn.LayerNorm(out_channel),
+            nn.ReLU(inplace=True),
+            nn.Linear(out_channel, out_channel),
+            nn.LayerNorm(out_channel),
+        )
+        self.apply(init_weights)
+
+    def forward(self, continuous_inputs: Sequence[Tensor], categorical: Tensor | None = None) -> Tensor:
+        """continuous_inputs: one [..., C_i] per branch; categorical: [..., D] summed categorical
+        embeddings (or None) -> [..., D]."""
+        out: Tensor | None = categorical
+        for branch, x in zip(self.module_list, continuous_inputs):
+            lin0, norm, _, lin1 = branch
+            hidden = F.relu(norm(lin0(x)))
+            # accumulate the branch sum in the matmul: out + hidden @ W^T (+ b)
+            out = lin1(hidden) if out is None else torch.addmm(out + lin1.bias, hidden, lin1.weight.t())
+        assert out is not None
+        return self.aggr_embed(out)

@@ -1,0 +1,463 @@
+"""HiVT's local encoder: agent-agent attention at every observed step, a temporal transformer
+over each agent's steps, then agent-lane attention; all steps and scenes at once.
+
+The mathematics is the official ``LocalEncoder``'s (same parameters, same names). Where the
+official code loops over the 20 steps and projects gathered edge rows, this one
+
+* builds the agent-agent edges of all steps in one go: every ordered pair of agents in a
+  scene (HiVT's ``permutations``), kept at step ``t`` when both ends are unpadded there
+  (``subgraph``) and closer than ``local_radius`` (``DistanceDropEdge``);
+* projects queries per node and gathers them to edges; only the neighbour embeddings, which
+  depend on the edge, are computed per edge;
+* looks lane categories up per lane and gathers them to edges;
+* processes the edges in chunks of whole targets (steps for agent-agent, agents for
+  agent-lane) whose activations are recomputed in the backward pass rather than kept: the
+  per-edge tensors outnumber everything else by far;
+* runs the temporal transformer with fused causal attention (and, in training on the CPU, an
+  attention with dropout that keeps only the weights and a boolean mask), and its last layer
+  only for the class token, the one row the encoder returns;
+* rotates with elementwise cos/sin rather than batched 2x2 matmuls.
+
+Node rows are step-major: row ``t * N + n`` is agent ``n`` at step ``t``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import Tensor, nn
+
+from .embedding import (
+    MultipleInputEmbedding,
+    SingleInputEmbedding,
+    dropout,
+    edge_attention,
+    group_chunks,
+    init_weights,
+    keep_mask,
+    masked_scale,
+    mlp_block,
+    recompute,
+    relu_dropout,
+    rotate,
+)
+
+
+@dataclass(frozen=True)
+class LocalInputs:
+    """What the local encoder reads, taken from a :class:`~fltp.model.scene.SceneBatch`."""
+
+    x: Tensor  # [N, T, 2] step-to-step displacements (HiVT's x)
+    positions: Tensor  # [N, T, 2] positions at the observed steps
+    padding_mask: Tensor  # [N, T]
+    bos_mask: Tensor  # [N, T]
+    cos: Tensor | None  # [N] cos of the agents' headings (None: no rotation)
+    sin: Tensor | None  # [N]
+    pair_src: Tensor  # [P] all ordered agent pairs within each scene: source rows
+    pair_dst: Tensor  # [P] target rows
+    lane_vectors: Tensor  # [L, 2]
+    lane_categorical_index: Tensor  # [3, L] is_intersection, turn_direction, traffic_control
+    lane_edge_lane: Tensor  # [E] lane rows of the lane-agent edges
+    lane_edge_agent: Tensor  # [E] agent rows
+    lane_edge_vectors: Tensor  # [E, 2] lane start minus the agent's current position
+
+
+def scene_pairs(agent_ptr: Tensor) -> tuple[Tensor, Tensor]:
+    """All ordered pairs of distinct agents within each scene, in ``itertools.permutations``
+    order (source-major), as HiVT's ``edge_index``: (source rows [P], target rows [P])."""
+    device = agent_ptr.device
+    counts = agent_ptr[1:] - agent_ptr[:-1]  # [S]
+    num_agents = int(agent_ptr[-1])
+    scene_start = torch.repeat_interleave(agent_ptr[:-1], counts, output_size=num_agents)  # [N]
+    degree = torch.repeat_interleave(counts - 1, counts, output_size=num_agents).clamp(min=0)  # [N]
+    num_pairs = int((counts * (counts - 1)).sum())
+    agents = torch.arange(num_agents, device=device)
+    src = torch.repeat_interleave(agents, degree, output_size=num_pairs)
+    first = torch.cumsum(degree, 0) - degree  # first pair row of each source
+    rank = torch.arange(num_pairs, device=device) - first[src]  # 0 .. n-2 within the source
+    local_src = (agents - scene_start)[src]
+    dst = scene_start[src] + rank + (rank >= local_src).long()
+    return src, dst
+
+
+class AAEncoder(nn.Module):
+    """Agent-agent attention at each observed step (HiVT's ``AAEncoder``), all steps at once."""
+
+    edge_chunk_size = 16384  # edges per recomputed chunk (whole steps)
+
+    def __init__(
+        self,
+        historical_steps: int,
+        node_dim: int,
+        edge_dim: int,
+        embed_dim: int,
+        num_heads: int = 8,
+        dropout: float = 0.1,
+        local_radius: float = 50.0,
+    ) -> None:
+        super().__init__()
+        self.historical_steps = historical_steps
+        self.embed_dim = embed_dim
+        self.num_heads = num_heads
+        self.dropout = dropout
+        self.local_radius = local_radius
+
+        self.center_embed = SingleInputEmbedding(in_channel=node_dim, out_channel=embed_dim)
+        self.nbr_embed = MultipleInputEmbedding(in_channels=[node_dim, edge_dim], out_channel=embed_dim)
+        self.lin_q = nn.Linear(embed_dim, embed_dim)
+        self.lin_k = nn.Linear(embed_dim, embed_dim)
+        self.lin_v = nn.Linear(embed_dim, embed_dim)
+        self.lin_self = nn.Linear(embed_dim, embed_dim)
+        self.attn_drop = nn.Dropout(dropout)
+        self.lin_ih = nn.Linear(embed_dim, embed_dim)
+        self.lin_hh = nn.Linear(embed_dim, embed_dim)
+        self.out_proj = nn.Linear(embed_dim, embed_dim)
+        self.proj_drop = nn.Dropout(dropout)
+        self.norm1 = nn.LayerNorm(embed_dim)
+        self.norm2 = nn.LayerNorm(embed_dim)
+        self.mlp = nn.Sequential(
+            nn.Linear(embed_dim, embed_dim * 4),
+            nn.ReLU(inplace=True),
+            nn.Dropout(dropout),
+            nn.Linear(embed_dim * 4, embed_dim),
+            nn.Dropout(dropout),
+        )
+        self.bos_token = nn.Parameter(torch.empty(historical_steps, embed_dim))
+        nn.init.normal_(self.bos_token, mean=0.0, std=0.02)
+        self.apply(init_weights)
+
+    def step_edges(self, inp: LocalInputs) -> tuple[Tensor, Tensor, Tensor]:
+        """The agent-agent edges of every step: flat (source row, target row) in step-major
+        node rows, and the source-minus-target position [E, 2] at that step."""
+        t_steps = self.historical_steps
+        n = inp.x.shape[0]
+        pad = inp.padding_mask.t()  # [T, N]
+        keep = ~pad[:, inp.pair_src] & ~pad[:, inp.pair_dst]  # [T, P]  (HiVT's subgraph)
+        step, pair = keep.nonzero(as_tuple=True)
+        src = step * n + inp.pair_src[pair]
+        dst = step * n + inp.pair_dst[pair]
+        pos = inp.positions.transpose(0, 1).reshape(t_steps * n, 2)
+        rel = pos[src] - pos[dst]
+        near = torch.linalg.vector_norm(rel, dim=-1) < self.local_radius  # DistanceDropEdge
+        return src[near], dst[near], rel[near]
+
+    def forward(self, inp: LocalInputs) -> Tensor:
+        """-> [T, N, D] per-step agent embeddings."""
+        t_steps = self.historical_steps
+        n = inp.x.shape[0]
+        x = inp.x.transpose(0, 1)  # [T, N, 2]
+        x_in = rotate(x, inp.cos, inp.sin) if inp.cos is not None else x
+        center = recompute(self.center_embed, x_in)  # cheap to redo, costly to keep
+        center = torch.where(inp.bos_mask.t().unsqueeze(-1), self.bos_token.unsqueeze(-2), center)
+        center = center.reshape(t_steps * n, self.embed_dim)  # [T*N, D]
+
+        src, dst, rel = self.step_edges(inp)  # step-major: step t's edges target rows [tN, (t+1)N)
+        x_src = x.reshape(t_steps * n, 2).index_select(0, src)
+        if inp.cos is not None:
+            agent = dst % n
+            c, s = inp.cos.index_select(0, agent), inp.sin.index_select(0, agent)
+            x_src, rel = rotate(x_src, c, s), rotate(rel, c, s)
+        x_src, rel = x_src.contiguous(), rel.contiguous()  # [E, 2] each, no gradient
+
+        h = self.norm1(center)
+        query = self.lin_q(h)
+        counts = torch.bincount(dst // n, minlength=t_steps).tolist()
+        bounds = [0] + torch.tensor(counts).cumsum(0).tolist()
+        parts = []
+        for t0, t1 in group_chunks(counts, self.edge_chunk_size):
+            e0, e1 = bounds[t0], bounds[t1]
+            parts.append(
+                recompute(
+                    self._attend, x_src[e0:e1], rel[e0:e1], dst[e0:e1] - t0 * n, query[t0 * n : t1 * n]
+                )
+            )
+        aggr = torch.cat(parts) if parts else torch.zeros_like(query)
+        gate = torch.sigmoid(self.lin_ih(aggr) + self.lin_hh(h))
+        update = aggr + gate * (self.lin_self(h) - aggr)
+        center = center + dropout(self.out_proj(update), self.proj_drop.p, self.training)
+        center = center + mlp_block(self.mlp, self.norm2(center), self.training)
+        return center.view(t_steps, n, self.embed_dim)
+
+    def _attend(self, x_src: Tensor, rel: Tensor, index: Tensor, query: Tensor) -> Tensor:
+        """One chunk of edges: neighbour embeddings, keys/values, attention into the chunk's
+        target rows. x_src/rel [E, 2] (in the target's frame), index [E] rows of ``query``
+        [R, D] -> [R, D]."""
+        nbr = self.nbr_embed([x_src, rel])
+        key, value = self.lin_k(nbr), self.lin_v(nbr)
+        return edge_attention(query, key, value, index, self.num_heads, self.attn_drop.p, self.training)
+
+
+class _DropoutAttention(torch.autograd.Function):
+    """softmax(q k^T * scale + mask) with dropout on the weights, times v; keeps the weights
+    and a boolean mask for the backward pass (the CPU's fused attention has no dropout)."""
+
+    @staticmethod
+    def forward(ctx, q: Tensor, k: Tensor, v: Tensor, mask: Tensor | None, p: float) -> Tensor:  # type: ignore[override]
+        scale = q.shape[-1] ** -0.5
+        scores = torch.matmul(q, k.transpose(-2, -1)).mul_(scale)
+        if mask is not None:
+            scores.add_(mask)
+        weights = torch.softmax(scores, dim=-1)
+        keep = keep_mask(weights, p)
+        ctx.save_for_backward(q, k, v, weights, keep)
+        ctx.scale, ctx.keep_scale = scale, 1.0 / (1.0 - p)
+        return torch.matmul(masked_scale(weights, keep, ctx.keep_scale), v)
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor, Tensor, Tensor, None, None]:  # type: ignore[override]
+        q, k, v, weights, keep = ctx.saved_tensors
+        dropped = masked_scale(weights, keep, ctx.keep_scale)
+        grad_v = torch.matmul(dropped.transpose(-2, -1), grad)
+        grad_w = masked_scale(torch.matmul(grad, v.transpose(-2, -1)), keep, ctx.keep_scale)
+        grad_s = weights * (grad_w - (grad_w * weights).sum(dim=-1, keepdim=True))
+        grad_s.mul_(ctx.scale)
+        return torch.matmul(grad_s, k), torch.matmul(grad_s.transpose(-2, -1), q), grad_v, None, None
+
+
+class _SelfAttention(nn.Module):
+    """The parameters of ``nn.MultiheadAttention`` (packed q/k/v projection, output
+    projection), applied with fused scaled-dot-product attention."""
+
+    def __init__(self, embed_dim: int, num_heads: int, dropout: float) -> None:
+        super().__init__()
+        self.embed_dim = embed_dim
+        self.num_heads = num_heads
+        self.dropout = dropout
+        self.in_proj_weight = nn.Parameter(torch.empty(3 * embed_dim, embed_dim))
+        self.in_proj_bias = nn.Parameter(torch.empty(3 * embed_dim))
+        self.out_proj = nn.Linear(embed_dim, embed_dim)
+        bound = (6.0 / (2 * embed_dim)) ** 0.5
+        nn.init.uniform_(self.in_proj_weight, -bound, bound)
+        nn.init.zeros_(self.in_proj_bias)
+        nn.init.xavier_uniform_(self.out_proj.weight)
+        nn.init.zeros_(self.out_proj.bias)
+
+    def _heads(self, x: Tensor) -> Tensor:
+        b, length, _ = x.shape
+        return x.view(b, length, self.num_heads, -1).transpose(1, 2)  # [B, H, L, d]
+
+    def _attend(self, q: Tensor, k: Tensor, v: Tensor, causal: bool) -> Tensor:
+        q, k, v = self._heads(q), self._heads(k), self._heads(v)
+        if self.training and self.dropout > 0.0 and q.device.type == "cpu":
+            length = k.shape[-2]
+            mask = None
+            if causal:
+                mask = torch.full((length, length), float("-inf"), device=q.device).triu_(1)
+            return _DropoutAttention.apply(q, k, v, mask, self.dropout)
+        p = self.dropout if self.training else 0.0
+        return F.scaled_dot_product_attention(q, k, v, dropout_p=p, is_causal=causal)
+
+    def forward(self, x: Tensor, last_only: bool = False) -> Tensor:
+        """x [B, L, D] -> [B, L, D] with causal attention, or [B, 1, D] for the last row only
+        (which attends to every row, as causal attention lets it)."""
+        d = self.embed_dim
+        if last_only:
+            q = F.linear(x[:, -1:], self.in_proj_weight[:d], self.in_proj_bias[:d])
+            k, v = F.linear(x, self.in_proj_weight[d:], self.in_proj_bias[d:]).split(d, dim=-1)
+            out = self._attend(q, k, v, causal=False)
+        else:
+            q, k, v = F.linear(x, self.in_proj_weight, self.in_proj_bias).split(d, dim=-1)
+            out = self._attend(q, k, v, causal=True)
+        b, _, length, _ = out.shape
+        return self.out_proj(out.transpose(1, 2).reshape(b, length, d))
+
+
+class TemporalEncoderLayer(nn.Module):
+    """A pre-norm transformer layer (HiVT's ``TemporalEncoderLayer``)."""
+
+    def __init__(self, embed_dim: int, num_heads: int = 8, dropout: float = 0.1) -> None:
+        super().__init__()
+        self.self_attn = _SelfAttention(embed_dim, num_heads, dropout)
+        self.linear1 = nn.Linear(embed_dim, embed_dim * 4)
+        self.dropout = nn.Dropout(dropout)
+        self.linear2 = nn.Linear(embed_dim * 4, embed_dim)
+        self.norm1 = nn.LayerNorm(embed_dim)
+        self.norm2 = nn.LayerNorm(embed_dim)
+        self.dropout1 = nn.Dropout(dropout)
+        self.dropout2 = nn.Dropout(dropout)
+
+    def forward(self, x: Tensor, last_only: bool = False) -> Tensor:
+        """x [B, L, D] -> [B, L, D], or [B, 1, D] (the last row) when ``last_only``."""
+        train = self.training
+        attn = dropout(self.self_attn(self.norm1(x), last_only=last_only), self.dropout1.p, train)
+        x = (x[:, -1:] if last_only else x) + attn
+        hidden = relu_dropout(self.linear1(self.norm2(x)), self.dropout.p, train)
+        return x + dropout(self.linear2(hidden), self.dropout2.p, train)
+
+
+class _TransformerStack(nn.Module):
+    """``layers`` then a final ``norm``: the layout of ``nn.TransformerEncoder``."""
+
+    def __init__(self, embed_dim: int, num_heads: int, dropout: float, num_layers: int) -> None:
+        super().__init__()
+        self.layers = nn.ModuleList(
+            [TemporalEncoderLayer(embed_dim, num_heads, dropout) for _ in range(num_layers)]
+        )
+        self.norm = nn.LayerNorm(embed_dim)
+
+    def forward(self, x: Tensor) -> Tensor:
+        """x [B, L, D] -> [B, D], the last row's output."""
+        for i, layer in enumerate(self.layers):
+            x = layer(x, last_only=i == len(self.layers) - 1)
+        return self.norm(x[:, -1])
+
+
+class TemporalEncoder(nn.Module):
+    """HiVT's ``TemporalEncoder``: padded steps replaced by learnt tokens, a class token
+    appended, positional embeddings added, causal attention; returns the class token."""
+
+    def __init__(
+        self, historical_steps: int, embed_dim: int, num_heads: int = 8, num_layers: int = 4, dropout: float = 0.1
+    ) -> None:
+        super().__init__()
+        self.transformer_encoder = _TransformerStack(embed_dim, num_heads, dropout, num_layers)
+        self.padding_token = nn.Parameter(torch.empty(historical_steps, 1, embed_dim))
+        self.cls_token = nn.Parameter(torch.empty(1, 1, embed_dim))
+        self.pos_embed = nn.Parameter(torch.empty(historical_steps + 1, 1, embed_dim))
+        # kept for checkpoint compatibility; the attention is causal by construction
+        self.register_buffer("attn_mask", self.generate_square_subsequent_mask(historical_steps + 1))
+        nn.init.normal_(self.padding_token, mean=0.0, std=0.02)
+        nn.init.normal_(self.cls_token, mean=0.0, std=0.02)
+        nn.init.normal_(self.pos_embed, mean=0.0, std=0.02)
+        self.apply(init_weights)
+
+    def forward(self, x: Tensor, padding_mask: Tensor) -> Tensor:
+        """x [T, N, D], padding_mask [N, T] -> [N, D]."""
+        x = torch.where(padding_mask.t().unsqueeze(-1), self.padding_token, x)
+        x = torch.cat((x, self.cls_token.expand(-1, x.shape[1], -1)), dim=0) + self.pos_embed
+        return self.transformer_encoder(x.transpose(0, 1))
+
+    @staticmethod
+    def generate_square_subsequent_mask(seq_len: int) -> Tensor:
+        """[L, L] 0 on and below the diagonal, -inf above."""
+        return torch.full((seq_len, seq_len), float("-inf")).triu(1)
+
+
+class ALEncoder(nn.Module):
+    """Agent-lane attention (HiVT's ``ALEncoder``)."""
+
+    edge_chunk_size = 16384  # edges per recomputed chunk (whole agents)
+
+    def __init__(
+        self, node_dim: int, edge_dim: int, embed_dim: int, num_heads: int = 8, dropout: float = 0.1
+    ) -> None:
+        super().__init__()
+        self.embed_dim = embed_dim
+        self.num_heads = num_heads
+
+        self.lane_embed = MultipleInputEmbedding(in_channels=[node_dim, edge_dim], out_channel=embed_dim)
+        self.lin_q = nn.Linear(embed_dim, embed_dim)
+        self.lin_k = nn.Linear(embed_dim, embed_dim)
+        self.lin_v = nn.Linear(embed_dim, embed_dim)
+        self.lin_self = nn.Linear(embed_dim, embed_dim)
+        self.attn_drop = nn.Dropout(dropout)
+        self.lin_ih = nn.Linear(embed_dim, embed_dim)
+        self.lin_hh = nn.Linear(embed_dim, embed_dim)
+        self.out_proj = nn.Linear(embed_dim, embed_dim)
+        self.proj_drop = nn.Dropout(dropout)
+        self.norm1 = nn.LayerNorm(embed_dim)
+        self.norm2 = nn.LayerNorm(embed_dim)
+        self.mlp = nn.Sequential(
+            nn.Linear(embed_dim, embed_dim * 4),
+            nn.ReLU(inplace=True),
+            nn.Dropout(dropout),
+            nn.Linear(embed_dim * 4, embed_dim),
+            nn.Dropout(dropout),
+        )
+        self.is_intersection_embed = nn.Parameter(torch.empty(2, embed_dim))
+        self.turn_direction_embed = nn.Parameter(torch.empty(3, embed_dim))
+        self.traffic_control_embed = nn.Parameter(torch.empty(2, embed_dim))
+        nn.init.normal_(self.is_intersection_embed, mean=0.0, std=0.02)
+        nn.init.normal_(self.turn_direction_embed, mean=0.0, std=0.02)
+        nn.init.normal_(self.traffic_control_embed, mean=0.0, std=0.02)
+        self.apply(init_weights)
+
+    def forward(self, x_actor: Tensor, inp: LocalInputs, radius: float) -> Tensor:
+        """x_actor [N, D] -> [N, D]."""
+        n = x_actor.shape[0]
+        lane, agent, rel = inp.lane_edge_lane, inp.lane_edge_agent, inp.lane_edge_vectors
+        near = torch.linalg.vector_norm(rel, dim=-1) < radius  # DistanceDropEdge
+        order = torch.argsort(agent[near], stable=True)  # group each agent's edges
+        lane, agent, rel = lane[near][order], agent[near][order], rel[near][order]
+        vectors = inp.lane_vectors.index_select(0, lane)
+        if inp.cos is not None:
+            c, s = inp.cos.index_select(0, agent), inp.sin.index_select(0, agent)
+            vectors, rel = rotate(vectors, c, s), rotate(rel, c, s)
+        vectors, rel = vectors.contiguous(), rel.contiguous()  # [E, 2] each, no gradient
+        cats = inp.lane_categorical_index
+        categorical = (
+            F.embedding(cats[0], self.is_intersection_embed)
+            + F.embedding(cats[1], self.turn_direction_embed)
+            + F.embedding(cats[2], self.traffic_control_embed)
+        )  # [L, D], per lane
+
+        h = self.norm1(x_actor)
+        query = self.lin_q(h)
+        counts = torch.bincount(agent, minlength=n).tolist()
+        bounds = [0] + torch.tensor(counts).cumsum(0).tolist()
+        parts = []
+        for a0, a1 in group_chunks(counts, self.edge_chunk_size):
+            e0, e1 = bounds[a0], bounds[a1]
+            parts.append(
+                recompute(
+                    self._attend, vectors[e0:e1], rel[e0:e1], lane[e0:e1], agent[e0:e1] - a0, categorical, query[a0:a1]
+                )
+            )
+        aggr = torch.cat(parts) if parts else torch.zeros_like(query)
+        gate = torch.sigmoid(self.lin_ih(aggr) + self.lin_hh(h))
+        update = aggr + gate * (self.lin_self(h) - aggr)
+        x_actor = x_actor + dropout(self.out_proj(update), self.proj_drop.p, self.training)
+        return x_actor + mlp_block(self.mlp, self.norm2(x_actor), self.training)
+
+    def _attend(
+        self, vectors: Tensor, rel: Tensor, lane: Tensor, index: Tensor, categorical: Tensor, query: Tensor
+    ) -> Tensor:
+        """One chunk of lane-agent edges -> [R, D] for the chunk's agents (rows of ``query``)."""
+        x_lane = self.lane_embed([vectors, rel], categorical.index_select(0, lane))
+        key, value = self.lin_k(x_lane), self.lin_v(x_lane)
+        return edge_attention(query, key, value, index, self.num_heads, self.attn_drop.p, self.training)
+
+
+class LocalEncoder(nn.Module):
+    """HiVT's ``LocalEncoder``: [N] agents' local context embeddings [N, D]."""
+
+    def __init__(
+        self,
+        historical_steps: int,
+        node_dim: int,
+        edge_dim: int,
+        embed_dim: int,
+        num_heads: int = 8,
+        dropout: float = 0.1,
+        num_temporal_layers: int = 4,
+        local_radius: float = 50.0,
+    ) -> None:
+        super().__init__()
+        self.historical_steps = historical_steps
+        self.local_radius = local_radius
+        self.aa_encoder = AAEncoder(
+            historical_steps=historical_steps,
+            node_dim=node_dim,
+            edge_dim=edge_dim,
+            embed_dim=embed_dim,
+            num_heads=num_heads,
+            dropout=dropout,
+            local_radius=local_radius,
+        )
+        self.temporal_encoder = TemporalEncoder(
+            historical_steps=historical_steps,
+            embed_dim=embed_dim,
+            num_heads=num_heads,
+            dropout=dropout,
+            num_layers=num_temporal_layers,
+        )
+        self.al_encoder = ALEncoder(
+            node_dim=node_dim, edge_dim=edge_dim, embed_dim=embed_dim, num_heads=num_heads, dropout=dropout
+        )
+
+    def forward(self, inp: LocalInputs) -> Tensor:
+        out = self.aa_encoder(inp)  # [T, N, D]
+        out = self.temporal_encoder(out, inp.padding_mask)  # [N, D]
+        return self.al_encoder(out, inp, self.local_radius)

@@ -1,0 +1,313 @@
+"""HiVT: equality with the official implementation, shapes, masks, invariances, modes."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from fltp.model import Lane, Scene, collate, scene_from_world, synthetic_scene, synthetic_scenes
+from fltp.model.hivt import HiVT, HiVTConfig
+from fltp.model.local_encoder import scene_pairs
+from fltp.model.losses import hivt_loss
+
+DATA = Path(__file__).parent / "data"
+TINY = HiVTConfig(embed_dim=16, num_heads=4, num_temporal_layers=2, num_global_layers=1)
+DEVICES = ["cpu"] + (["cuda"] if torch.cuda.is_available() else [])
+
+
+def _golden(name: str) -> tuple[HiVT, dict]:
+    record = torch.load(DATA / f"hivt_golden_{name}.pt", weights_only=False)
+    assert record["format"] == "fltp-hivt-golden/1"
+    model = HiVT(HiVTConfig(**record["config"]))
+    model.load_state_dict({k: v.float() for k, v in record["state_dict"].items()}, strict=True)
+    return model.eval(), record
+
+
+@pytest.mark.parametrize("name", ["small", "norotate", "hivt64"])
+@pytest.mark.parametrize("device", DEVICES)
+def test_matches_official_outputs(name: str, device: str) -> None:
+    model, record = _golden(name)
+    model.to(device)
+    batch = collate([Scene(**s) for s in record["scenes"]]).to(device)
+    with torch.no_grad():
+        pred = model(batch)
+    for field in ("loc", "scale", "pi"):
+        got, want = getattr(pred, field).cpu(), record[field]
+        assert got.shape == want.shape, field
+        diff = (got - want).abs().max().item()
+        assert diff <= 1e-5, f"{name} {field}: max abs difference {diff:.3g} from the official HiVT"
+
+
+def test_matches_official_gradients() -> None:
+    model, record = _golden("small")
+    batch = collate([Scene(**s) for s in record["scenes"]])
+    pred = model(batch)
+    coef = record["coef"]
+    objective = (pred.loc * coef["loc"]).sum() + (pred.scale * coef["scale"]).sum() + (pred.pi * coef["pi"]).sum()
+    objective.backward()
+    grads = dict(model.named_parameters())
+    assert set(grads) == set(record["grads"])
+    for key, want in record["grads"].items():
+        got, want = grads[key].grad, want.float()
+        # the reference is stored in float16: compare to its precision
+        err = (got - want).abs().max().item()
+        assert err <= 2e-3 * want.abs().max().item() + 1e-4, f"gradient of {key}: max error {err:.3g}"
+
+
+def test_shapes_and_positive_scales(scenes: list[Scene]) -> None:
+    torch.manual_seed(0)
+    cfg = HiVTConfig(embed_dim=16, num_heads=4, num_temporal_layers=1, num_global_layers=1, num_modes=4)
+    batch = collate(scenes)
+    pred = HiVT(cfg).eval()(batch)
+    n = batch.num_agents
+    assert pred.loc.shape == (4, n, 30, 2) and pred.scale.shape == (4, n, 30, 2)
+    assert pred.pi.shape == (n, 4)
+    assert bool((pred.scale >= cfg.min_scale).all())
+    assert bool(torch.isfinite(pred.loc).all() and torch.isfinite(pred.pi).all())
+
+
+def test_forward_leaves_batch_untouched(scenes: list[Scene]) -> None:
+    batch = collate(scenes[:3])
+    before = {k: v.clone() for k, v in vars(batch).items() if isinstance(v, torch.Tensor)}
+    HiVT(TINY).train()(batch).loc.sum().backward()
+    for k, v in vars(batch).items():
+        if isinstance(v, torch.Tensor):
+            assert torch.equal(v, before[k]), k
+
+
+def test_scene_pairs_are_permutations() -> None:
+    ptr = torch.tensor([0, 3, 4, 6])
+    src, dst = scene_pairs(ptr)
+    want = [(0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1), (4, 5), (5, 4)]
+    assert list(zip(src.tolist(), dst.tolist())) == want
+
+
+def test_batching_does_not_mix_scenes(scenes: list[Scene]) -> None:
+    model = HiVT(TINY).eval()
+    with torch.no_grad():
+        together = model(collate(scenes[:3]))
+        alone = [model(collate([s])) for s in scenes[:3]]
+    assert torch.allclose(together.loc, torch.cat([p.loc for p in alone], dim=1), atol=1e-5)
+    assert torch.allclose(together.pi, torch.cat([p.pi for p in alone], dim=0), atol=1e-5)
+
+
+def test_padded_steps_are_ignored(scenes: list[Scene]) -> None:
+    """Positions at padded steps reach nothing: changing them changes no prediction."""
+    scene = scenes[0]
+    pad = scene.padding_mask.clone()
+    pad[3, :10] = True  # agent 3 unseen for its first 10 steps
+    hist = pad[:, :20]
+    bos = torch.zeros_like(scene.bos_mask)
+    bos[:, 0] = ~hist[:, 0]
+    bos[:, 1:] = hist[:, :-1] & ~hist[:, 1:]
+    base = scene.with_(padding_mask=pad, bos_mask=bos, positions=torch.where(pad.unsqueeze(-1), 0.0, scene.positions))
+    moved = base.with_(positions=torch.where(pad.unsqueeze(-1), torch.randn_like(base.positions) * 30, base.positions))
+    model = HiVT(TINY).eval()
+    with torch.no_grad():
+        a, b = model(collate([base])), model(collate([moved]))
+    assert torch.allclose(a.loc, b.loc, atol=1e-5) and torch.allclose(a.pi, b.pi, atol=1e-5)
+
+
+def test_far_agents_do_not_interact_locally() -> None:
+    """An agent beyond the local radius of everyone at every step only reaches the others
+    through the global interactor; with no global layers it reaches nobody."""
+    rng = np.random.default_rng(0)
+    t = np.arange(50) * 0.1
+    tracks = np.stack([np.stack([5 * t + dx, np.full(50, dy)], -1) for dx, dy in [(0, 0), (3, 4), (-6, 2)]])
+    far = np.stack([5 * t + 500.0, np.full(50, 300.0)], -1)[None]
+    observed = np.ones((4, 50), dtype=bool)
+    lanes = [Lane(np.stack([np.linspace(-20, 60, 40), np.zeros(40)], -1))]
+    base = scene_from_world("a", "T", np.concatenate([tracks, far]), observed, 0, 1, lanes)
+    far2 = far + rng.normal(0, 1.0, far.shape)
+    other = scene_from_world("b", "T", np.concatenate([tracks, far2]), observed, 0, 1, lanes)
+    model = HiVT(HiVTConfig(embed_dim=16, num_heads=4, num_temporal_layers=1, num_global_layers=0)).eval()
+    with torch.no_grad():
+        a, b = model(collate([base])), model(collate([other]))
+    assert torch.allclose(a.loc[:, :3], b.loc[:, :3], atol=1e-5)
+    assert not torch.allclose(a.loc[:, 3], b.loc[:, 3], atol=1e-3)
+
+
+def _world_scene(scene_id: str, angle: float, shift: tuple[float, float]) -> Scene:
+    rng = np.random.default_rng(5)
+    n = 8
+    t = np.arange(50) * 0.1
+    heading = rng.uniform(-np.pi, np.pi, n)
+    speed = rng.uniform(2, 12, n)
+    start = rng.uniform(-30, 30, (n, 2))
+    tracks = start[:, None] + (speed * np.stack([np.cos(heading), np.sin(heading)], -1).T).T[:, None] * t[None, :, None]
+    tracks += 0.5 * np.sin(t)[None, :, None] * rng.normal(size=(n, 1, 2))
+    observed = np.ones((n, 50), dtype=bool)
+    observed[5, :7] = False
+    observed[6, 15:] = False
+    lanes = [Lane(np.stack([np.linspace(-50, 50, 30), 3 * k + np.sin(np.linspace(0, 3, 30))], -1),
+                  is_intersection=k == 1, turn_direction=k % 3, traffic_control=k == 2) for k in range(4)]
+    c, s = math.cos(angle), math.sin(angle)
+    rot = np.array([[c, s], [-s, c]])
+    move = lambda xy: xy @ rot + np.asarray(shift)
+    return scene_from_world(scene_id, "T", move(tracks), observed, 0, 1,
+                            [Lane(move(lane.centerline), lane.is_intersection, lane.turn_direction,
+                                  lane.traffic_control) for lane in lanes])
+
+
+def test_invariant_to_world_rotation_and_translation() -> None:
+    a = _world_scene("a", 0.0, (0.0, 0.0))
+    b = _world_scene("b", 1.1, (37.5, -12.25))  # float32 world coordinates stay exact enough
+    torch.manual_seed(1)
+    model = HiVT(TINY).eval()
+    with torch.no_grad():
+        pa, pb = model(collate([a])), model(collate([b]))
+    assert torch.allclose(pa.loc, pb.loc, atol=1e-4)
+    assert torch.allclose(pa.scale, pb.scale, atol=1e-4)
+    assert torch.allclose(pa.pi, pb.pi, atol=1e-4)
+
+
+def test_dropout_in_train_mode_only(scenes: list[Scene]) -> None:
+    batch = collate(scenes[:2])
+    model = HiVT(TINY)
+    model.eval()
+    with torch.no_grad():
+        e1, e2 = model(batch), model(batch)
+    assert torch.equal(e1.loc, e2.loc) and torch.equal(e1.pi, e2.pi)
+    model.train()
+    with torch.no_grad():
+        t1, t2 = model(batch), model(batch)
+    assert not torch.allclose(t1.loc, t2.loc)
+    no_dropout = HiVT(HiVTConfig(**{**TINY.to_dict(), "dropout": 0.0}))
+    no_dropout.load_state_dict(model.state_dict())
+    with torch.no_grad():
+        assert torch.allclose(no_dropout.train()(batch).loc, no_dropout.eval()(batch).loc, atol=1e-6)
+
+
+def test_small_model_overfits() -> None:
+    torch.manual_seed(0)
+    batch = collate(synthetic_scenes(3, seed=11, agents=(4, 8), lane_vectors=(40, 80)))
+    model = HiVT(HiVTConfig(embed_dim=32, num_heads=4, num_temporal_layers=1, num_global_layers=1, dropout=0.0))
+    opt = torch.optim.AdamW(model.parameters(), lr=5e-3)
+    targets, valid = batch.local_future_targets(), ~batch.padding_mask[:, 20:]
+
+    def best_ade(loc: torch.Tensor) -> float:
+        err = (torch.linalg.vector_norm(loc - targets, dim=-1) * valid).sum(-1) / valid.sum(-1).clamp(min=1)
+        return err.min(dim=0).values[valid.any(-1)].mean().item()
+
+    losses, ades = [], []
+    for _ in range(60):
+        opt.zero_grad()
+        pred = model(batch)
+        loss = hivt_loss(pred, batch).total
+        loss.backward()
+        opt.step()
+        losses.append(loss.item())
+        ades.append(best_ade(pred.loc.detach()))
+    # the Laplace NLL can go negative as the fit tightens, so compare differences for it
+    assert losses[-1] < losses[0] - 2.0, (losses[0], losses[-1])
+    assert ades[-1] < ades[0] / 2.5, (ades[0], ades[-1])
+
+
+@pytest.mark.parametrize("device", DEVICES)
+def test_runs_on_device(device: str) -> None:
+    batch = collate([synthetic_scene(4, agents=(3, 6), lane_vectors=(40, 80))]).to(device)
+    model = HiVT(TINY).to(device)
+    pred = model(batch)
+    assert pred.loc.device.type == device
+    hivt_loss(pred, batch).total.backward()
+
+
+def test_config_presets_and_errors() -> None:
+    assert HiVTConfig.preset("hivt64").embed_dim == 64
+    assert HiVTConfig.preset("HiVT128", dropout=0.2).embed_dim == 128
+    assert HiVT(HiVTConfig.preset("hivt64")).num_parameters == 653_369
+    with pytest.raises(ValueError, match="unknown preset"):
+        HiVTConfig.preset("hivt256")
+    with pytest.raises(ValueError, match="multiple of 'num_heads'"):
+        HiVTConfig(embed_dim=30, num_heads=8)
+    with pytest.raises(ValueError, match="unknown field"):
+        HiVTConfig.from_dict({"embed_dim": 64, "lr": 1e-3})
+    assert HiVTConfig.from_dict({"embed_dim": "64", "rotate": "False"}, strict=True).rotate is False
+
+
+def test_keep_mask_rate() -> None:
+    from fltp.model.embedding import keep_mask
+
+    x = torch.empty(2_000_000)
+    for p in (0.1, 0.37, 0.5):
+        torch.manual_seed(0)
+        rate = keep_mask(x, p).float().mean().item()
+        assert abs(rate - (1 - p)) < 2e-3, (p, rate)
+    torch.manual_seed(3)
+    a = keep_mask(x, 0.1)
+    torch.manual_seed(3)
+    assert torch.equal(a, keep_mask(x, 0.1))  # replayable from torch's seed
+
+
+def test_fused_dropouts_match_autograd() -> None:
+    from fltp.model.embedding import dropout, keep_mask, relu_dropout
+
+    x = torch.randn(300, 40, dtype=torch.float64, requires_grad=True)
+    g = torch.randn(300, 40, dtype=torch.float64)
+    for fused, plain in ((dropout, lambda v: v), (relu_dropout, torch.relu)):
+        torch.manual_seed(5)
+        out = fused(x, 0.2, True)
+        (gx,) = torch.autograd.grad(out, x, g)
+        torch.manual_seed(5)
+        keep = keep_mask(x, 0.2)
+        ref = plain(x) * keep / 0.8
+        (gref,) = torch.autograd.grad(ref, x, g)
+        assert torch.allclose(out, ref) and torch.allclose(gx, gref)
+
+
+def test_dropout_attention_matches_autograd() -> None:
+    from fltp.model.embedding import keep_mask
+    from fltp.model.local_encoder import _DropoutAttention
+
+    q, k, v = (torch.randn(5, 4, 7, 3, dtype=torch.float64, requires_grad=True) for _ in range(3))
+    mask = torch.full((7, 7), float("-inf"), dtype=torch.float64).triu_(1)
+    g = torch.randn(5, 4, 7, 3, dtype=torch.float64)
+    torch.manual_seed(2)
+    out = _DropoutAttention.apply(q, k, v, mask, 0.3)
+    grads = torch.autograd.grad(out, (q, k, v), g)
+    torch.manual_seed(2)
+    weights = torch.softmax(q @ k.transpose(-2, -1) / 3**0.5 + mask, dim=-1)
+    ref = (weights * keep_mask(weights, 0.3) / 0.7) @ v
+    ref_grads = torch.autograd.grad(ref, (q, k, v), g)
+    assert torch.allclose(out, ref)
+    for a, b in zip(grads, ref_grads):
+        assert torch.allclose(a, b)
+
+
+def test_segment_softmax_matches_dense() -> None:
+    from fltp.model.embedding import segment_softmax
+
+    scores = torch.randn(50, 3) * 20
+    index = torch.randint(0, 6, (50,))
+    out = segment_softmax(scores, index, 7)
+    for seg in range(7):
+        rows = index == seg
+        if rows.any():
+            assert torch.allclose(out[rows], torch.softmax(scores[rows], dim=0), atol=1e-6)
+
+
+def test_edge_attention_gradients() -> None:
+    from fltp.model.embedding import _EdgeAttention, keep_mask, segment_softmax
+
+    torch.manual_seed(0)
+    q = torch.randn(6, 8, dtype=torch.float64, requires_grad=True)
+    k, v = (torch.randn(30, 8, dtype=torch.float64, requires_grad=True) for _ in range(2))
+    index = torch.randint(0, 5, (30,))  # row 5 gets no edges
+    assert torch.autograd.gradcheck(lambda a, b, c: _EdgeAttention.apply(a, b, c, index, 2, 0.0), (q, k, v))
+
+    g = torch.randn(6, 8, dtype=torch.float64)
+    torch.manual_seed(4)
+    out = _EdgeAttention.apply(q, k, v, index, 2, 0.25)
+    grads = torch.autograd.grad(out, (q, k, v), g)
+    torch.manual_seed(4)
+    score = (q[index] * k).view(30, 2, 4).sum(-1) / 2.0
+    alpha = segment_softmax(score, index, 6)
+    weights = alpha * keep_mask(alpha, 0.25) / 0.75
+    ref = torch.zeros(6, 8, dtype=torch.float64).index_add(0, index, (v.view(30, 2, 4) * weights[..., None]).view(30, 8))
+    ref_grads = torch.autograd.grad(ref, (q, k, v), g)
+    assert torch.allclose(out, ref)
+    for a, b in zip(grads, ref_grads):
+        assert torch.allclose(a, b)

@@ -1,0 +1,216 @@
+#!/usr/bin/env python3
+"""Benchmark HiVT: training and inference throughput and peak memory on generated scenes.
+
+Each model is measured in a fresh process (so ``peak_rss_mb`` is that model's own peak):
+a few warm-up steps, then the median over ``--steps`` steps of a full training step (forward,
+HiVT loss, backward, AdamW) and of an inference pass. With ``--repeat N`` the models run N
+times each, alternately, and the best run of each is reported (all runs are listed too). With ``--official-repo`` the official
+HiVT (torch_geometric; its interpreter given by ``--official-python``) is measured on the
+same scenes in the same run, since timings on a shared machine are only comparable side by
+side::
+
+    python tools/bench_model.py --json bench.json
+    python tools/bench_model.py --json bench.json --official-repo HIVT_CHECKOUT \\
+        --official-python OFFICIAL_VENV/bin/python
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import platform
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import torch
+
+TOOLS = Path(__file__).resolve().parent
+
+
+def _golden_tool() -> Any:
+    """tools/make_hivt_golden.py as a module (its official-model harness and fltp loader)."""
+    spec = importlib.util.spec_from_file_location("make_hivt_golden", TOOLS / "make_hivt_golden.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _peak_rss_mb() -> float:
+    kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return kib / 1024.0 if platform.system() != "Darwin" else kib / 1024.0**2
+
+
+def _sync(device: torch.device) -> None:
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+
+
+def worker(args: argparse.Namespace) -> dict[str, Any]:
+    """Measure one model in this process; returns the result record."""
+    torch.set_num_threads(args.threads)
+    golden = _golden_tool()  # also makes fltp.model importable where fltp is not installed
+    from fltp.model import collate, synthetic_scenes
+    from fltp.model.hivt import HiVT, HiVTConfig
+    from fltp.model.losses import hivt_loss
+    from fltp.model.outputs import Prediction
+
+    device = torch.device(args.device)
+    torch.manual_seed(args.seed)
+    cfg = HiVTConfig.preset("hivt64", embed_dim=args.embed_dim)
+    scenes = synthetic_scenes(args.batch_size * args.batches, seed=args.seed)
+    groups = [scenes[i * args.batch_size : (i + 1) * args.batch_size] for i in range(args.batches)]
+    batches = [collate(g).to(device) for g in groups]
+
+    if args.worker == "ours":
+        model: torch.nn.Module = HiVT(cfg).to(device)
+        inputs: list[Any] = batches
+
+        def predict(data: Any) -> Prediction:
+            return model(data)
+    else:
+        from torch_geometric.data import Batch  # type: ignore[import-not-found]
+
+        official = golden.load_official(Path(args.official_repo).resolve())
+        model = golden.OfficialHiVT(official, cfg).to(device)
+        inputs = [Batch.from_data_list([golden.to_temporal_data(official, s) for s in g]).to(device) for g in groups]
+
+        def predict(data: Any) -> Prediction:
+            y_hat, pi = model(data)
+            return Prediction(loc=y_hat[..., :2], scale=y_hat[..., 2:], pi=pi)
+
+    optimizer = torch.optim.AdamW(model.parameters(), lr=5e-4, weight_decay=1e-4)
+
+    def train_step(i: int) -> float:
+        k = i % len(batches)
+        _sync(device)
+        start = time.perf_counter()
+        optimizer.zero_grad(set_to_none=True)
+        loss = hivt_loss(predict(inputs[k]), batches[k]).total
+        loss.backward()
+        optimizer.step()
+        _sync(device)
+        return time.perf_counter() - start
+
+    def infer_step(i: int) -> float:
+        k = i % len(batches)
+        _sync(device)
+        start = time.perf_counter()
+        with torch.inference_mode():
+            predict(inputs[k])
+        _sync(device)
+        return time.perf_counter() - start
+
+    model.train()
+    for i in range(args.warmup):
+        train_step(i)
+    train_times = [train_step(i) for i in range(args.steps)]
+    model.eval()
+    for i in range(args.warmup):
+        infer_step(i)
+    infer_times = [infer_step(i) for i in range(args.steps)]
+    agents = statistics.mean(b.num_agents for b in batches)
+    return {
+        "model": args.worker,
+        "train_scenes_per_s": args.batch_size / statistics.median(train_times),
+        "infer_scenes_per_s": args.batch_size / statistics.median(infer_times),
+        "train_step_s": statistics.median(train_times),
+        "infer_step_s": statistics.median(infer_times),
+        "peak_rss_mb": _peak_rss_mb(),
+        "parameters": sum(p.numel() for p in model.parameters()),
+        "agents_per_batch": agents,
+    }
+
+
+def _run_worker(python: str, kind: str, args: argparse.Namespace) -> dict[str, Any]:
+    cmd = [
+        python, str(Path(__file__).resolve()), "--worker", kind,
+        "--embed-dim", str(args.embed_dim), "--batch-size", str(args.batch_size),
+        "--steps", str(args.steps), "--warmup", str(args.warmup), "--batches", str(args.batches),
+        "--threads", str(args.threads), "--seed", str(args.seed), "--device", args.device,
+    ]
+    if args.official_repo:
+        cmd += ["--official-repo", str(args.official_repo)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    if proc.returncode != 0:
+        raise RuntimeError(f"bench worker {kind!r} failed:\n{proc.stderr[-4000:]}")
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--json", type=Path, help="write the results here")
+    parser.add_argument("--embed-dim", type=int, default=64)
+    parser.add_argument("--batch-size", type=int, default=32)
+    parser.add_argument("--steps", type=int, default=10, help="timed steps (median)")
+    parser.add_argument("--warmup", type=int, default=2)
+    parser.add_argument("--batches", type=int, default=4, help="distinct batches cycled through")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="runs per model, alternating; the best is reported (shared machines)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--device", default="cpu")
+    parser.add_argument("--official-repo", type=Path, help="checkout of ZikangZhou/HiVT to compare against")
+    parser.add_argument("--official-python", default=sys.executable,
+                        help="interpreter with torch_geometric for the official model")
+    parser.add_argument("--worker", choices=["ours", "official"], help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    if args.steps < 1 or args.repeat < 1:
+        parser.error("--steps and --repeat must be >= 1")
+
+    if args.worker:
+        print(json.dumps(worker(args)))
+        return 0
+
+    # Alternate the models and keep each one's best run: on a shared machine the best of a few
+    # runs is the least disturbed estimate, and alternating exposes both to the same load.
+    runs: dict[str, list[dict[str, Any]]] = {"ours": [], "official": []}
+    for _ in range(args.repeat):
+        runs["ours"].append(_run_worker(sys.executable, "ours", args))
+        if args.official_repo:
+            runs["official"].append(_run_worker(args.official_python, "official", args))
+
+    def best(kind: str) -> dict[str, Any]:
+        rec = max(runs[kind], key=lambda r: r["train_scenes_per_s"])
+        rec = dict(rec, infer_scenes_per_s=max(r["infer_scenes_per_s"] for r in runs[kind]))
+        rec["peak_rss_mb"] = max(r["peak_rss_mb"] for r in runs[kind])
+        return rec
+
+    ours = best("ours")
+    result: dict[str, Any] = {
+        "train_scenes_per_s": round(ours["train_scenes_per_s"], 2),
+        "infer_scenes_per_s": round(ours["infer_scenes_per_s"], 2),
+        "peak_rss_mb": round(ours["peak_rss_mb"], 1),
+        "embed_dim": args.embed_dim,
+        "batch_size": args.batch_size,
+        "steps": args.steps,
+        "repeat": args.repeat,
+        "parameters": ours["parameters"],
+        "agents_per_batch": round(ours["agents_per_batch"], 1),
+        "threads": args.threads,
+        "torch": torch.__version__,
+        "device": args.device if args.device != "cpu" else f"cpu ({platform.processor() or platform.machine()})",
+        "runs": {k: [{m: round(r[m], 2) for m in ("train_scenes_per_s", "infer_scenes_per_s", "peak_rss_mb")}
+                     for r in v] for k, v in runs.items() if v},
+    }
+    if args.official_repo:
+        off = best("official")
+        result["official"] = {k: round(v, 2) if isinstance(v, float) else v for k, v in off.items() if k != "model"}
+        result["train_speedup"] = round(ours["train_scenes_per_s"] / off["train_scenes_per_s"], 2)
+        result["infer_speedup"] = round(ours["infer_scenes_per_s"] / off["infer_scenes_per_s"], 2)
+    text = json.dumps(result, indent=2)
+    print(text)
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(text + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
