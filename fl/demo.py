@@ -17,9 +17,11 @@ log = logging.getLogger(__name__)
 
 #: the small defaults: a few minutes on 2 CPU cores
 DEMO_DEFAULTS: dict[str, Any] = {
-    "scenario": "grid", "egos": 10, "duration": 150.0, "stride": 2.0, "rounds": 6, "seed": 0,
+    "scenario": "grid", "egos": 10, "duration": 150.0, "stride": 2.0, "rounds": 20, "seed": 0,
 }
 DEMO_MODEL = {"embed_dim": 32, "num_heads": 4, "num_temporal_layers": 2, "num_global_layers": 1, "dropout": 0.1}
+#: a higher learning rate than the paper's 5e-4, so that a small HiVT learns within minutes
+DEMO_FL = {"f1": 0.5, "f2": 0.8, "epochs": 4, "batch_size": 16, "lr": 4e-3, "eval_every": 2}
 DEMO_RUNS = (
     ("FLTP", {"strategy": "fltp"}, ""),
     ("ALFLTP-AU", {"strategy": "alfltp", "strategy_params": {"metric": "au"}}, ""),
@@ -39,13 +41,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--scenario", default=DEMO_DEFAULTS["scenario"], help="shipped scenario (default grid)")
     p.add_argument("--egos", type=int, default=DEMO_DEFAULTS["egos"], help="equipped vehicles (default 10)")
     p.add_argument("--duration", type=float, default=DEMO_DEFAULTS["duration"], help="simulated seconds (default 150)")
-    p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 6)")
+    p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 20)")
     p.add_argument("--seed", type=int, default=DEMO_DEFAULTS["seed"])
     p.add_argument("--device", default="cpu")
     p.set_defaults(func=_demo)
 
 
-def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: float = 150.0, rounds: int = 6,
+def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: float = 150.0, rounds: int = 20,
              seed: int = 0, device: str = "cpu", stride: float = 2.0, progress: bool = True) -> Path:
     """Record, train every strategy, report; returns the report's path. Resumable: a
     finished recording or run is kept and skipped when run again."""
@@ -71,8 +73,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
             "name": label, "baseline": baseline,
             "data": {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4},
             "model": dict(DEMO_MODEL),
-            "fl": {**fl_table, "rounds": rounds, "f1": 0.3, "f2": 0.6, "epochs": 1, "batch_size": 16,
-                   "eval_every": 1, "seed": seed, "device": device, "progress": progress},
+            "fl": {**DEMO_FL, **fl_table, "rounds": rounds, "seed": seed, "device": device, "progress": progress},
         }
         config = config_from_dict(doc, where="demo")
         done = (run_dir / "rounds.csv").exists()
