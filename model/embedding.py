@@ -198,6 +198,48 @@ def edge_attention(
 
 
 
+class GatedAttentionBlock(nn.Module):
+    """What HiVT's three attention layers share after their own query/key/value projections:
+    the self projection, the gated update of the aggregated message, the output projection
+    and the feed-forward block, under the official parameter names and in the official
+    registration order (so state dicts keep the official key order)."""
+
+    def _add_update_layers(self, embed_dim: int, dropout_p: float) -> None:
+        self.lin_self = nn.Linear(embed_dim, embed_dim)
+        self.attn_drop = nn.Dropout(dropout_p)
+        self.lin_ih = nn.Linear(embed_dim, embed_dim)
+        self.lin_hh = nn.Linear(embed_dim, embed_dim)
+        self.out_proj = nn.Linear(embed_dim, embed_dim)
+        self.proj_drop = nn.Dropout(dropout_p)
+        self.norm1 = nn.LayerNorm(embed_dim)
+        self.norm2 = nn.LayerNorm(embed_dim)
+        self.mlp = nn.Sequential(
+            nn.Linear(embed_dim, embed_dim * 4),
+            nn.ReLU(inplace=True),
+            nn.Dropout(dropout_p),
+            nn.Linear(embed_dim * 4, embed_dim),
+            nn.Dropout(dropout_p),
+        )
+
+    def _update(self, x: Tensor, h: Tensor, aggr: Tensor) -> Tensor:
+        """x [R, D] the block input, h = norm1(x), aggr [R, D] the attention output -> [R, D]."""
+        gate = torch.sigmoid(self.lin_ih(aggr) + self.lin_hh(h))
+        update = aggr + gate * (self.lin_self(h) - aggr)
+        x = x + dropout(self.out_proj(update), self.proj_drop.p, self.training)
+        return x + mlp_block(self.mlp, self.norm2(x), self.training)
+
+
+def chunked_attention(
+    counts: Sequence[int], limit: int, attend: Callable[[int, int, int, int], Tensor], empty: Tensor
+) -> Tensor:
+    """Attention over groups of edges in runs of about ``limit`` edges:
+    ``attend(first group, end group, first edge, end edge)`` gives the rows of one run's
+    groups; the runs' rows are concatenated (``empty`` when there are no groups)."""
+    bounds = [0] + torch.tensor(list(counts), dtype=torch.int64).cumsum(0).tolist()
+    parts = [attend(g0, g1, bounds[g0], bounds[g1]) for g0, g1 in group_chunks(counts, limit)]
+    return torch.cat(parts) if parts else empty
+
+
 def group_chunks(counts: Sequence[int], limit: int) -> list[tuple[int, int]]:
     """Split consecutive groups (of ``counts[g]`` edges each) into runs of about ``limit``
     edges: [(first group, end group)], every group in exactly one run."""

@@ -13,18 +13,17 @@ import torch
 from torch import Tensor, nn
 
 from .embedding import (
+    GatedAttentionBlock,
     MultipleInputEmbedding,
     SingleInputEmbedding,
-    dropout,
     edge_attention,
     init_weights,
-    mlp_block,
     recompute,
     rotate,
 )
 
 
-class GlobalInteractorLayer(nn.Module):
+class GlobalInteractorLayer(GatedAttentionBlock):
     """One attention layer over the scene graph (HiVT's ``GlobalInteractorLayer``)."""
 
     def __init__(self, embed_dim: int, num_heads: int = 8, dropout: float = 0.1) -> None:
@@ -37,30 +36,13 @@ class GlobalInteractorLayer(nn.Module):
         self.lin_k_edge = nn.Linear(embed_dim, embed_dim)
         self.lin_v_node = nn.Linear(embed_dim, embed_dim)
         self.lin_v_edge = nn.Linear(embed_dim, embed_dim)
-        self.lin_self = nn.Linear(embed_dim, embed_dim)
-        self.attn_drop = nn.Dropout(dropout)
-        self.lin_ih = nn.Linear(embed_dim, embed_dim)
-        self.lin_hh = nn.Linear(embed_dim, embed_dim)
-        self.out_proj = nn.Linear(embed_dim, embed_dim)
-        self.proj_drop = nn.Dropout(dropout)
-        self.norm1 = nn.LayerNorm(embed_dim)
-        self.norm2 = nn.LayerNorm(embed_dim)
-        self.mlp = nn.Sequential(
-            nn.Linear(embed_dim, embed_dim * 4),
-            nn.ReLU(inplace=True),
-            nn.Dropout(dropout),
-            nn.Linear(embed_dim * 4, embed_dim),
-            nn.Dropout(dropout),
-        )
+        self._add_update_layers(embed_dim, dropout)
 
     def forward(self, x: Tensor, src: Tensor, dst: Tensor, rel_embed: Tensor) -> Tensor:
         """x [N, D]; src/dst [E]; rel_embed [E, D] -> [N, D]."""
         h = self.norm1(x)
         aggr = recompute(self._attend, h, src, dst, rel_embed)
-        gate = torch.sigmoid(self.lin_ih(aggr) + self.lin_hh(h))
-        update = aggr + gate * (self.lin_self(h) - aggr)
-        x = x + dropout(self.out_proj(update), self.proj_drop.p, self.training)
-        return x + mlp_block(self.mlp, self.norm2(x), self.training)
+        return self._update(x, h, aggr)
 
     def _attend(self, h: Tensor, src: Tensor, dst: Tensor, rel_embed: Tensor) -> Tensor:
         query = self.lin_q_node(h)

@@ -30,15 +30,15 @@ import torch.nn.functional as F
 from torch import Tensor, nn
 
 from .embedding import (
+    GatedAttentionBlock,
     MultipleInputEmbedding,
     SingleInputEmbedding,
+    chunked_attention,
     dropout,
     edge_attention,
-    group_chunks,
     init_weights,
     keep_mask,
     masked_scale,
-    mlp_block,
     recompute,
     relu_dropout,
     rotate,
@@ -82,7 +82,7 @@ def scene_pairs(agent_ptr: Tensor) -> tuple[Tensor, Tensor]:
     return src, dst
 
 
-class AAEncoder(nn.Module):
+class AAEncoder(GatedAttentionBlock):
     """Agent-agent attention at each observed step (HiVT's ``AAEncoder``), all steps at once."""
 
     edge_chunk_size = 16384  # edges per recomputed chunk (whole steps)
@@ -109,21 +109,7 @@ class AAEncoder(nn.Module):
         self.lin_q = nn.Linear(embed_dim, embed_dim)
         self.lin_k = nn.Linear(embed_dim, embed_dim)
         self.lin_v = nn.Linear(embed_dim, embed_dim)
-        self.lin_self = nn.Linear(embed_dim, embed_dim)
-        self.attn_drop = nn.Dropout(dropout)
-        self.lin_ih = nn.Linear(embed_dim, embed_dim)
-        self.lin_hh = nn.Linear(embed_dim, embed_dim)
-        self.out_proj = nn.Linear(embed_dim, embed_dim)
-        self.proj_drop = nn.Dropout(dropout)
-        self.norm1 = nn.LayerNorm(embed_dim)
-        self.norm2 = nn.LayerNorm(embed_dim)
-        self.mlp = nn.Sequential(
-            nn.Linear(embed_dim, embed_dim * 4),
-            nn.ReLU(inplace=True),
-            nn.Dropout(dropout),
-            nn.Linear(embed_dim * 4, embed_dim),
-            nn.Dropout(dropout),
-        )
+        self._add_update_layers(embed_dim, dropout)
         self.bos_token = nn.Parameter(torch.empty(historical_steps, embed_dim))
         nn.init.normal_(self.bos_token, mean=0.0, std=0.02)
         self.apply(init_weights)
@@ -164,21 +150,14 @@ class AAEncoder(nn.Module):
         h = self.norm1(center)
         query = self.lin_q(h)
         counts = torch.bincount(dst // n, minlength=t_steps).tolist()
-        bounds = [0] + torch.tensor(counts).cumsum(0).tolist()
-        parts = []
-        for t0, t1 in group_chunks(counts, self.edge_chunk_size):
-            e0, e1 = bounds[t0], bounds[t1]
-            parts.append(
-                recompute(
-                    self._attend, x_src[e0:e1], rel[e0:e1], dst[e0:e1] - t0 * n, query[t0 * n : t1 * n]
-                )
-            )
-        aggr = torch.cat(parts) if parts else torch.zeros_like(query)
-        gate = torch.sigmoid(self.lin_ih(aggr) + self.lin_hh(h))
-        update = aggr + gate * (self.lin_self(h) - aggr)
-        center = center + dropout(self.out_proj(update), self.proj_drop.p, self.training)
-        center = center + mlp_block(self.mlp, self.norm2(center), self.training)
-        return center.view(t_steps, n, self.embed_dim)
+        aggr = chunked_attention(
+            counts, self.edge_chunk_size,
+            lambda t0, t1, e0, e1: recompute(
+                self._attend, x_src[e0:e1], rel[e0:e1], dst[e0:e1] - t0 * n, query[t0 * n : t1 * n]
+            ),
+            torch.zeros_like(query),
+        )
+        return self._update(center, h, aggr).view(t_steps, n, self.embed_dim)
 
     def _attend(self, x_src: Tensor, rel: Tensor, index: Tensor, query: Tensor) -> Tensor:
         """One chunk of edges: neighbour embeddings, keys/values, attention into the chunk's
@@ -335,7 +314,7 @@ class TemporalEncoder(nn.Module):
         return torch.full((seq_len, seq_len), float("-inf")).triu(1)
 
 
-class ALEncoder(nn.Module):
+class ALEncoder(GatedAttentionBlock):
     """Agent-lane attention (HiVT's ``ALEncoder``)."""
 
     edge_chunk_size = 16384  # edges per recomputed chunk (whole agents)
@@ -351,21 +330,7 @@ class ALEncoder(nn.Module):
         self.lin_q = nn.Linear(embed_dim, embed_dim)
         self.lin_k = nn.Linear(embed_dim, embed_dim)
         self.lin_v = nn.Linear(embed_dim, embed_dim)
-        self.lin_self = nn.Linear(embed_dim, embed_dim)
-        self.attn_drop = nn.Dropout(dropout)
-        self.lin_ih = nn.Linear(embed_dim, embed_dim)
-        self.lin_hh = nn.Linear(embed_dim, embed_dim)
-        self.out_proj = nn.Linear(embed_dim, embed_dim)
-        self.proj_drop = nn.Dropout(dropout)
-        self.norm1 = nn.LayerNorm(embed_dim)
-        self.norm2 = nn.LayerNorm(embed_dim)
-        self.mlp = nn.Sequential(
-            nn.Linear(embed_dim, embed_dim * 4),
-            nn.ReLU(inplace=True),
-            nn.Dropout(dropout),
-            nn.Linear(embed_dim * 4, embed_dim),
-            nn.Dropout(dropout),
-        )
+        self._add_update_layers(embed_dim, dropout)
         self.is_intersection_embed = nn.Parameter(torch.empty(2, embed_dim))
         self.turn_direction_embed = nn.Parameter(torch.empty(3, embed_dim))
         self.traffic_control_embed = nn.Parameter(torch.empty(2, embed_dim))
@@ -396,20 +361,14 @@ class ALEncoder(nn.Module):
         h = self.norm1(x_actor)
         query = self.lin_q(h)
         counts = torch.bincount(agent, minlength=n).tolist()
-        bounds = [0] + torch.tensor(counts).cumsum(0).tolist()
-        parts = []
-        for a0, a1 in group_chunks(counts, self.edge_chunk_size):
-            e0, e1 = bounds[a0], bounds[a1]
-            parts.append(
-                recompute(
-                    self._attend, vectors[e0:e1], rel[e0:e1], lane[e0:e1], agent[e0:e1] - a0, categorical, query[a0:a1]
-                )
-            )
-        aggr = torch.cat(parts) if parts else torch.zeros_like(query)
-        gate = torch.sigmoid(self.lin_ih(aggr) + self.lin_hh(h))
-        update = aggr + gate * (self.lin_self(h) - aggr)
-        x_actor = x_actor + dropout(self.out_proj(update), self.proj_drop.p, self.training)
-        return x_actor + mlp_block(self.mlp, self.norm2(x_actor), self.training)
+        aggr = chunked_attention(
+            counts, self.edge_chunk_size,
+            lambda a0, a1, e0, e1: recompute(
+                self._attend, vectors[e0:e1], rel[e0:e1], lane[e0:e1], agent[e0:e1] - a0, categorical, query[a0:a1]
+            ),
+            torch.zeros_like(query),
+        )
+        return self._update(x_actor, h, aggr)
 
     def _attend(
         self, vectors: Tensor, rel: Tensor, lane: Tensor, index: Tensor, categorical: Tensor, query: Tensor

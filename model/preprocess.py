@@ -164,7 +164,7 @@ def _lane_vectors(
         return torch.repeat_interleave(torch.tensor(values, dtype=dtype), count_t)
 
     return starts, vectors, (
-        per_segment([bool(l.is_intersection) for l in lanes], torch.bool),
-        per_segment([int(l.turn_direction) for l in lanes], torch.int64),
-        per_segment([bool(l.traffic_control) for l in lanes], torch.bool),
+        per_segment([bool(lane.is_intersection) for lane in lanes], torch.bool),
+        per_segment([int(lane.turn_direction) for lane in lanes], torch.int64),
+        per_segment([bool(lane.traffic_control) for lane in lanes], torch.bool),
     )
