@@ -74,12 +74,30 @@ def package_versions() -> dict[str, str]:
     from importlib.metadata import PackageNotFoundError, version
 
     out = {"python": sys.version.split()[0], "platform": platform.platform()}
-    for name in ("fltp", "torch", "numpy", "pandas"):
+    for name in ("fltp", "torch", "numpy", "pandas", "libsumo", "flwr"):
         try:
             out[name] = version(name)
         except PackageNotFoundError:
             out[name] = "unknown"
+    out["git_revision"] = git_revision()
     return out
+
+
+def git_revision() -> str:
+    """The source checkout's commit (with ``+dirty`` for uncommitted changes), or "unknown"
+    for an installed copy that is not a git checkout."""
+    import subprocess
+
+    source = Path(__file__).resolve().parent
+    try:
+        rev = subprocess.run(["git", "rev-parse", "HEAD"], cwd=source, capture_output=True, text=True, timeout=5)
+        if rev.returncode != 0:
+            return "unknown"
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=source,
+                               capture_output=True, text=True, timeout=5)
+        return rev.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
 
 
 def write_manifest(run_dir: str | os.PathLike[str], manifest: Mapping[str, Any]) -> None:

@@ -1,6 +1,7 @@
 """The fltp command line end to end on tiny inputs: configs, overrides, train, resume, report."""
 
 import json
+import re
 
 import pandas as pd
 import pytest
@@ -79,6 +80,8 @@ def test_train_resume_report_evaluate(tmp_path, capsys):
         assert (run / name).exists(), name
     rounds = pd.read_csv(run / "rounds.csv")
     assert rounds["round"].tolist() == [0, 1, 2]
+    versions = json.loads((run / "manifest.json").read_text())["versions"]
+    assert re.fullmatch(r"[0-9a-f]{40}(\+dirty)?|unknown", versions["git_revision"]) and versions["torch"]
     # the resolved config is complete and reloads to the same run
     resolved = load_config(run / "config.toml")
     assert resolved.fl.rounds == 2 and resolved.name == "tiny FLTP" and resolved.hivt_config().embed_dim == 16
