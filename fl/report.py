@@ -14,7 +14,7 @@ import os
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import matplotlib
 
@@ -36,6 +36,8 @@ CURVES = (
     ("val_nll", "NLL"),
 )
 TABLE_METRICS = ("nll", "min_ade", "min_fde", "mr")
+#: the metrics of the paper's round-wise figures
+PAPER_PANEL = CURVES[:4]
 
 
 def paper_results() -> pd.DataFrame:
@@ -87,39 +89,49 @@ def _curve(runs: Sequence[Run], column: str) -> pd.DataFrame:
     return pd.DataFrame({"mean": table.mean(axis=1), "min": table.min(axis=1), "max": table.max(axis=1)})
 
 
+def _draw(ax: plt.Axes, groups: dict[str, list[Run]], column: str, title: str) -> bool:
+    """One metric's curves (a line per label, a min-max band over seeds); False if none."""
+    drawn = False
+    for label, runs in groups.items():
+        curve = _curve(runs, column)
+        if curve.empty:
+            continue
+        ax.plot(curve.index, curve["mean"], label=label, marker="o" if len(curve) < 30 else None, ms=3)
+        if len(runs) > 1:
+            ax.fill_between(curve.index, curve["min"], curve["max"], alpha=0.2)
+        drawn = True
+    ax.set_xlabel("round")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    return drawn
+
+
+def plot_panel(groups: dict[str, list[Run]], curves: Sequence[tuple[str, str]], path: Path, title: str | None = None) -> Path:
+    """Several metrics side by side, one panel each, in one PNG."""
+    fig, axes = plt.subplots(1, len(curves), figsize=(4.2 * len(curves), 3.4), squeeze=False)
+    for ax, (column, name) in zip(axes[0], curves):
+        _draw(ax, groups, column, name)
+    axes[0][0].legend(fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
 def plot_curves(groups: dict[str, list[Run]], out: Path) -> list[Path]:
     """One PNG per metric, a line per label with a band over seeds; and a combined figure."""
-    paths = []
-    fig_all, axes = plt.subplots(1, len(CURVES), figsize=(4.2 * len(CURVES), 3.4))
-    for ax_all, (column, title) in zip(axes, CURVES):
+    paths = [plot_panel(groups, CURVES, out / "curves.png")]
+    for column, name in CURVES:
         fig, ax = plt.subplots(figsize=(5, 3.6))
-        drawn = False
-        for label, runs in groups.items():
-            curve = _curve(runs, column)
-            if curve.empty:
-                continue
-            for a in (ax, ax_all):
-                a.plot(curve.index, curve["mean"], label=label, marker="o" if len(curve) < 30 else None, ms=3)
-                if len(runs) > 1:
-                    a.fill_between(curve.index, curve["min"], curve["max"], alpha=0.2)
-            drawn = True
-        for a in (ax, ax_all):
-            a.set_xlabel("round")
-            a.set_title(title)
-            a.grid(alpha=0.3)
-        if drawn:
+        if _draw(ax, groups, column, name):
             ax.legend(fontsize=7)
-            path = out / f"{column}.png"
             fig.tight_layout()
-            fig.savefig(path, dpi=110)
-            paths.append(path)
+            fig.savefig(out / f"{column}.png", dpi=110)
+            paths.append(out / f"{column}.png")
         plt.close(fig)
-    axes[0].legend(fontsize=7)
-    fig_all.tight_layout()
-    combined = out / "curves.png"
-    fig_all.savefig(combined, dpi=100)
-    plt.close(fig_all)
-    return [combined, *paths]
+    return paths
 
 
 def plot_selection(run: Run, path: Path) -> Path | None:
@@ -192,8 +204,13 @@ def write_report(
     rounds: Sequence[int] | None = None,
     title: str = "fltp report",
     extra_sections: Sequence[str] = (),
+    figures: Mapping[str, Sequence[str]] | None = None,
 ) -> Path:
-    """Plots under ``out/plots``, ``out/summary.csv`` and ``out/report.md``; returns the report path."""
+    """Plots under ``out/plots``, ``out/summary.csv`` and ``out/report.md``; returns the report path.
+
+    ``figures`` maps a figure title to the labels it compares (as the paper's figures set
+    FLTP beside the ALFLTP variants); each becomes a panel of training L_reg, minADE, minFDE
+    and MR."""
     out = Path(out)
     plots = out / "plots"
     plots.mkdir(parents=True, exist_ok=True)
@@ -202,6 +219,10 @@ def write_report(
     for run in runs:
         groups.setdefault(run.label, []).append(run)
     curve_paths = plot_curves(groups, plots)
+    for i, (name, labels) in enumerate((figures or {}).items()):
+        chosen = {label: groups[label] for label in labels if label in groups}
+        if len(chosen) > 1:
+            curve_paths.append(plot_panel(chosen, PAPER_PANEL, plots / f"figure_{i + 1}.png", title=name))
     selection_paths = [p for run in runs if (p := plot_selection(run, plots / f"selection_{run.path.name}.png"))]
     table = summary_table(groups, rounds)
     with atomic_path(out / "summary.csv") as tmp:

@@ -29,6 +29,12 @@ PAPER_EXPERIMENTS: dict[str, dict[str, Any]] = {
     "centralised": {"name": "Centralized HiVT", "baseline": "centralised", "fl": {"strategy": "fltp"}},
 }
 REPORT_ROUNDS = (50, 150, 250)
+#: the paper's round-wise comparisons
+PAPER_FIGURES = {
+    "FLTP vs client 0 without FL": ["FLTP", "Client 0 w/o FL"],
+    "FLTP vs ALFLTP-NLL": ["FLTP", "ALFLTP-NLL(f2=0.15)", "ALFLTP-NLL(f2=0.30)"],
+    "FLTP vs ALFLTP-AU": ["FLTP", "ALFLTP-AU(f2=0.15)", "ALFLTP-AU(f2=0.30)"],
+}
 
 
 def experiment_doc(key: str, partition: str, cache: str, validation_cache: str, device: str, seed: int = 0) -> dict[str, Any]:
@@ -139,10 +145,13 @@ def _reproduce(args: argparse.Namespace) -> int:
     resolve_device(args.device)
     keys = list(PAPER_EXPERIMENTS) if args.experiment == "all" else [args.experiment]
     out = Path(args.out)
-    run_dirs = run_paper(keys, out, args.partition, args.cache, args.val_cache, args.device, args.overrides,
+    run_paper(keys, out, args.partition, args.cache, args.val_cache, args.device, args.overrides,
                          args.seed, args.estimate_only)
     if not args.estimate_only:
-        path = write_report(run_dirs, out, rounds=list(REPORT_ROUNDS), title="The paper's Argoverse experiments")
+        # every finished paper run under --out, so that one-experiment invocations add up
+        done = [out / key for key in PAPER_EXPERIMENTS if (out / key / "rounds.csv").exists()]
+        path = write_report(done, out, rounds=list(REPORT_ROUNDS), title="The paper's Argoverse experiments",
+                            figures=PAPER_FIGURES)
         print(f"report: {path}")
     return 0
 
