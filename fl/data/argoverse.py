@@ -318,18 +318,27 @@ def _plan_digest(files: Sequence[Path], split: str, shard_size: int, radius: flo
     return h.hexdigest()[:16]
 
 
+def read_format_json(path: Path, fmt: str, missing: str, redo: str) -> dict[str, Any]:
+    """A JSON document whose ``format`` field must be ``fmt``; errors name the file and say
+    what to do (``missing``: the file is absent, ``redo``: it is unreadable or of another format)."""
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: {missing}")
+    try:
+        doc = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{path}: not valid JSON ({exc}); {redo}") from exc
+    if doc.get("format") != fmt:
+        raise ValueError(f"{path}: field 'format' is {doc.get('format')!r}, expected {fmt!r}; {redo}")
+    return doc
+
+
 def read_manifest(cache_dir: str | Path) -> dict[str, Any]:
     """The cache's manifest (finished shards, their scenes, the skipped files)."""
-    path = Path(cache_dir) / MANIFEST_NAME
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: no scene cache here; run 'fltp argoverse prepare ROOT --out {Path(cache_dir)}' first")
-    try:
-        manifest = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: not valid JSON ({exc}); delete the cache folder and prepare it again") from exc
-    if manifest.get("format") != CACHE_FORMAT:
-        raise ValueError(f"{path}: field 'format' is {manifest.get('format')!r}, expected {CACHE_FORMAT!r}; prepare the cache again")
-    return manifest
+    return read_format_json(
+        Path(cache_dir) / MANIFEST_NAME, CACHE_FORMAT,
+        missing=f"no scene cache here; run 'fltp argoverse prepare ROOT --out {Path(cache_dir)}' first",
+        redo="delete the cache folder and prepare it again",
+    )
 
 
 def write_manifest(cache_dir: Path, manifest: Mapping[str, Any]) -> None:

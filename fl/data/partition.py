@@ -33,6 +33,7 @@ from .argoverse import (
     MANIFEST_NAME,
     SceneRecord,
     cache_index,
+    read_format_json,
     read_manifest,
     write_manifest,
 )
@@ -205,14 +206,11 @@ def write_partition(path: str | Path, partition: Partition, split: str | None = 
 def read_partition(path: str | Path) -> Partition:
     """A partition manifest written by :func:`write_partition`."""
     path = Path(path)
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: no partition manifest; make one with 'fltp argoverse partition CACHE --out {path}'")
-    try:
-        doc = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: not valid JSON ({exc}); write the partition again") from exc
-    if doc.get("format") != PARTITION_FORMAT:
-        raise ValueError(f"{path}: field 'format' is {doc.get('format')!r}, expected {PARTITION_FORMAT!r}")
+    doc = read_format_json(
+        path, PARTITION_FORMAT,
+        missing=f"no partition manifest; make one with 'fltp argoverse partition CACHE --out {path}'",
+        redo="write the partition again",
+    )
     clients = tuple(ClientSpec(c["id"], tuple(c["scene_ids"]), dict(c["cities"])) for c in doc["clients"])
     return Partition(doc["scheme"], int(doc["seed"]), dict(doc["params"]), clients, doc.get("split", "train"))
 
