@@ -1,5 +1,7 @@
 """'fltp run': SUMO and federated training interleaved; client data grows between rounds."""
 
+import json
+
 import pandas as pd
 
 from fltp.fl.cli import main
@@ -27,8 +29,6 @@ def test_online_run_grows_client_data_between_rounds(tmp_path):
     assert rounds["round"].tolist() == [0, 1, 2, 3]
     # the trained clients' K_c are their sizes when the round selected them
     row = rounds[rounds["round"] == 3].iloc[0]
-    import json
-
     for cid, k in zip(json.loads(row["selected"]), json.loads(row["selected_sizes"])):
         assert k == int(sizes.loc[cid, 3])
     assert (out / "fleet" / "fleet.json").exists()
@@ -37,3 +37,22 @@ def test_online_run_grows_client_data_between_rounds(tmp_path):
 def test_online_run_needs_the_online_source(tmp_path, capsys):
     assert main(["run", "--set", 'cosim.scenario="grid"', "--out", str(tmp_path / "x")]) == 2
     assert "sumo-online" in capsys.readouterr().err
+
+
+def test_online_resume_equals_uninterrupted(tmp_path):
+    import torch
+
+    from fltp.fl.run_dir import checkpoint_path, load_checkpoint
+
+    base = ["--quiet", "run", "--set", 'data.source="sumo-online"', "--set", "data.validation_fraction=0.25",
+            "--set", 'cosim.scenario="grid"', "--set", "cosim.egos=5", "--set", "cosim.stride=2.0",
+            "--set", "cosim.warmup=30.0", "--set", "cosim.advance=10.0"] + SMALL
+    assert main(base + ["--out", str(tmp_path / "whole")]) == 0
+    assert main(base + ["--set", "fl.rounds=2", "--out", str(tmp_path / "cut")]) == 0
+    assert main(["--quiet", "run", "--resume", str(tmp_path / "cut"), "--set", "fl.rounds=3"]) == 0
+    trained = pd.read_csv(tmp_path / "whole" / "rounds.csv").query("round > 0")["returned"]
+    assert len(trained) == 3 and all(json.loads(cell) for cell in trained)  # every round trained someone
+    whole = load_checkpoint(checkpoint_path(tmp_path / "whole"))["weights"]
+    resumed = load_checkpoint(checkpoint_path(tmp_path / "cut"))["weights"]
+    assert whole.keys() == resumed.keys()
+    assert all(torch.equal(whole[k], resumed[k]) for k in whole)
