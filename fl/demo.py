@@ -56,7 +56,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
     from fltp.cosim.fleet import Fleet
     from fltp.cosim.schema import FleetConfig
 
-    from .experiment import config_from_dict, run_experiment
+    from .experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
     from .report import write_report
 
     out = Path(out)
@@ -66,25 +66,27 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
         with Fleet(cfg, out=recording) as fleet:
             with tqdm(total=int(duration * 10), unit="step", desc=f"simulate {scenario}", disable=not progress) as bar:
                 fleet.run(duration, progress=bar.update)
+    data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
+    clients, validation = sumo_recording(DataConfig(**data))  # read once, shared by every run
     run_dirs = []
     for label, fl_table, baseline in DEMO_RUNS:
         run_dir = out / "runs" / label.lower().replace(" ", "-").replace("/", "")
         doc = {
             "name": label, "baseline": baseline,
-            "data": {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4},
+            "data": data,
             "model": dict(DEMO_MODEL),
             "fl": {**DEMO_FL, **fl_table, "rounds": rounds, "seed": seed, "device": device, "progress": progress},
         }
         config = config_from_dict(doc, where="demo")
         done = (run_dir / "rounds.csv").exists()
-        run_experiment(config, run_dir, resume=done)
+        run_experiment(config, run_dir, resume=done, clients=clients, validation=validation)
         run_dirs.append(run_dir)
-    extra = _scene_section(out, run_dirs[0], recording, device)
+    extra = _scene_section(out, run_dirs[0], recording, validation, device)
     return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds",
                         extra_sections=extra)
 
 
-def _scene_section(out: Path, run_dir: Path, recording: Path, device: str) -> list[str]:
+def _scene_section(out: Path, run_dir: Path, recording: Path, validation: list, device: str) -> list[str]:
     """A validation scene with FLTP's predicted modes, and the fleet's data."""
     import torch
 
@@ -92,12 +94,10 @@ def _scene_section(out: Path, run_dir: Path, recording: Path, device: str) -> li
     from fltp.model.plots import plot_scene
 
     from .evaluate import load_model
-    from .experiment import load_config, sumo_recording
 
     plots = out / "plots"
     plots.mkdir(parents=True, exist_ok=True)
     section = ["## A scene and the fleet\n"]
-    _, validation = sumo_recording(load_config(run_dir / "config.toml").data)
     if validation:
         model = load_model(run_dir).to(device).eval()
         batch = collate(validation[:1]).to(device)

@@ -133,10 +133,6 @@ class ExperimentConfig:
             return HiVTConfig.preset(preset, **table)
         return HiVTConfig(**table)
 
-    @property
-    def label(self) -> str:
-        return self.name
-
     def to_dict(self) -> dict[str, Any]:
         return {
             "name": self.name, "baseline": self.baseline, "baseline_client": self.baseline_client, "runtime": self.runtime,

@@ -94,9 +94,12 @@ def run_paper(keys: list[str], out: Path, partition: str, cache: str, validation
     from .experiment import apply_overrides, build_data, config_from_dict, run_experiment
 
     run_dirs = []
+    loaded: dict = {}  # data config -> (clients, validation): the experiments share their data
     for key in keys:
         config = config_from_dict(apply_overrides(experiment_doc(key, partition, cache, validation_cache, device, seed), overrides))
-        clients, validation = build_data(config.data)
+        if config.data not in loaded:
+            loaded[config.data] = build_data(config.data)
+        clients, validation = loaded[config.data]
         est = compute_estimate(config, list(clients))
         print(f"{config.name}: {len(clients)} clients, {est['scene_passes']:.3g} scene passes "
               f"({config.fl.rounds} rounds x E {config.fl.epochs}); at {est['train_scenes_per_s']:.1f} scenes/s "

@@ -51,11 +51,11 @@ from .run_dir import (
     write_rounds,
 )
 from .runtimes import InProcessRuntime, Runtime
+from .runtimes.inprocess import ModelFactory
 from .strategies import Strategy
 
 log = logging.getLogger(__name__)
 
-ModelFactory = Callable[[], nn.Module]
 Validation = Sequence[Scene] | ClientData | None
 #: bytes a value reply costs on the wire (three float64 values)
 VALUE_REPLY_BYTES = 24
