@@ -273,16 +273,11 @@ class Fleet:
             return
         rec = self._recorder
         rows = rec.take_rows()
-        if rows:
-            slot = np.concatenate([r.slot for r in rows])
-            order = np.argsort(slot, kind="stable")
-            steps = np.concatenate([np.full(len(r.slot), r.step, dtype=np.int64) for r in rows])[order]
-            agent = np.concatenate([r.agent for r in rows])[order]
-            xy = np.concatenate([r.xy for r in rows])[order]
-            heading = np.concatenate([r.heading for r in rows])[order]
-            otype = np.concatenate([r.otype for r in rows])[order]
-            is_self = np.concatenate([r.is_self for r in rows])[order]
-            slot = slot[order]
+        if len(rows):
+            order = np.argsort(rows.slot, kind="stable")
+            steps, agent, xy, heading, otype, is_self, slot = (
+                a[order] for a in (rows.step, rows.agent, rows.xy, rows.heading, rows.otype, rows.is_self, rows.slot)
+            )
             names = np.array([rec.track_name(i) for i in range(int(agent.max()) + 1)] if agent.size else [], dtype=object)
             by_slot = {r.slot: r.ego for r in rec.egos.values()}
             bounds = np.flatnonzero(np.diff(slot)) + 1

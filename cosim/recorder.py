@@ -5,9 +5,9 @@ vehicles and (if asked, from the first pedestrian on) persons; each track's type
 are read once. Every step :meth:`FleetRecorder.record` reads all egos'
 results in one pass into flat arrays (one row per ego and sensed agent), converts SUMO's
 front-bumper positions and compass angles to vehicle centres and math headings, applies the
-optional missed detections and position noise, and keeps the last 50 steps. Every ``stride``
-steps it cuts one 5 s :class:`~fltp.cosim.extract.Window` per ego that was recorded
-throughout it. There is no Python object per vehicle: per step the work is a few ``map``
+optional missed detections and position noise, and writes the rows into a
+:class:`~fltp.cosim.windowing.PairRing` of the last 50 steps. Every ``stride`` steps it cuts
+one 5 s :class:`~fltp.cosim.extract.Window` per ego that was recorded throughout it. There is no Python object per vehicle: per step the work is a few ``map``
 passes (C loops) over libsumo's subscription results, then numpy on the arrays.
 
 A vehicle that teleports starts a new track id (``veh3#1``), so its jump never joins one
@@ -18,9 +18,9 @@ from __future__ import annotations
 
 import itertools
 import operator
-from collections import deque
+from array import array
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -28,6 +28,7 @@ import numpy as np
 from ..model.scene import TOTAL_STEPS
 from .extract import Window
 from .schema import STEP_LENGTH, ObjectType
+from .windowing import PairRing
 
 # libsumo/traci variable ids
 _VAR_POSITION = 0x42
@@ -35,6 +36,7 @@ _VAR_ANGLE = 0x43
 _VARS = (_VAR_POSITION, _VAR_ANGLE)  # the type is read once per track
 _get_pos = operator.itemgetter(_VAR_POSITION)
 _get_angle = operator.itemgetter(_VAR_ANGLE)
+_BATCH_STEPS = 10  # steps read before they are turned into rows at the latest
 
 
 @dataclass
@@ -55,16 +57,24 @@ class EgoRecorder:
 
 
 @dataclass(frozen=True, eq=False)
-class StepRows:
-    """One step's sensed rows, all egos together."""
+class Rows:
+    """Sensed rows of one or more steps, all egos together, in step order."""
 
-    step: int
+    step: np.ndarray  # [K] int64 simulation step
     slot: np.ndarray  # [K] int32 ego slot
     agent: np.ndarray  # [K] int64 track id
     xy: np.ndarray  # [K, 2] float64 centres (noise applied)
     heading: np.ndarray  # [K] float64 math angle (rad)
     otype: np.ndarray  # [K] int8 ObjectType code
     is_self: np.ndarray  # [K] bool: the row is the ego itself
+
+    def __len__(self) -> int:
+        return self.step.size
+
+    @staticmethod
+    def empty() -> Rows:
+        z = np.zeros(0)
+        return Rows(z.astype(np.int64), z.astype(np.int32), z.astype(np.int64), np.zeros((0, 2)), z, z.astype(np.int8), z.astype(bool))
 
 
 class FleetRecorder:
@@ -89,13 +99,14 @@ class FleetRecorder:
         self.keep_rows = keep_rows
         self.egos: dict[str, EgoRecorder] = {}
         self._active: list[EgoRecorder] = []
-        self._buffer: deque[StepRows] = deque(maxlen=TOTAL_STEPS)
+        self._ring = PairRing()
         self._track_of: dict[str, int] = {}  # SUMO id -> current track id
         self._names: list[str] = []  # track id -> name
         self._epochs: dict[str, int] = {}
         self._type_info: dict[str, tuple[int, float]] = {}  # type id -> (object type code, length)
         self._self_track = np.zeros(0, dtype=np.int64)  # slot -> the ego's own current track id
-        self._pending: list[StepRows] = []
+        self._pending: list[Rows] = []
+        self._raw: list[tuple[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []  # read, not yet drained
         # persons are subscribed once the first one walks (none in most road scenarios)
         self._persons_on = False
         self._track_code = np.zeros(0, dtype=np.int8)  # track id -> ObjectType code
@@ -112,7 +123,7 @@ class FleetRecorder:
         rec = EgoRecorder(ego=ego, slot=len(self.egos), joined_step=step, joined_at=time)
         self.egos[ego] = rec
         self._active.append(rec)
-        self._new_tracks([ego], frozenset())
+        self._new_tracks([ego])
         self._self_track = np.append(self._self_track, self._track_of[ego])
         return rec
 
@@ -130,8 +141,9 @@ class FleetRecorder:
             self._track_of.pop(vid, None)
             rec = self.egos.get(vid)
             if rec is not None:
+                self._drain()  # the rows read so far know the ego by its old track
                 rec.break_step = step
-                self._new_tracks([vid], frozenset())
+                self._new_tracks([vid])
                 self._self_track[rec.slot] = self._track_of[vid]
 
     @property
@@ -152,18 +164,17 @@ class FleetRecorder:
             self._track_of[vid] = t
         return t
 
-    def _new_tracks(self, keys: list[str], person_keys: frozenset[str]) -> None:
+    def _new_tracks(self, keys: list[str]) -> None:
         """Give unseen SUMO ids a track id, reading their type once (class and length)."""
         sumo, info = self.sumo, self._type_info
         for key in keys:
             if key in self._track_of:
                 continue
             track = self._track(key)
-            domain = sumo.person if key in person_keys else sumo.vehicle
             try:
-                type_id = domain.getTypeID(key)
-            except Exception:  # noqa: BLE001 - a person whose id is not a vehicle's
-                type_id = (sumo.person if domain is sumo.vehicle else sumo.vehicle).getTypeID(key)
+                type_id = sumo.vehicle.getTypeID(key)
+            except Exception:  # noqa: BLE001 - not a vehicle: a person (a rare case, so no id list per step)
+                type_id = sumo.person.getTypeID(key)
             if type_id not in info:
                 info[type_id] = (
                     ObjectType.from_vclass(sumo.vehicletype.getVehicleClass(type_id)).code,
@@ -177,8 +188,12 @@ class FleetRecorder:
             self._track_code[track] = code
             self._track_length[track] = length
 
-    def record(self, step: int) -> StepRows:
-        """Read every active ego's subscription results for the step just simulated."""
+    def record(self, step: int) -> None:
+        """Read every active ego's subscription results for the step just simulated.
+
+        Only what must be read now is: the results, and a track id for every SUMO id while
+        the vehicle still exists. The rest (centres, noise, the ring) runs on batches of
+        steps, when windows or rows are asked for."""
         if self.persons and not self._persons_on and self.sumo.person.getIDCount() > 0:
             self._persons_on = True
             tc = self.sumo.constants
@@ -192,29 +207,39 @@ class FleetRecorder:
             keys.extend(res)
             values.extend(res.values())
         k = len(keys)
-        slots = np.repeat(self._slots_of(self._active), counts)
-        if k == 0:
-            rows = StepRows(step, slots, np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0, np.int8), np.zeros(0, bool))
-            self._buffer.append(rows)
-            return rows
         track_of = self._track_of
         agent_list = list(map(track_of.get, keys))  # C-level loops only: no bytecode per row
         if None in agent_list:
-            persons = frozenset(self.sumo.person.getIDList()) if self.persons else frozenset()
-            self._new_tracks([key for key, a in zip(keys, agent_list) if a is None], persons)
+            self._new_tracks([key for key, a in zip(keys, agent_list) if a is None])
             agent_list = list(map(track_of.__getitem__, keys))
-        agent = np.array(agent_list, dtype=np.int64)
-        pos = np.fromiter(itertools.chain.from_iterable(map(_get_pos, values)), np.float64, count=2 * k)
-        flat = np.empty((k, 3))
-        flat[:, :2] = pos.reshape(k, 2)
-        flat[:, 2] = np.fromiter(map(_get_angle, values), np.float64, count=k)
-        compass = np.radians(flat[:, 2])
-        length = self._track_length[agent]
+        self._raw.append((
+            step,
+            np.repeat(self._slots_of(self._active), counts),
+            np.fromiter(agent_list, np.int64, count=k),
+            np.fromiter(itertools.chain.from_iterable(map(_get_pos, values)), np.float64, count=2 * k),
+            np.fromiter(map(_get_angle, values), np.float64, count=k),
+        ))
+        if len(self._raw) >= _BATCH_STEPS:
+            self._drain()
+
+    def _drain(self) -> None:
+        """Turn the steps read since the last drain into rows: centres, headings, types,
+        missed detections and noise; write them into the ring (and keep them with ``keep_rows``)."""
+        raw, self._raw = self._raw, []
+        if not raw:
+            return
+        steps, slot, agent, pos, angle = zip(*raw)
+        slot, agent, compass = np.concatenate(slot), np.concatenate(agent), np.radians(np.concatenate(angle))
+        k = agent.size
+        step = np.repeat(np.array(steps, dtype=np.int64), [a.size for a in angle])
+        xy = np.concatenate(pos).reshape(k, 2)
+        half = 0.5 * self._track_length[agent]
         # compass heading (0 = north, clockwise) -> unit vector (sin, cos); front bumper -> centre
-        xy = flat[:, :2] - (0.5 * length)[:, None] * np.stack([np.sin(compass), np.cos(compass)], axis=1)
+        xy[:, 0] -= half * np.sin(compass)
+        xy[:, 1] -= half * np.cos(compass)
         heading = np.pi / 2 - compass
         otype = self._track_code[agent]
-        is_self = agent == self._self_track[slots]
+        is_self = agent == self._self_track[slot]
         if self.miss_rate > 0 or self.position_noise > 0:
             keep = np.ones(k, dtype=bool)
             if self.miss_rate > 0:
@@ -223,83 +248,47 @@ class FleetRecorder:
                 noise = self.rng.normal(0.0, self.position_noise, size=(k, 2))
                 xy = xy + np.where(is_self[:, None], 0.0, noise)
             if not keep.all():
-                slots, agent, xy, heading, otype, is_self = (a[keep] for a in (slots, agent, xy, heading, otype, is_self))
-        rows = StepRows(step, slots, agent, xy, heading, otype, is_self)
-        self._buffer.append(rows)
+                step, slot, agent, xy, heading, otype, is_self = (
+                    a[keep] for a in (step, slot, agent, xy, heading, otype, is_self)
+                )
+        self._ring.put(range(steps[0], steps[-1] + 1), step, slot, agent, xy)
         if self.keep_rows:
-            self._pending.append(rows)
-        return rows
+            self._pending.append(Rows(step, slot, agent, xy, heading, otype, is_self))
 
     def _slots_of(self, active: list[EgoRecorder]) -> np.ndarray:
         if self._slots_cache[0] is not active or len(self._slots_cache[1]) != len(active):
             self._slots_cache = (active, np.array([r.slot for r in active], dtype=np.int32))
         return self._slots_cache[1]
 
-    def take_rows(self) -> list[StepRows]:
+    def take_rows(self) -> Rows:
         """The rows recorded since the last call (only with ``keep_rows``), for the raw tracks."""
-        rows, self._pending = self._pending, []
-        return rows
+        self._drain()
+        pending, self._pending = self._pending, []
+        if len(pending) == 1:
+            return pending[0]
+        if not pending:
+            return Rows.empty()
+        return Rows(*(np.concatenate([getattr(r, f.name) for r in pending]) for f in fields(Rows)))
 
     # ------------------------------------------------------------------ windows
 
     def windows(self, step: int, begin_time: float) -> list[Window]:
         """The windows ending at ``step`` of every ego recorded throughout them."""
-        if len(self._buffer) < TOTAL_STEPS or self._buffer[-1].step != step:
-            return []
+        self._drain()
         start = step - TOTAL_STEPS + 1
-        if self._buffer[0].step != start:
-            return []
-        eligible = [r for r in self._active if r.joined_step <= start and r.break_step < start]
-        if not eligible:
-            return []
-        chunks = list(self._buffer)
-        lens = [len(c.slot) for c in chunks]
-        slot = np.concatenate([c.slot for c in chunks])
-        order = np.argsort(slot, kind="stable")  # by ego, then step (chunks are in step order)
-        slot = slot[order]
-        agent = np.concatenate([c.agent for c in chunks])[order]
-        xy = np.concatenate([c.xy for c in chunks])[order]
-        otype = np.concatenate([c.otype for c in chunks])[order]
-        is_self = np.concatenate([c.is_self for c in chunks])[order]
-        tstep = np.repeat(np.arange(TOTAL_STEPS, dtype=np.int64), lens)[order]
-        want = np.array([r.slot for r in eligible], dtype=np.int32)
-        lo = np.searchsorted(slot, want, side="left")
-        hi = np.searchsorted(slot, want, side="right")
-        out = []
+        eligible = {r.slot: r for r in self._active if r.joined_step <= start and r.break_step < start}
+        cuts = self._ring.cut(step, [(slot, int(self._self_track[slot])) for slot in eligible])
+        names = self._names
         t0 = begin_time + start * STEP_LENGTH
-        for rec, a, b in zip(eligible, lo, hi):
-            if b - a < TOTAL_STEPS:
-                continue
-            ag, st = agent[a:b], tstep[a:b]
-            own = is_self[a:b]
-            if int(own.sum()) != TOTAL_STEPS:
-                continue  # the ego itself was not recorded at every step
-            ego_track = int(ag[own][0])
-            uniq, row = np.unique(ag, return_inverse=True)
-            n = uniq.size
-            ego_row = int(np.searchsorted(uniq, ego_track))
-            # move the ego to row 0
-            perm = np.arange(n)
-            perm[0], perm[ego_row] = ego_row, 0
-            inv = np.empty(n, dtype=np.int64)
-            inv[perm] = np.arange(n)
-            row = inv[row.reshape(-1)]
-            tracks = np.zeros((n, TOTAL_STEPS, 2))
-            observed = np.zeros((n, TOTAL_STEPS), dtype=bool)
-            tracks[row, st] = xy[a:b]
-            observed[row, st] = True
-            types = np.zeros(n, dtype=np.int8)
-            types[row] = otype[a:b]
-            names = self._names
-            out.append(
-                Window(
-                    ego=rec.ego,
-                    start_step=start,
-                    t0=t0,
-                    agent_ids=tuple(names[int(t)] for t in uniq[perm]),
-                    types=types,
-                    tracks=tracks,
-                    observed=observed,
-                )
+        return [
+            Window(
+                ego=eligible[c.slot].ego,
+                start_step=start,
+                t0=t0,
+                agent_ids=tuple(map(names.__getitem__, c.tracks.tolist())),
+                types=self._track_code[c.tracks],
+                tracks=c.xy,
+                observed=c.observed,
             )
-        return out
+            for c in cuts
+        ]

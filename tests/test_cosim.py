@@ -178,7 +178,7 @@ def test_recorded_positions_equal_libsumo(cross):
     scenario = load_scenario(cross / "cross.sumocfg")
     with SumoDriver(scenario, seed=1) as drv:
         sumo = drv.sumo
-        rec = FleetRecorder(sumo, radius=60.0, persons=True)
+        rec = FleetRecorder(sumo, radius=60.0, persons=True, keep_rows=True)
         for _ in range(40):
             drv.step()
         ego = "we.0"  # 50 m ahead of the first pedestrian on the west arm
@@ -189,7 +189,9 @@ def test_recorded_positions_equal_libsumo(cross):
             drv.step()
             if ego not in sumo.vehicle.getIDList():
                 break
-            rows = rec.record(drv.step_count)
+            rec.record(drv.step_count)
+            rows = rec.take_rows()
+            assert set(rows.step.tolist()) == {drv.step_count}
             ex, ey = sumo.vehicle.getPosition(ego)
             truth = {}
             for domain in (sumo.vehicle, sumo.person):
@@ -298,7 +300,8 @@ def test_fleet_grows_egos_come_and_go_and_is_deterministic(cross):
 
 def test_fleet_persists_and_reopens(cross, tmp_path):
     out = tmp_path / "rec"
-    cfg = FleetConfig(str(cross), penetration=0.5, seed=2, position_noise=0.2, miss_rate=0.1)
+    # a low miss rate: a target must be seen at all 50 steps (0.98 ** 50 = 36%)
+    cfg = FleetConfig(str(cross), penetration=0.5, seed=2, position_noise=0.2, miss_rate=0.02)
     with Fleet(cfg, out=out) as fleet:
         fleet.advance(15.0)
         sizes1 = {k: v.num_scenes for k, v in fleet.clients().items()}
@@ -329,7 +332,7 @@ def test_noise_and_missed_detections(cross):
     counts = {}
     for name, kw in (("clean", {}), ("noisy", {"position_noise": 0.5, "miss_rate": 0.5})):
         with SumoDriver(scenario, seed=1) as drv:
-            rec = FleetRecorder(drv.sumo, radius=100.0, persons=False, seed=3, **kw)
+            rec = FleetRecorder(drv.sumo, radius=100.0, persons=False, seed=3, keep_rows=True, **kw)
             for _ in range(40):
                 drv.step()
             ego = sorted(drv.sumo.vehicle.getIDList())[0]
@@ -337,7 +340,8 @@ def test_noise_and_missed_detections(cross):
             rows = []
             for _ in range(30):
                 drv.step()
-                rows.append(rec.record(drv.step_count))
+                rec.record(drv.step_count)
+                rows.append(rec.take_rows())
             counts[name] = rows
     clean = sum(len(r.agent) for r in counts["clean"])
     noisy = sum(len(r.agent) for r in counts["noisy"])
