@@ -15,9 +15,11 @@ vehicles equipped later join as new clients (``update.joined``).
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import logging
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future
 from pathlib import Path
 from typing import Any
@@ -172,34 +174,37 @@ class Fleet:
         done = 0
         reported = 0
         windows: list[Window] = []
-        for _ in range(steps):
-            if self.driver.finished:
-                self._finished = True
-                break
-            self.driver.step()
-            step, now = self.driver.step_count, self.driver.time
-            departed = sumo.simulation.getDepartedIDList()
-            sched.apply(sumo, now, departed)
-            for vid in sumo.simulation.getArrivedIDList():
-                if vid in rec.egos and rec.egos[vid].active:
-                    rec.remove_ego(vid, step, now)
-                    self._datasets[vid].mark_left(now)
-                    left.append(vid)
-            teleports = sumo.simulation.getStartingTeleportIDList()
-            if teleports:
-                rec.teleported(teleports, step)
-            rec.record(step)
-            if (step - (TOTAL_STEPS - 1)) % stride == 0:
-                windows.extend(rec.windows(step, self.driver.begin))
-                if len(windows) >= 32 or self.config.workers == 0:
-                    self._pending.append(self._extractor.submit(windows))
-                    windows = []
-            if departed:
-                joined.extend(self._equip(departed, step, now))
-            done += 1
-            if progress is not None and done - reported >= 100:
-                progress(done - reported)
-                reported = done
+        # every step makes some 1,000 short-lived dicts that form no cycles; the collections
+        # they trigger (each walks every object in the process) cost a tenth of the overhead
+        with _cyclic_gc_paused():
+            for _ in range(steps):
+                if self.driver.finished:
+                    self._finished = True
+                    break
+                self.driver.step()
+                step, now = self.driver.step_count, self.driver.time
+                departed = sumo.simulation.getDepartedIDList()
+                sched.apply(sumo, now, departed)
+                for vid in sumo.simulation.getArrivedIDList():
+                    if vid in rec.egos and rec.egos[vid].active:
+                        rec.remove_ego(vid, step, now)
+                        self._datasets[vid].mark_left(now)
+                        left.append(vid)
+                teleports = sumo.simulation.getStartingTeleportIDList()
+                if teleports:
+                    rec.teleported(teleports, step)
+                rec.record(step)
+                if (step - (TOTAL_STEPS - 1)) % stride == 0:
+                    windows.extend(rec.windows(step, self.driver.begin))
+                    if len(windows) >= 32 or self.config.workers == 0:
+                        self._pending.append(self._extractor.submit(windows))
+                        windows = []
+                if departed:
+                    joined.extend(self._equip(departed, step, now))
+                done += 1
+                if progress is not None and done - reported >= 100:
+                    progress(done - reported)
+                    reported = done
         if windows:
             self._pending.append(self._extractor.submit(windows))
         if self.driver.finished:
@@ -311,3 +316,15 @@ class Fleet:
             },
             list(self._datasets.values()),
         )
+
+
+@contextlib.contextmanager
+def _cyclic_gc_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector (reference counting still frees everything)."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()

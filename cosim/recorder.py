@@ -207,15 +207,15 @@ class FleetRecorder:
             keys.extend(res)
             values.extend(res.values())
         k = len(keys)
-        track_of = self._track_of
-        agent_list = list(map(track_of.get, keys))  # C-level loops only: no bytecode per row
-        if None in agent_list:
-            self._new_tracks([key for key, a in zip(keys, agent_list) if a is None])
-            agent_list = list(map(track_of.__getitem__, keys))
+        try:  # C-level loops only: no bytecode per row
+            agent = np.fromiter(map(self._track_of.get, keys), np.int64, count=k)
+        except TypeError:  # a SUMO id without a track yet (get gave None)
+            self._new_tracks([key for key in keys if key not in self._track_of])
+            agent = np.fromiter(map(self._track_of.__getitem__, keys), np.int64, count=k)
         self._raw.append((
             step,
             np.repeat(self._slots_of(self._active), counts),
-            np.fromiter(agent_list, np.int64, count=k),
+            agent,
             np.fromiter(itertools.chain.from_iterable(map(_get_pos, values)), np.float64, count=2 * k),
             np.fromiter(map(_get_angle, values), np.float64, count=k),
         ))

@@ -119,7 +119,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", required=True, help="write the results here")
     ap.add_argument("--egos", type=int, default=50)
     ap.add_argument("--steps", type=int, default=300, help="timed steps (0.1 s each) per run")
-    ap.add_argument("--rounds", type=int, default=3, help="alternating bare/recording runs")
+    ap.add_argument("--rounds", type=int, default=5, help="alternating bare/recording runs")
     ap.add_argument("--warmup", type=int, default=1800, help="steps before the saved state (fills the network)")
     ap.add_argument("--demand", type=float, default=10.0, help="demand scale of the generated grid")
     ap.add_argument("--size", type=int, default=10, help="grid junctions per side")
