@@ -132,49 +132,67 @@ def segment_softmax(src: Tensor, index: Tensor, num_segments: int) -> Tensor:
     return out / seg_sum.index_select(0, index)
 
 
+def _attention_forward(
+    query: Tensor, key: Tensor, value: Tensor, index: Tensor, num_heads: int, p_drop: float
+) -> tuple[Tensor, Tensor, Tensor | None]:
+    """Edge attention's forward: (output [R, D], attention weights [E, H], dropout keep mask
+    [E, H] or None)."""
+    e, d = key.shape
+    head_dim = d // num_heads
+    q = query.index_select(0, index)
+    score = (q * key).view(e, num_heads, head_dim).sum(dim=-1) / math.sqrt(head_dim)  # [E, H]
+    del q
+    alpha = segment_softmax(score, index, query.shape[0])
+    keep = keep_mask(alpha, p_drop) if p_drop > 0.0 else None
+    weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
+    msg = (value.view(e, num_heads, head_dim) * weights.unsqueeze(-1)).view(e, d)
+    return torch.zeros_like(query).index_add_(0, index, msg), alpha, keep
+
+
+def _attention_backward(
+    grad: Tensor, query: Tensor, key: Tensor, value: Tensor, index: Tensor, alpha: Tensor,
+    keep: Tensor | None, num_heads: int, p_drop: float,
+) -> tuple[Tensor, Tensor, Tensor]:
+    """Edge attention's backward: gradients of (query, key, value) from the output's."""
+    e, d = key.shape
+    h = num_heads
+    head_dim = d // h
+    weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
+    g = grad.index_select(0, index).view(e, h, head_dim)
+    grad_value = (g * weights.unsqueeze(-1)).view(e, d)
+    grad_weights = (g * value.view(e, h, head_dim)).sum(dim=-1)  # [E, H]
+    del g
+    if keep is not None:
+        grad_weights = masked_scale(grad_weights, keep, 1.0 / (1.0 - p_drop))
+    # softmax backward within each target's edges: alpha * (g - sum_edges(alpha * g))
+    t = alpha * grad_weights
+    seg = torch.zeros((query.shape[0], h), dtype=t.dtype, device=t.device).index_add_(0, index, t)
+    grad_score = (t - alpha * seg.index_select(0, index)).div_(math.sqrt(head_dim)).unsqueeze(-1)
+    q = query.index_select(0, index).view(e, h, head_dim)
+    grad_key = (q * grad_score).view(e, d)
+    del q
+    grad_query = torch.zeros_like(query).index_add_(0, index, (key.view(e, h, head_dim) * grad_score).view(e, d))
+    return grad_query, grad_key, grad_value
+
+
 class _EdgeAttention(torch.autograd.Function):
-    """The forward of :func:`edge_attention` with a hand-written backward that keeps only the
-    node queries, the edge keys/values, the attention weights and the dropout mask."""
+    """:func:`edge_attention` with a hand-written backward that keeps only the node queries,
+    the edge keys/values, the attention weights and the dropout mask."""
 
     @staticmethod
     def forward(  # type: ignore[override]
         ctx, query: Tensor, key: Tensor, value: Tensor, index: Tensor, num_heads: int, p_drop: float
     ) -> Tensor:
-        e, d = key.shape
-        head_dim = d // num_heads
-        q = query.index_select(0, index)
-        score = (q * key).view(e, num_heads, head_dim).sum(dim=-1) / math.sqrt(head_dim)  # [E, H]
-        del q
-        alpha = segment_softmax(score, index, query.shape[0])
-        keep = keep_mask(alpha, p_drop) if p_drop > 0.0 else None
-        weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
-        msg = (value.view(e, num_heads, head_dim) * weights.unsqueeze(-1)).view(e, d)
+        out, alpha, keep = _attention_forward(query, key, value, index, num_heads, p_drop)
         ctx.save_for_backward(query, key, value, index, alpha, keep)
         ctx.num_heads, ctx.p_drop = num_heads, p_drop
-        return torch.zeros_like(query).index_add_(0, index, msg)
+        return out
 
     @staticmethod
     def backward(ctx, grad: Tensor) -> tuple[Tensor, Tensor, Tensor, None, None, None]:  # type: ignore[override]
         query, key, value, index, alpha, keep = ctx.saved_tensors
-        e, d = key.shape
-        h = ctx.num_heads
-        head_dim = d // h
-        weights = masked_scale(alpha, keep, 1.0 / (1.0 - ctx.p_drop)) if keep is not None else alpha
-        g = grad.index_select(0, index).view(e, h, head_dim)
-        grad_value = (g * weights.unsqueeze(-1)).view(e, d)
-        grad_weights = (g * value.view(e, h, head_dim)).sum(dim=-1)  # [E, H]
-        del g
-        if keep is not None:
-            grad_weights = masked_scale(grad_weights, keep, 1.0 / (1.0 - ctx.p_drop))
-        # softmax backward within each target's edges: alpha * (g - sum_edges(alpha * g))
-        t = alpha * grad_weights
-        seg = torch.zeros((query.shape[0], h), dtype=t.dtype, device=t.device).index_add_(0, index, t)
-        grad_score = (t - alpha * seg.index_select(0, index)).div_(math.sqrt(head_dim)).unsqueeze(-1)
-        q = query.index_select(0, index).view(e, h, head_dim)
-        grad_key = (q * grad_score).view(e, d)
-        del q
-        grad_query = torch.zeros_like(query).index_add_(0, index, (key.view(e, h, head_dim) * grad_score).view(e, d))
-        return grad_query, grad_key, grad_value, None, None, None
+        grads = _attention_backward(grad, query, key, value, index, alpha, keep, ctx.num_heads, ctx.p_drop)
+        return (*grads, None, None, None)
 
 
 def edge_attention(
@@ -196,6 +214,64 @@ def edge_attention(
     return _EdgeAttention.apply(query, key, value, index, num_heads, p_drop if training else 0.0)
 
 
+KeyValueFn = Callable[..., tuple[Tensor, Tensor]]
+
+
+class _EmbeddedEdgeAttention(torch.autograd.Function):
+    """Edge attention over keys and values made per edge by ``embed``, which the backward pass
+    runs again instead of keeping its activations (the per-edge tensors outnumber everything
+    else). The attention weights and dropout mask ([E, H] each) are kept, so the backward
+    pass redoes the embedding but not the attention; the embedding's parameters come in as
+    inputs so that their gradients flow as any other."""
+
+    @staticmethod
+    def forward(  # type: ignore[override]
+        ctx, embed: KeyValueFn, num_heads: int, p_drop: float, num_inputs: int, query: Tensor, index: Tensor,
+        *inputs_and_params: Tensor,
+    ) -> Tensor:
+        inputs = inputs_and_params[:num_inputs]
+        with torch.no_grad():
+            key, value = embed(*inputs)
+            out, alpha, keep = _attention_forward(query, key, value, index, num_heads, p_drop)
+        del key, value
+        ctx.save_for_backward(query, index, alpha, keep, *inputs)
+        ctx.embed, ctx.num_heads, ctx.p_drop = embed, num_heads, p_drop
+        ctx.params = inputs_and_params[num_inputs:]
+        return out
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
+        query, index, alpha, keep, *inputs = ctx.saved_tensors
+        leaves = [x.detach().requires_grad_(x.requires_grad) for x in inputs]
+        with torch.enable_grad():
+            key, value = ctx.embed(*leaves)
+        grad_query, grad_key, grad_value = _attention_backward(
+            grad, query, key.detach(), value.detach(), index, alpha, keep, ctx.num_heads, ctx.p_drop
+        )
+        wrt = [x for x in (*leaves, *ctx.params) if x.requires_grad]
+        found = iter(torch.autograd.grad((key, value), wrt, (grad_key, grad_value), allow_unused=True))
+        rest = [next(found) if x.requires_grad else None for x in (*leaves, *ctx.params)]
+        return (None, None, None, None, grad_query, None, *rest)
+
+
+def embedded_edge_attention(
+    embed: KeyValueFn,
+    params: Sequence[Tensor],
+    inputs: Sequence[Tensor],
+    query: Tensor,
+    index: Tensor,
+    num_heads: int,
+    p_drop: float,
+    training: bool,
+) -> Tensor:
+    """:func:`edge_attention` with ``key, value = embed(*inputs)`` computed per edge; when
+    gradients are needed, the embedding is recomputed in the backward pass rather than kept.
+    ``params`` are the parameters ``embed`` uses."""
+    p = p_drop if training else 0.0
+    if not torch.is_grad_enabled():
+        key, value = embed(*inputs)
+        return _attention_forward(query, key, value, index, num_heads, p)[0]
+    return _EmbeddedEdgeAttention.apply(embed, num_heads, p, len(inputs), query, index, *inputs, *params)
 
 
 class GatedAttentionBlock(nn.Module):

@@ -16,7 +16,7 @@ from .embedding import (
     GatedAttentionBlock,
     MultipleInputEmbedding,
     SingleInputEmbedding,
-    edge_attention,
+    embedded_edge_attention,
     init_weights,
     recompute,
     rotate,
@@ -41,14 +41,18 @@ class GlobalInteractorLayer(GatedAttentionBlock):
     def forward(self, x: Tensor, src: Tensor, dst: Tensor, rel_embed: Tensor) -> Tensor:
         """x [N, D]; src/dst [E]; rel_embed [E, D] -> [N, D]."""
         h = self.norm1(x)
-        aggr = recompute(self._attend, h, src, dst, rel_embed)
+        params = [p for m in (self.lin_k_node, self.lin_k_edge, self.lin_v_node, self.lin_v_edge) for p in m.parameters()]
+        aggr = embedded_edge_attention(
+            self._keys_values, params, (h, src, rel_embed), self.lin_q_node(h), dst,
+            self.num_heads, self.attn_drop.p, self.training,
+        )
         return self._update(x, h, aggr)
 
-    def _attend(self, h: Tensor, src: Tensor, dst: Tensor, rel_embed: Tensor) -> Tensor:
-        query = self.lin_q_node(h)
+    def _keys_values(self, h: Tensor, src: Tensor, rel_embed: Tensor) -> tuple[Tensor, Tensor]:
+        """Keys and values of the edges: the source node's projection plus the edge's."""
         key = self.lin_k_node(h).index_select(0, src) + self.lin_k_edge(rel_embed)
         value = self.lin_v_node(h).index_select(0, src) + self.lin_v_edge(rel_embed)
-        return edge_attention(query, key, value, dst, self.num_heads, self.attn_drop.p, self.training)
+        return key, value
 
 
 class GlobalInteractor(nn.Module):

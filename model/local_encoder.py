@@ -35,7 +35,7 @@ from .embedding import (
     SingleInputEmbedding,
     chunked_attention,
     dropout,
-    edge_attention,
+    embedded_edge_attention,
     init_weights,
     keep_mask,
     masked_scale,
@@ -150,22 +150,21 @@ class AAEncoder(GatedAttentionBlock):
         h = self.norm1(center)
         query = self.lin_q(h)
         counts = torch.bincount(dst // n, minlength=t_steps).tolist()
+        params = [*self.nbr_embed.parameters(), *self.lin_k.parameters(), *self.lin_v.parameters()]
         aggr = chunked_attention(
             counts, self.edge_chunk_size,
-            lambda t0, t1, e0, e1: recompute(
-                self._attend, x_src[e0:e1], rel[e0:e1], dst[e0:e1] - t0 * n, query[t0 * n : t1 * n]
+            lambda t0, t1, e0, e1: embedded_edge_attention(
+                self._keys_values, params, (x_src[e0:e1], rel[e0:e1]), query[t0 * n : t1 * n],
+                dst[e0:e1] - t0 * n, self.num_heads, self.attn_drop.p, self.training,
             ),
             torch.zeros_like(query),
         )
         return self._update(center, h, aggr).view(t_steps, n, self.embed_dim)
 
-    def _attend(self, x_src: Tensor, rel: Tensor, index: Tensor, query: Tensor) -> Tensor:
-        """One chunk of edges: neighbour embeddings, keys/values, attention into the chunk's
-        target rows. x_src/rel [E, 2] (in the target's frame), index [E] rows of ``query``
-        [R, D] -> [R, D]."""
+    def _keys_values(self, x_src: Tensor, rel: Tensor) -> tuple[Tensor, Tensor]:
+        """Keys and values of edges [E, 2] + [E, 2] (in the target's frame) -> [E, D] each."""
         nbr = self.nbr_embed([x_src, rel])
-        key, value = self.lin_k(nbr), self.lin_v(nbr)
-        return edge_attention(query, key, value, index, self.num_heads, self.attn_drop.p, self.training)
+        return self.lin_k(nbr), self.lin_v(nbr)
 
 
 class _DropoutAttention(torch.autograd.Function):
@@ -361,22 +360,23 @@ class ALEncoder(GatedAttentionBlock):
         h = self.norm1(x_actor)
         query = self.lin_q(h)
         counts = torch.bincount(agent, minlength=n).tolist()
+        params = [*self.lane_embed.parameters(), *self.lin_k.parameters(), *self.lin_v.parameters()]
         aggr = chunked_attention(
             counts, self.edge_chunk_size,
-            lambda a0, a1, e0, e1: recompute(
-                self._attend, vectors[e0:e1], rel[e0:e1], lane[e0:e1], agent[e0:e1] - a0, categorical, query[a0:a1]
+            lambda a0, a1, e0, e1: embedded_edge_attention(
+                self._keys_values, params, (vectors[e0:e1], rel[e0:e1], lane[e0:e1], categorical), query[a0:a1],
+                agent[e0:e1] - a0, self.num_heads, self.attn_drop.p, self.training,
             ),
             torch.zeros_like(query),
         )
         return self._update(x_actor, h, aggr)
 
-    def _attend(
-        self, vectors: Tensor, rel: Tensor, lane: Tensor, index: Tensor, categorical: Tensor, query: Tensor
-    ) -> Tensor:
-        """One chunk of lane-agent edges -> [R, D] for the chunk's agents (rows of ``query``)."""
+    def _keys_values(
+        self, vectors: Tensor, rel: Tensor, lane: Tensor, categorical: Tensor
+    ) -> tuple[Tensor, Tensor]:
+        """Keys and values of lane-agent edges -> [E, D] each (``categorical`` [L, D] per lane)."""
         x_lane = self.lane_embed([vectors, rel], categorical.index_select(0, lane))
-        key, value = self.lin_k(x_lane), self.lin_v(x_lane)
-        return edge_attention(query, key, value, index, self.num_heads, self.attn_drop.p, self.training)
+        return self.lin_k(x_lane), self.lin_v(x_lane)
 
 
 class LocalEncoder(nn.Module):

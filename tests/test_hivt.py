@@ -311,3 +311,37 @@ def test_edge_attention_gradients() -> None:
     assert torch.allclose(out, ref)
     for a, b in zip(grads, ref_grads):
         assert torch.allclose(a, b)
+
+
+def test_embedded_edge_attention_matches_autograd() -> None:
+    """Recomputing the edge embedding in the backward pass gives the gradients of keeping it,
+    dropout on the weights included (same masks from the same seed)."""
+    from fltp.model.embedding import edge_attention, embedded_edge_attention
+
+    torch.manual_seed(0)
+    lin = torch.nn.Linear(3, 16).double()
+    table = torch.randn(4, 16, dtype=torch.float64, requires_grad=True)
+    x = torch.randn(40, 3, dtype=torch.float64)
+    lane = torch.randint(0, 4, (40,))
+    q = torch.randn(7, 16, dtype=torch.float64, requires_grad=True)
+    index = torch.randint(0, 6, (40,))  # row 6 gets no edges
+    g = torch.randn(7, 16, dtype=torch.float64)
+
+    def embed(x_: torch.Tensor, lane_: torch.Tensor, table_: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        h = torch.tanh(lin(x_)) + table_.index_select(0, lane_)
+        return h * 2.0, h.square()
+
+    wrt = (q, table, lin.weight, lin.bias)
+    torch.manual_seed(9)
+    out = embedded_edge_attention(embed, list(lin.parameters()), (x, lane, table), q, index, 4, 0.3, True)
+    grads = torch.autograd.grad(out, wrt, g)
+    torch.manual_seed(9)
+    ref = edge_attention(q, *embed(x, lane, table), index, 4, 0.3, True)
+    ref_grads = torch.autograd.grad(ref, wrt, g)
+    assert torch.allclose(out, ref)
+    for a, b in zip(grads, ref_grads):
+        assert torch.allclose(a, b)
+    with torch.no_grad():  # inference takes the direct path
+        torch.manual_seed(9)
+        assert torch.allclose(embedded_edge_attention(embed, [], (x, lane, table), q, index, 4, 0.3, False),
+                              edge_attention(q, *embed(x, lane, table), index, 4, 0.3, False))
