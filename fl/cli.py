@@ -13,6 +13,8 @@ import sys
 from importlib.metadata import PackageNotFoundError, version
 from typing import Sequence
 
+from ..model.memory import apply_cpu_memory_settings
+
 # modules whose ``register(subparsers)`` adds subcommands; missing ones are skipped
 _COMMAND_MODULES = (
     "fltp.cosim.cli",
@@ -54,6 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    apply_cpu_memory_settings()  # before any tensor exists: torch reads it at its first allocation
     parser = build_parser()
     args = parser.parse_args(argv)
     level = logging.WARNING if args.quiet else getattr(logging, args.log_level)

@@ -111,12 +111,55 @@ def relu_dropout(x: Tensor, p: float, training: bool) -> Tensor:
     return _MaskedScale.apply(x, (x > 0) & keep_mask(x, p), 1.0 / (1.0 - p))
 
 
-def mlp_block(mlp: nn.Sequential, x: Tensor, training: bool) -> Tensor:
-    """HiVT's feed-forward ``Sequential(Linear, ReLU, Dropout, Linear, Dropout)``, with the
-    fused ReLU-dropout."""
-    lin1, _, drop1, lin2, drop2 = mlp
-    hidden = relu_dropout(lin1(x), drop1.p, training)
-    return dropout(lin2(hidden), drop2.p, training)
+class _FeedForward(torch.autograd.Function):
+    """``x + dropout(lin2(relu_dropout(lin1(norm(x)))))`` keeping only ``x`` and two boolean
+    masks for the backward pass, which recomputes ``norm`` and ``lin1`` (one matmul) rather
+    than keep the normalised rows and the [R, 4D] hidden layer."""
+
+    @staticmethod
+    def forward(  # type: ignore[override]
+        ctx, x: Tensor, norm_w: Tensor, norm_b: Tensor, w1: Tensor, b1: Tensor, w2: Tensor, b2: Tensor,
+        eps: float, p1: float, p2: float,
+    ) -> Tensor:
+        z = F.linear(F.layer_norm(x, norm_w.shape, norm_w, norm_b, eps), w1, b1)
+        mask1 = (z > 0) & keep_mask(z, p1) if p1 > 0.0 else z > 0
+        y = F.linear(masked_scale(z, mask1, 1.0 / (1.0 - p1)), w2, b2)
+        del z
+        mask2 = keep_mask(y, p2) if p2 > 0.0 else None
+        out = x + (masked_scale(y, mask2, 1.0 / (1.0 - p2)) if mask2 is not None else y)
+        ctx.save_for_backward(x, norm_w, norm_b, w1, b1, w2, mask1, mask2)
+        ctx.eps, ctx.p1, ctx.p2 = eps, p1, p2
+        return out
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
+        x, norm_w, norm_b, w1, b1, w2, mask1, mask2 = ctx.saved_tensors
+        gy = masked_scale(grad, mask2, 1.0 / (1.0 - ctx.p2)) if mask2 is not None else grad
+        with torch.enable_grad():
+            leaf = x.detach().requires_grad_()
+            z = F.linear(F.layer_norm(leaf, norm_w.shape, norm_w, norm_b, ctx.eps), w1, b1)
+        s1 = 1.0 / (1.0 - ctx.p1)
+        hidden = masked_scale(z.detach(), mask1, s1)
+        gy2, hidden2 = gy.reshape(-1, gy.shape[-1]), hidden.reshape(-1, hidden.shape[-1])
+        grad_w2, grad_b2 = gy2.t() @ hidden2, gy2.sum(dim=0)
+        del hidden, hidden2
+        grad_z = masked_scale(gy @ w2, mask1, s1)
+        gx, g_nw, g_nb, g_w1, g_b1 = torch.autograd.grad(z, (leaf, norm_w, norm_b, w1, b1), grad_z)
+        return grad + gx, g_nw, g_nb, g_w1, g_b1, grad_w2, grad_b2, None, None, None
+
+
+def feed_forward(
+    x: Tensor, norm: nn.LayerNorm, lin1: nn.Linear, p1: float, lin2: nn.Linear, p2: float, training: bool
+) -> Tensor:
+    """HiVT's pre-norm feed-forward residual ``x + Dropout(Linear(Dropout(ReLU(Linear(norm(x))))))``,
+    with fused ReLU-dropout and, under autograd, the memory-light backward of :class:`_FeedForward`."""
+    p1, p2 = (p1, p2) if training else (0.0, 0.0)
+    if not torch.is_grad_enabled():
+        hidden = relu_dropout(lin1(norm(x)), p1, p1 > 0.0)
+        return x + dropout(lin2(hidden), p2, p2 > 0.0)
+    return _FeedForward.apply(
+        x, norm.weight, norm.bias, lin1.weight, lin1.bias, lin2.weight, lin2.bias, norm.eps, p1, p2
+    )
 
 
 def segment_softmax(src: Tensor, index: Tensor, num_segments: int) -> Tensor:
@@ -302,7 +345,8 @@ class GatedAttentionBlock(nn.Module):
         gate = torch.sigmoid(self.lin_ih(aggr) + self.lin_hh(h))
         update = aggr + gate * (self.lin_self(h) - aggr)
         x = x + dropout(self.out_proj(update), self.proj_drop.p, self.training)
-        return x + mlp_block(self.mlp, self.norm2(x), self.training)
+        lin1, _, drop1, lin2, drop2 = self.mlp
+        return feed_forward(x, self.norm2, lin1, drop1.p, lin2, drop2.p, self.training)
 
 
 def chunked_attention(

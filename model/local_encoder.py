@@ -36,11 +36,11 @@ from .embedding import (
     chunked_attention,
     dropout,
     embedded_edge_attention,
+    feed_forward,
     init_weights,
     keep_mask,
     masked_scale,
     recompute,
-    relu_dropout,
     rotate,
 )
 
@@ -261,8 +261,7 @@ class TemporalEncoderLayer(nn.Module):
         train = self.training
         attn = dropout(self.self_attn(self.norm1(x), last_only=last_only), self.dropout1.p, train)
         x = (x[:, -1:] if last_only else x) + attn
-        hidden = relu_dropout(self.linear1(self.norm2(x)), self.dropout.p, train)
-        return x + dropout(self.linear2(hidden), self.dropout2.p, train)
+        return feed_forward(x, self.norm2, self.linear1, self.dropout.p, self.linear2, self.dropout2.p, train)
 
 
 class _TransformerStack(nn.Module):

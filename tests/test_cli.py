@@ -1,6 +1,7 @@
 """The fltp command line end to end on tiny inputs: configs, overrides, train, resume, report."""
 
 import json
+import os
 import re
 
 import pandas as pd
@@ -29,6 +30,22 @@ def test_version_and_help(capsys):
     out = capsys.readouterr().out
     for command in ("train", "run", "demo", "report", "evaluate", "simulate", "scenarios", "argoverse", "model"):
         assert command in out
+
+
+def test_command_sets_cpu_memory_defaults_but_keeps_the_users(monkeypatch):
+    """The command enables torch's huge-page tensor allocation unless the user chose otherwise."""
+    from fltp.model.memory import cpu_memory_env
+
+    monkeypatch.delenv("THP_MEM_ALLOC_ENABLE", raising=False)
+    with pytest.raises(SystemExit):
+        main(["--version"])
+    assert os.environ["THP_MEM_ALLOC_ENABLE"] == "1"
+    monkeypatch.setenv("THP_MEM_ALLOC_ENABLE", "0")
+    with pytest.raises(SystemExit):
+        main(["--version"])
+    assert os.environ["THP_MEM_ALLOC_ENABLE"] == "0"
+    assert cpu_memory_env({"PATH": "/bin"}) == {"PATH": "/bin", "THP_MEM_ALLOC_ENABLE": "1"}
+    assert cpu_memory_env({"THP_MEM_ALLOC_ENABLE": "0"}) == {"THP_MEM_ALLOC_ENABLE": "0"}
 
 
 def test_overrides_parse_toml_values():

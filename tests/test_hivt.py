@@ -345,3 +345,27 @@ def test_embedded_edge_attention_matches_autograd() -> None:
         torch.manual_seed(9)
         assert torch.allclose(embedded_edge_attention(embed, [], (x, lane, table), q, index, 4, 0.3, False),
                               edge_attention(q, *embed(x, lane, table), index, 4, 0.3, False))
+
+
+def test_feed_forward_matches_autograd() -> None:
+    """The memory-light feed-forward block has the gradients of the plain composition."""
+    from fltp.model.embedding import dropout, feed_forward, relu_dropout
+
+    torch.manual_seed(0)
+    norm, lin1, lin2 = torch.nn.LayerNorm(8).double(), torch.nn.Linear(8, 32).double(), torch.nn.Linear(32, 8).double()
+    with torch.no_grad():
+        norm.weight.uniform_(0.5, 1.5)
+        norm.bias.normal_()
+    x = torch.randn(5, 7, 8, dtype=torch.float64, requires_grad=True)
+    g = torch.randn(5, 7, 8, dtype=torch.float64)
+    wrt = (x, *norm.parameters(), *lin1.parameters(), *lin2.parameters())
+    for training in (True, False):
+        torch.manual_seed(4)
+        out = feed_forward(x, norm, lin1, 0.2, lin2, 0.3, training)
+        grads = torch.autograd.grad(out, wrt, g)
+        torch.manual_seed(4)
+        ref = x + dropout(lin2(relu_dropout(lin1(norm(x)), 0.2, training)), 0.3, training)
+        ref_grads = torch.autograd.grad(ref, wrt, g)
+        assert torch.allclose(out, ref)
+        for a, b in zip(grads, ref_grads):
+            assert torch.allclose(a, b)

@@ -4,10 +4,14 @@
 Each model is measured in a fresh process (so ``peak_rss_mb`` is that model's own peak):
 a few warm-up steps, then the median over ``--steps`` steps of a full training step (forward,
 HiVT loss, backward, AdamW) and of an inference pass. With ``--repeat N`` the models run N
-times each, alternately, and the best run of each is reported (all runs are listed too). With ``--official-repo`` the official
-HiVT (torch_geometric; its interpreter given by ``--official-python``) is measured on the
-same scenes in the same run, since timings on a shared machine are only comparable side by
-side::
+times each, alternately, and the best speed and the worst peak RSS are reported (all runs
+are listed too). With ``--official-repo`` the official HiVT (torch_geometric; its
+interpreter given by ``--official-python``) is measured on the same scenes in the same run,
+since timings on a shared machine are only comparable side by side.
+
+Every model runs under the process settings the ``fltp`` command applies
+(:mod:`fltp.model.memory`: huge-page allocation of large CPU tensors), and ``--plain-runs``
+more times without them (``plain_process`` in the JSON)::
 
     python tools/bench_model.py --json bench.json
     python tools/bench_model.py --json bench.json --official-repo HIVT_CHECKOUT \\
@@ -19,6 +23,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import os
 import platform
 import resource
 import statistics
@@ -128,7 +133,7 @@ def worker(args: argparse.Namespace) -> dict[str, Any]:
     }
 
 
-def _run_worker(python: str, kind: str, args: argparse.Namespace) -> dict[str, Any]:
+def _run_worker(python: str, kind: str, args: argparse.Namespace, env: dict[str, str]) -> dict[str, Any]:
     cmd = [
         python, str(Path(__file__).resolve()), "--worker", kind,
         "--embed-dim", str(args.embed_dim), "--batch-size", str(args.batch_size),
@@ -137,7 +142,7 @@ def _run_worker(python: str, kind: str, args: argparse.Namespace) -> dict[str, A
     ]
     if args.official_repo:
         cmd += ["--official-repo", str(args.official_repo)]
-    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env)
     if proc.returncode != 0:
         raise RuntimeError(f"bench worker {kind!r} failed:\n{proc.stderr[-4000:]}")
     return json.loads(proc.stdout.strip().splitlines()[-1])
@@ -159,6 +164,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--official-repo", type=Path, help="checkout of ZikangZhou/HiVT to compare against")
     parser.add_argument("--official-python", default=sys.executable,
                         help="interpreter with torch_geometric for the official model")
+    parser.add_argument("--plain-runs", type=int, default=1,
+                        help="runs per model without fltp's process settings, for comparison")
     parser.add_argument("--worker", choices=["ours", "official"], help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.steps < 1 or args.repeat < 1:
@@ -168,13 +175,20 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(worker(args)))
         return 0
 
+    from fltp.model.memory import CPU_MEMORY_ENV, cpu_memory_env
+
+    # Both models run under the process settings the fltp command applies (huge-page tensor
+    # allocation), and --plain-runs more times without them, for comparison.
+    fltp_env = {**cpu_memory_env(), **CPU_MEMORY_ENV}
+    plain_env = {k: v for k, v in os.environ.items() if k not in CPU_MEMORY_ENV}
     # Alternate the models and keep each one's best run: on a shared machine the best of a few
     # runs is the least disturbed estimate, and alternating exposes both to the same load.
-    runs: dict[str, list[dict[str, Any]]] = {"ours": [], "official": []}
-    for _ in range(args.repeat):
-        runs["ours"].append(_run_worker(sys.executable, "ours", args))
+    runs: dict[str, list[dict[str, Any]]] = {"ours": [], "official": [], "ours_plain": [], "official_plain": []}
+    schedule = [(fltp_env, "")] * args.repeat + [(plain_env, "_plain")] * args.plain_runs
+    for env, suffix in schedule:
+        runs["ours" + suffix].append(_run_worker(sys.executable, "ours", args, env))
         if args.official_repo:
-            runs["official"].append(_run_worker(args.official_python, "official", args))
+            runs["official" + suffix].append(_run_worker(args.official_python, "official", args, env))
 
     def best(kind: str) -> dict[str, Any]:
         rec = max(runs[kind], key=lambda r: r["train_scenes_per_s"])
@@ -196,14 +210,23 @@ def main(argv: list[str] | None = None) -> int:
         "threads": args.threads,
         "torch": torch.__version__,
         "device": args.device if args.device != "cpu" else f"cpu ({platform.processor() or platform.machine()})",
+        "process_settings": dict(CPU_MEMORY_ENV),
         "runs": {k: [{m: round(r[m], 2) for m in ("train_scenes_per_s", "infer_scenes_per_s", "peak_rss_mb")}
                      for r in v] for k, v in runs.items() if v},
     }
+    if runs["ours_plain"]:
+        plain = best("ours_plain")
+        result["plain_process"] = {m: round(plain[m], 2) for m in ("train_scenes_per_s", "infer_scenes_per_s", "peak_rss_mb")}
     if args.official_repo:
         off = best("official")
         result["official"] = {k: round(v, 2) if isinstance(v, float) else v for k, v in off.items() if k != "model"}
         result["train_speedup"] = round(ours["train_scenes_per_s"] / off["train_scenes_per_s"], 2)
         result["infer_speedup"] = round(ours["infer_scenes_per_s"] / off["infer_scenes_per_s"], 2)
+        if runs["official_plain"]:
+            plain = best("official_plain")
+            result["official"]["plain_process"] = {
+                m: round(plain[m], 2) for m in ("train_scenes_per_s", "infer_scenes_per_s", "peak_rss_mb")
+            }
     text = json.dumps(result, indent=2)
     print(text)
     if args.json:

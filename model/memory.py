@@ -1,0 +1,39 @@
+"""Process settings for the memory of torch's CPU tensors.
+
+A HiVT training step allocates and frees many large activations of varying sizes. With
+glibc's allocator they fragment the heap: the resident size grows to about twice the
+memory the live tensors need. PyTorch's ``THP_MEM_ALLOC_ENABLE=1`` allocates tensors of
+2 MB and more on 2 MB boundaries backed by transparent huge pages, which here cuts the peak
+resident size of a HiVT-64 training step by about 150 MB and speeds it up by about 2%
+(docs/benchmarks.md).
+
+torch reads the setting once, at its first CPU tensor allocation, so it must be in the
+environment before any tensor exists. The ``fltp`` command sets it first thing; worker
+processes inherit it. Scripts that use fltp as a library can call
+:func:`apply_cpu_memory_settings` before they create tensors, or export the variable.
+A value the user already set is left alone (``THP_MEM_ALLOC_ENABLE=0`` turns it off).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, MutableMapping
+
+CPU_MEMORY_ENV: Mapping[str, str] = {"THP_MEM_ALLOC_ENABLE": "1"}
+
+
+def cpu_memory_env(base: Mapping[str, str] | None = None) -> dict[str, str]:
+    """``base`` (default: this process's environment) with fltp's settings where it has none,
+    for starting a child process."""
+    env = dict(os.environ if base is None else base)
+    for key, value in CPU_MEMORY_ENV.items():
+        env.setdefault(key, value)
+    return env
+
+
+def apply_cpu_memory_settings(environ: MutableMapping[str, str] | None = None) -> None:
+    """Add fltp's settings to this process's environment where it has none. They take effect
+    in this process only if no torch CPU tensor has been allocated yet; children inherit them."""
+    target = os.environ if environ is None else environ
+    for key, value in CPU_MEMORY_ENV.items():
+        target.setdefault(key, value)
