@@ -431,11 +431,15 @@ class MultipleInputEmbedding(nn.Module):
     def forward(self, continuous_inputs: Sequence[Tensor], categorical: Tensor | None = None) -> Tensor:
         """continuous_inputs: one [..., C_i] per branch; categorical: [..., D] summed categorical
         embeddings (or None) -> [..., D]."""
-        out: Tensor | None = categorical
+        out: Tensor | None = None
         for branch, x in zip(self.module_list, continuous_inputs):
             lin0, norm, _, lin1 = branch
             hidden = F.relu(norm(lin0(x)))
-            # accumulate the branch sum in the matmul: out + hidden @ W^T (+ b)
-            out = lin1(hidden) if out is None else torch.addmm(out + lin1.bias, hidden, lin1.weight.t())
+            if out is None:  # the first branch's matmul adds every branch's bias at once
+                out = F.linear(hidden, lin1.weight, sum(b[3].bias for b in self.module_list[: len(continuous_inputs)]))
+            else:  # the others accumulate into it in place: no copies of the [..., D] sum
+                out = out.addmm_(hidden, lin1.weight.t()) if out.dim() == 2 else out + F.linear(hidden, lin1.weight)
         assert out is not None
+        if categorical is not None:
+            out = out + categorical
         return self.aggr_embed(out)

@@ -13,9 +13,7 @@ official code loops over the 20 steps and projects gathered edge rows, this one
 * processes the edges in chunks of whole targets (steps for agent-agent, agents for
   agent-lane) whose activations are recomputed in the backward pass rather than kept: the
   per-edge tensors outnumber everything else by far;
-* runs the temporal transformer with fused causal attention (and, in training on the CPU, an
-  attention with dropout that keeps only the weights and a boolean mask), and its last layer
-  only for the class token, the one row the encoder returns;
+* runs the temporal transformer (:mod:`.temporal_encoder`) over all agents at once;
 * rotates with elementwise cos/sin rather than batched 2x2 matmuls.
 
 Node rows are step-major: row ``t * N + n`` is agent ``n`` at step ``t``.
@@ -34,15 +32,12 @@ from .embedding import (
     MultipleInputEmbedding,
     SingleInputEmbedding,
     chunked_attention,
-    dropout,
     embedded_edge_attention,
-    feed_forward,
     init_weights,
-    keep_mask,
-    masked_scale,
     recompute,
     rotate,
 )
+from .temporal_encoder import TemporalEncoder
 
 
 @dataclass(frozen=True)
@@ -165,151 +160,6 @@ class AAEncoder(GatedAttentionBlock):
         """Keys and values of edges [E, 2] + [E, 2] (in the target's frame) -> [E, D] each."""
         nbr = self.nbr_embed([x_src, rel])
         return self.lin_k(nbr), self.lin_v(nbr)
-
-
-class _DropoutAttention(torch.autograd.Function):
-    """softmax(q k^T * scale + mask) with dropout on the weights, times v; keeps the weights
-    and a boolean mask for the backward pass (the CPU's fused attention has no dropout)."""
-
-    @staticmethod
-    def forward(ctx, q: Tensor, k: Tensor, v: Tensor, mask: Tensor | None, p: float) -> Tensor:  # type: ignore[override]
-        scale = q.shape[-1] ** -0.5
-        scores = torch.matmul(q, k.transpose(-2, -1)).mul_(scale)
-        if mask is not None:
-            scores.add_(mask)
-        weights = torch.softmax(scores, dim=-1)
-        keep = keep_mask(weights, p)
-        ctx.save_for_backward(q, k, v, weights, keep)
-        ctx.scale, ctx.keep_scale = scale, 1.0 / (1.0 - p)
-        return torch.matmul(masked_scale(weights, keep, ctx.keep_scale), v)
-
-    @staticmethod
-    def backward(ctx, grad: Tensor) -> tuple[Tensor, Tensor, Tensor, None, None]:  # type: ignore[override]
-        q, k, v, weights, keep = ctx.saved_tensors
-        dropped = masked_scale(weights, keep, ctx.keep_scale)
-        grad_v = torch.matmul(dropped.transpose(-2, -1), grad)
-        grad_w = masked_scale(torch.matmul(grad, v.transpose(-2, -1)), keep, ctx.keep_scale)
-        grad_s = weights * (grad_w - (grad_w * weights).sum(dim=-1, keepdim=True))
-        grad_s.mul_(ctx.scale)
-        return torch.matmul(grad_s, k), torch.matmul(grad_s.transpose(-2, -1), q), grad_v, None, None
-
-
-class _SelfAttention(nn.Module):
-    """The parameters of ``nn.MultiheadAttention`` (packed q/k/v projection, output
-    projection), applied with fused scaled-dot-product attention."""
-
-    def __init__(self, embed_dim: int, num_heads: int, dropout: float) -> None:
-        super().__init__()
-        self.embed_dim = embed_dim
-        self.num_heads = num_heads
-        self.dropout = dropout
-        self.in_proj_weight = nn.Parameter(torch.empty(3 * embed_dim, embed_dim))
-        self.in_proj_bias = nn.Parameter(torch.empty(3 * embed_dim))
-        self.out_proj = nn.Linear(embed_dim, embed_dim)
-        bound = (6.0 / (2 * embed_dim)) ** 0.5
-        nn.init.uniform_(self.in_proj_weight, -bound, bound)
-        nn.init.zeros_(self.in_proj_bias)
-        nn.init.xavier_uniform_(self.out_proj.weight)
-        nn.init.zeros_(self.out_proj.bias)
-
-    def _heads(self, x: Tensor) -> Tensor:
-        b, length, _ = x.shape
-        return x.view(b, length, self.num_heads, -1).transpose(1, 2)  # [B, H, L, d]
-
-    def _attend(self, q: Tensor, k: Tensor, v: Tensor, causal: bool) -> Tensor:
-        q, k, v = self._heads(q), self._heads(k), self._heads(v)
-        if self.training and self.dropout > 0.0 and q.device.type == "cpu":
-            length = k.shape[-2]
-            mask = None
-            if causal:
-                mask = torch.full((length, length), float("-inf"), device=q.device).triu_(1)
-            return _DropoutAttention.apply(q, k, v, mask, self.dropout)
-        p = self.dropout if self.training else 0.0
-        return F.scaled_dot_product_attention(q, k, v, dropout_p=p, is_causal=causal)
-
-    def forward(self, x: Tensor, last_only: bool = False) -> Tensor:
-        """x [B, L, D] -> [B, L, D] with causal attention, or [B, 1, D] for the last row only
-        (which attends to every row, as causal attention lets it)."""
-        d = self.embed_dim
-        if last_only:
-            q = F.linear(x[:, -1:], self.in_proj_weight[:d], self.in_proj_bias[:d])
-            k, v = F.linear(x, self.in_proj_weight[d:], self.in_proj_bias[d:]).split(d, dim=-1)
-            out = self._attend(q, k, v, causal=False)
-        else:
-            q, k, v = F.linear(x, self.in_proj_weight, self.in_proj_bias).split(d, dim=-1)
-            out = self._attend(q, k, v, causal=True)
-        b, _, length, _ = out.shape
-        return self.out_proj(out.transpose(1, 2).reshape(b, length, d))
-
-
-class TemporalEncoderLayer(nn.Module):
-    """A pre-norm transformer layer (HiVT's ``TemporalEncoderLayer``)."""
-
-    def __init__(self, embed_dim: int, num_heads: int = 8, dropout: float = 0.1) -> None:
-        super().__init__()
-        self.self_attn = _SelfAttention(embed_dim, num_heads, dropout)
-        self.linear1 = nn.Linear(embed_dim, embed_dim * 4)
-        self.dropout = nn.Dropout(dropout)
-        self.linear2 = nn.Linear(embed_dim * 4, embed_dim)
-        self.norm1 = nn.LayerNorm(embed_dim)
-        self.norm2 = nn.LayerNorm(embed_dim)
-        self.dropout1 = nn.Dropout(dropout)
-        self.dropout2 = nn.Dropout(dropout)
-
-    def forward(self, x: Tensor, last_only: bool = False) -> Tensor:
-        """x [B, L, D] -> [B, L, D], or [B, 1, D] (the last row) when ``last_only``."""
-        train = self.training
-        attn = dropout(self.self_attn(self.norm1(x), last_only=last_only), self.dropout1.p, train)
-        x = (x[:, -1:] if last_only else x) + attn
-        return feed_forward(x, self.norm2, self.linear1, self.dropout.p, self.linear2, self.dropout2.p, train)
-
-
-class _TransformerStack(nn.Module):
-    """``layers`` then a final ``norm``: the layout of ``nn.TransformerEncoder``."""
-
-    def __init__(self, embed_dim: int, num_heads: int, dropout: float, num_layers: int) -> None:
-        super().__init__()
-        self.layers = nn.ModuleList(
-            [TemporalEncoderLayer(embed_dim, num_heads, dropout) for _ in range(num_layers)]
-        )
-        self.norm = nn.LayerNorm(embed_dim)
-
-    def forward(self, x: Tensor) -> Tensor:
-        """x [B, L, D] -> [B, D], the last row's output."""
-        for i, layer in enumerate(self.layers):
-            x = layer(x, last_only=i == len(self.layers) - 1)
-        return self.norm(x[:, -1])
-
-
-class TemporalEncoder(nn.Module):
-    """HiVT's ``TemporalEncoder``: padded steps replaced by learnt tokens, a class token
-    appended, positional embeddings added, causal attention; returns the class token."""
-
-    def __init__(
-        self, historical_steps: int, embed_dim: int, num_heads: int = 8, num_layers: int = 4, dropout: float = 0.1
-    ) -> None:
-        super().__init__()
-        self.transformer_encoder = _TransformerStack(embed_dim, num_heads, dropout, num_layers)
-        self.padding_token = nn.Parameter(torch.empty(historical_steps, 1, embed_dim))
-        self.cls_token = nn.Parameter(torch.empty(1, 1, embed_dim))
-        self.pos_embed = nn.Parameter(torch.empty(historical_steps + 1, 1, embed_dim))
-        # kept for checkpoint compatibility; the attention is causal by construction
-        self.register_buffer("attn_mask", self.generate_square_subsequent_mask(historical_steps + 1))
-        nn.init.normal_(self.padding_token, mean=0.0, std=0.02)
-        nn.init.normal_(self.cls_token, mean=0.0, std=0.02)
-        nn.init.normal_(self.pos_embed, mean=0.0, std=0.02)
-        self.apply(init_weights)
-
-    def forward(self, x: Tensor, padding_mask: Tensor) -> Tensor:
-        """x [T, N, D], padding_mask [N, T] -> [N, D]."""
-        x = torch.where(padding_mask.t().unsqueeze(-1), self.padding_token, x)
-        x = torch.cat((x, self.cls_token.expand(-1, x.shape[1], -1)), dim=0) + self.pos_embed
-        return self.transformer_encoder(x.transpose(0, 1))
-
-    @staticmethod
-    def generate_square_subsequent_mask(seq_len: int) -> Tensor:
-        """[L, L] 0 on and below the diagonal, -inf above."""
-        return torch.full((seq_len, seq_len), float("-inf")).triu(1)
 
 
 class ALEncoder(GatedAttentionBlock):

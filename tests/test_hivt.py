@@ -258,23 +258,49 @@ def test_fused_dropouts_match_autograd() -> None:
         assert torch.allclose(out, ref) and torch.allclose(gx, gref)
 
 
-def test_dropout_attention_matches_autograd() -> None:
-    from fltp.model.embedding import keep_mask
-    from fltp.model.local_encoder import _DropoutAttention
+@pytest.mark.parametrize("last_only", [False, True])
+def test_temporal_layer_matches_autograd(last_only: bool) -> None:
+    """The CPU training path of a temporal layer (recomputing norms and attention in the
+    backward pass) has the outputs and gradients of the plain composition, dropout included."""
+    from fltp.model.embedding import dropout, feed_forward, keep_mask
+    from fltp.model.temporal_encoder import TemporalEncoderLayer, _attention_weights, _heads, _merge
 
-    q, k, v = (torch.randn(5, 4, 7, 3, dtype=torch.float64, requires_grad=True) for _ in range(3))
-    mask = torch.full((7, 7), float("-inf"), dtype=torch.float64).triu_(1)
-    g = torch.randn(5, 4, 7, 3, dtype=torch.float64)
-    torch.manual_seed(2)
-    out = _DropoutAttention.apply(q, k, v, mask, 0.3)
-    grads = torch.autograd.grad(out, (q, k, v), g)
-    torch.manual_seed(2)
-    weights = torch.softmax(q @ k.transpose(-2, -1) / 3**0.5 + mask, dim=-1)
-    ref = (weights * keep_mask(weights, 0.3) / 0.7) @ v
-    ref_grads = torch.autograd.grad(ref, (q, k, v), g)
+    torch.manual_seed(0)
+    layer = TemporalEncoderLayer(16, num_heads=4, dropout=0.2).double().train()
+    with torch.no_grad():
+        for norm in (layer.norm1, layer.norm2):
+            norm.weight.uniform_(0.5, 1.5)
+            norm.bias.normal_()
+        layer.self_attn.in_proj_bias.normal_()
+    x = torch.randn(3, 6, 16, dtype=torch.float64, requires_grad=True)
+    wrt = (x, *layer.parameters())
+    torch.manual_seed(7)
+    out = layer(x, last_only=last_only)
+    g = torch.randn_like(out)
+    grads = torch.autograd.grad(out, wrt, g)
+
+    def reference(x: torch.Tensor) -> torch.Tensor:
+        attn, d = layer.self_attn, 16
+        q, k, v = torch.nn.functional.linear(layer.norm1(x), attn.in_proj_weight, attn.in_proj_bias).split(d, -1)
+        if last_only:
+            q = q[:, -1:]
+        w = _attention_weights(_heads(q, 4), _heads(k, 4), causal=not last_only)
+        w = w * keep_mask(w, 0.2) / 0.8
+        o = dropout(attn.out_proj(_merge(w @ _heads(v, 4))), 0.2, True)
+        y = (x[:, -1:] if last_only else x) + o
+        return feed_forward(y, layer.norm2, layer.linear1, 0.2, layer.linear2, 0.2, True)
+
+    torch.manual_seed(7)
+    ref = reference(x)
+    ref_grads = torch.autograd.grad(ref, wrt, g)
     assert torch.allclose(out, ref)
     for a, b in zip(grads, ref_grads):
         assert torch.allclose(a, b)
+    with torch.no_grad():  # inference: torch's fused attention, the same values
+        layer.eval()
+        fused = layer(x, last_only=last_only)
+    layer.eval()
+    assert torch.allclose(fused, layer(x, last_only=last_only))
 
 
 def test_segment_softmax_matches_dense() -> None:

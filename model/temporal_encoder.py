@@ -1,0 +1,228 @@
+"""HiVT's temporal encoder: a causal transformer over each agent's observed steps, with a
+learnt class token; the official ``TemporalEncoder``'s parameters and names.
+
+Under autograd on the CPU each layer's attention half runs as one function,
+:class:`_AttentionResidual`, whose backward pass recomputes the layer norm, the attention
+weights and the attention output instead of keeping them (they are cheap to redo: the
+sequences are 21 steps long); its feed-forward half is :func:`~.embedding.feed_forward`.
+Inference, and training on other devices, use torch's fused scaled-dot-product attention.
+The last layer computes only the class token, the one row the encoder returns.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import Tensor, nn
+
+from .embedding import dropout, feed_forward, init_weights, keep_mask, masked_scale
+
+
+def _heads(x: Tensor, num_heads: int) -> Tensor:
+    """[B, L, D] -> [B, H, L, D / H] (a view)."""
+    b, length, d = x.shape
+    return x.view(b, length, num_heads, d // num_heads).transpose(1, 2)
+
+
+def _merge(x: Tensor) -> Tensor:
+    """[B, H, L, d] -> [B, L, H * d]."""
+    b, h, length, d = x.shape
+    return x.transpose(1, 2).reshape(b, length, h * d)
+
+
+def _attention_weights(q: Tensor, k: Tensor, causal: bool) -> Tensor:
+    """softmax(q k^T / sqrt(d)), causal: step i attends to steps <= i. [B, H, Lq, L]."""
+    scores = torch.matmul(q, k.transpose(-2, -1)).mul_(q.shape[-1] ** -0.5)
+    if causal:
+        length = k.shape[-2]
+        scores.add_(torch.full((length, length), float("-inf"), dtype=q.dtype, device=q.device).triu_(1))
+    return torch.softmax(scores, dim=-1)
+
+
+class _AttentionResidual(torch.autograd.Function):
+    """``x + dropout(out_proj(attention(norm(x))))`` keeping only ``x``, the q/k/v projections
+    and the two dropout masks for the backward pass. With ``last_only`` only the last row is
+    computed (it attends to every row, as causal attention lets it)."""
+
+    @staticmethod
+    def forward(  # type: ignore[override]
+        ctx, x: Tensor, norm_w: Tensor, norm_b: Tensor, w_in: Tensor, b_in: Tensor, w_out: Tensor, b_out: Tensor,
+        eps: float, num_heads: int, p_attn: float, p_out: float, last_only: bool,
+    ) -> Tensor:
+        d = x.shape[-1]
+        h = F.layer_norm(x, (d,), norm_w, norm_b, eps)
+        if last_only:
+            q = F.linear(h[:, -1:], w_in[:d], b_in[:d])
+            k, v = F.linear(h, w_in[d:], b_in[d:]).split(d, dim=-1)
+        else:
+            q, k, v = F.linear(h, w_in, b_in).split(d, dim=-1)
+        del h
+        weights = _attention_weights(_heads(q, num_heads), _heads(k, num_heads), causal=not last_only)
+        keep = keep_mask(weights, p_attn) if p_attn > 0.0 else None
+        if keep is not None:
+            weights = masked_scale(weights, keep, 1.0 / (1.0 - p_attn))
+        o = F.linear(_merge(torch.matmul(weights, _heads(v, num_heads))), w_out, b_out)
+        del weights
+        mask = keep_mask(o, p_out) if p_out > 0.0 else None
+        if mask is not None:
+            o = masked_scale(o, mask, 1.0 / (1.0 - p_out))
+        ctx.save_for_backward(x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask)
+        ctx.eps, ctx.num_heads, ctx.p_attn, ctx.p_out, ctx.last_only = eps, num_heads, p_attn, p_out, last_only
+        return (x[:, -1:] if last_only else x) + o
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
+        x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask = ctx.saved_tensors
+        d, nh, last_only = x.shape[-1], ctx.num_heads, ctx.last_only
+        g_o = masked_scale(grad, mask, 1.0 / (1.0 - ctx.p_out)) if mask is not None else grad
+        qh, kh, vh = _heads(q, nh), _heads(k, nh), _heads(v, nh)
+        weights = _attention_weights(qh, kh, causal=not last_only)
+        s_attn = 1.0 / (1.0 - ctx.p_attn)
+        dropped = masked_scale(weights, keep, s_attn) if keep is not None else weights
+        g_rows = g_o.reshape(-1, d)
+        grad_w_out = g_rows.t() @ _merge(torch.matmul(dropped, vh)).reshape(-1, d)
+        grad_b_out = g_rows.sum(dim=0)
+        g_a = _heads(g_o @ w_out, nh)
+        grad_v = _merge(torch.matmul(dropped.transpose(-2, -1), g_a))
+        del dropped
+        grad_w = torch.matmul(g_a, vh.transpose(-2, -1))
+        if keep is not None:
+            grad_w = masked_scale(grad_w, keep, s_attn)
+        grad_s = weights * (grad_w - (grad_w * weights).sum(dim=-1, keepdim=True))
+        grad_s.mul_(qh.shape[-1] ** -0.5)
+        del weights, grad_w
+        grad_q = _merge(torch.matmul(grad_s, kh))
+        grad_k = _merge(torch.matmul(grad_s.transpose(-2, -1), qh))
+        del grad_s
+        with torch.enable_grad():
+            leaf = x.detach().requires_grad_()
+            h = F.layer_norm(leaf, (d,), norm_w, norm_b, ctx.eps)
+        hd = h.detach()
+        if last_only:
+            grad_kv = torch.cat((grad_k, grad_v), dim=-1)
+            kv_rows, q_rows = grad_kv.reshape(-1, 2 * d), grad_q.reshape(-1, d)
+            grad_w_in = torch.cat((q_rows.t() @ hd[:, -1:].reshape(-1, d), kv_rows.t() @ hd.reshape(-1, d)))
+            grad_b_in = torch.cat((q_rows.sum(dim=0), kv_rows.sum(dim=0)))
+            grad_h = grad_kv @ w_in[d:]
+            grad_h[:, -1:] += grad_q @ w_in[:d]
+        else:
+            grad_qkv = torch.cat((grad_q, grad_k, grad_v), dim=-1)
+            rows = grad_qkv.reshape(-1, 3 * d)
+            grad_w_in, grad_b_in = rows.t() @ hd.reshape(-1, d), rows.sum(dim=0)
+            grad_h = grad_qkv @ w_in
+        gx, g_nw, g_nb = torch.autograd.grad(h, (leaf, norm_w, norm_b), grad_h)
+        if last_only:
+            gx[:, -1:] += grad
+        else:
+            gx += grad
+        return gx, g_nw, g_nb, grad_w_in, grad_b_in, grad_w_out, grad_b_out, None, None, None, None, None
+
+
+class _SelfAttention(nn.Module):
+    """The parameters of ``nn.MultiheadAttention`` (packed q/k/v projection, output
+    projection), applied with fused scaled-dot-product attention."""
+
+    def __init__(self, embed_dim: int, num_heads: int, dropout: float) -> None:
+        super().__init__()
+        self.embed_dim = embed_dim
+        self.num_heads = num_heads
+        self.dropout = dropout
+        self.in_proj_weight = nn.Parameter(torch.empty(3 * embed_dim, embed_dim))
+        self.in_proj_bias = nn.Parameter(torch.empty(3 * embed_dim))
+        self.out_proj = nn.Linear(embed_dim, embed_dim)
+        bound = (6.0 / (2 * embed_dim)) ** 0.5
+        nn.init.uniform_(self.in_proj_weight, -bound, bound)
+        nn.init.zeros_(self.in_proj_bias)
+        nn.init.xavier_uniform_(self.out_proj.weight)
+        nn.init.zeros_(self.out_proj.bias)
+
+    def forward(self, x: Tensor, last_only: bool = False) -> Tensor:
+        """x [B, L, D] -> [B, L, D] with causal attention, or [B, 1, D] for the last row only
+        (which attends to every row, as causal attention lets it)."""
+        d, p = self.embed_dim, (self.dropout if self.training else 0.0)
+        if last_only:
+            q = F.linear(x[:, -1:], self.in_proj_weight[:d], self.in_proj_bias[:d])
+            k, v = F.linear(x, self.in_proj_weight[d:], self.in_proj_bias[d:]).split(d, dim=-1)
+        else:
+            q, k, v = F.linear(x, self.in_proj_weight, self.in_proj_bias).split(d, dim=-1)
+        h = self.num_heads
+        out = F.scaled_dot_product_attention(_heads(q, h), _heads(k, h), _heads(v, h), dropout_p=p, is_causal=not last_only)
+        return self.out_proj(_merge(out))
+
+
+class TemporalEncoderLayer(nn.Module):
+    """A pre-norm transformer layer (HiVT's ``TemporalEncoderLayer``)."""
+
+    def __init__(self, embed_dim: int, num_heads: int = 8, dropout: float = 0.1) -> None:
+        super().__init__()
+        self.self_attn = _SelfAttention(embed_dim, num_heads, dropout)
+        self.linear1 = nn.Linear(embed_dim, embed_dim * 4)
+        self.dropout = nn.Dropout(dropout)
+        self.linear2 = nn.Linear(embed_dim * 4, embed_dim)
+        self.norm1 = nn.LayerNorm(embed_dim)
+        self.norm2 = nn.LayerNorm(embed_dim)
+        self.dropout1 = nn.Dropout(dropout)
+        self.dropout2 = nn.Dropout(dropout)
+
+    def forward(self, x: Tensor, last_only: bool = False) -> Tensor:
+        """x [B, L, D] -> [B, L, D], or [B, 1, D] (the last row) when ``last_only``."""
+        train = self.training
+        if torch.is_grad_enabled() and x.device.type == "cpu":
+            attn = self.self_attn
+            x = _AttentionResidual.apply(
+                x, self.norm1.weight, self.norm1.bias, attn.in_proj_weight, attn.in_proj_bias,
+                attn.out_proj.weight, attn.out_proj.bias, self.norm1.eps, attn.num_heads,
+                attn.dropout if train else 0.0, self.dropout1.p if train else 0.0, last_only,
+            )
+        else:
+            out = dropout(self.self_attn(self.norm1(x), last_only=last_only), self.dropout1.p, train)
+            x = (x[:, -1:] if last_only else x) + out
+        return feed_forward(x, self.norm2, self.linear1, self.dropout.p, self.linear2, self.dropout2.p, train)
+
+
+class _TransformerStack(nn.Module):
+    """``layers`` then a final ``norm``: the layout of ``nn.TransformerEncoder``."""
+
+    def __init__(self, embed_dim: int, num_heads: int, dropout: float, num_layers: int) -> None:
+        super().__init__()
+        self.layers = nn.ModuleList(
+            [TemporalEncoderLayer(embed_dim, num_heads, dropout) for _ in range(num_layers)]
+        )
+        self.norm = nn.LayerNorm(embed_dim)
+
+    def forward(self, x: Tensor) -> Tensor:
+        """x [B, L, D] -> [B, D], the last row's output."""
+        for i, layer in enumerate(self.layers):
+            x = layer(x, last_only=i == len(self.layers) - 1)
+        return self.norm(x[:, -1])
+
+
+class TemporalEncoder(nn.Module):
+    """HiVT's ``TemporalEncoder``: padded steps replaced by learnt tokens, a class token
+    appended, positional embeddings added, causal attention; returns the class token."""
+
+    def __init__(
+        self, historical_steps: int, embed_dim: int, num_heads: int = 8, num_layers: int = 4, dropout: float = 0.1
+    ) -> None:
+        super().__init__()
+        self.transformer_encoder = _TransformerStack(embed_dim, num_heads, dropout, num_layers)
+        self.padding_token = nn.Parameter(torch.empty(historical_steps, 1, embed_dim))
+        self.cls_token = nn.Parameter(torch.empty(1, 1, embed_dim))
+        self.pos_embed = nn.Parameter(torch.empty(historical_steps + 1, 1, embed_dim))
+        # kept for checkpoint compatibility; the attention is causal by construction
+        self.register_buffer("attn_mask", self.generate_square_subsequent_mask(historical_steps + 1))
+        nn.init.normal_(self.padding_token, mean=0.0, std=0.02)
+        nn.init.normal_(self.cls_token, mean=0.0, std=0.02)
+        nn.init.normal_(self.pos_embed, mean=0.0, std=0.02)
+        self.apply(init_weights)
+
+    def forward(self, x: Tensor, padding_mask: Tensor) -> Tensor:
+        """x [T, N, D], padding_mask [N, T] -> [N, D]."""
+        x = torch.where(padding_mask.t().unsqueeze(-1), self.padding_token, x)
+        x = torch.cat((x, self.cls_token.expand(-1, x.shape[1], -1)), dim=0) + self.pos_embed
+        return self.transformer_encoder(x.transpose(0, 1))
+
+    @staticmethod
+    def generate_square_subsequent_mask(seq_len: int) -> Tensor:
+        """[L, L] 0 on and below the diagonal, -inf above."""
+        return torch.full((seq_len, seq_len), float("-inf")).triu(1)
