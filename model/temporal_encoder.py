@@ -2,9 +2,9 @@
 learnt class token; the official ``TemporalEncoder``'s parameters and names.
 
 Under autograd on the CPU each layer's attention half runs as one function,
-:class:`_AttentionResidual`, whose backward pass recomputes the layer norm, the attention
-weights and the attention output instead of keeping them (they are cheap to redo: the
-sequences are 21 steps long); its feed-forward half is :func:`~.embedding.feed_forward`.
+:class:`_AttentionResidual`, whose backward pass recomputes the layer norm and the
+attention output instead of keeping them (recomputing the attention weights too would save
+35 MB more at 2% of the speed); its feed-forward half is :func:`~.embedding.feed_forward`.
 Inference, and training on other devices, use torch's fused scaled-dot-product attention.
 The last layer computes only the class token, the one row the encoder returns.
 """
@@ -40,9 +40,10 @@ def _attention_weights(q: Tensor, k: Tensor, causal: bool) -> Tensor:
 
 
 class _AttentionResidual(torch.autograd.Function):
-    """``x + dropout(out_proj(attention(norm(x))))`` keeping only ``x``, the q/k/v projections
-    and the two dropout masks for the backward pass. With ``last_only`` only the last row is
-    computed (it attends to every row, as causal attention lets it)."""
+    """``x + dropout(out_proj(attention(norm(x))))`` keeping ``x``, the q/k/v projections, the
+    attention weights and the two dropout masks for the backward pass, which recomputes the
+    layer norm and the attention output. With ``last_only`` only the last row is computed (it
+    attends to every row, as causal attention lets it)."""
 
     @staticmethod
     def forward(  # type: ignore[override]
@@ -59,24 +60,22 @@ class _AttentionResidual(torch.autograd.Function):
         del h
         weights = _attention_weights(_heads(q, num_heads), _heads(k, num_heads), causal=not last_only)
         keep = keep_mask(weights, p_attn) if p_attn > 0.0 else None
-        if keep is not None:
-            weights = masked_scale(weights, keep, 1.0 / (1.0 - p_attn))
-        o = F.linear(_merge(torch.matmul(weights, _heads(v, num_heads))), w_out, b_out)
-        del weights
+        dropped = masked_scale(weights, keep, 1.0 / (1.0 - p_attn)) if keep is not None else weights
+        o = F.linear(_merge(torch.matmul(dropped, _heads(v, num_heads))), w_out, b_out)
+        del dropped
         mask = keep_mask(o, p_out) if p_out > 0.0 else None
         if mask is not None:
             o = masked_scale(o, mask, 1.0 / (1.0 - p_out))
-        ctx.save_for_backward(x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask)
+        ctx.save_for_backward(x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask, weights)
         ctx.eps, ctx.num_heads, ctx.p_attn, ctx.p_out, ctx.last_only = eps, num_heads, p_attn, p_out, last_only
         return (x[:, -1:] if last_only else x) + o
 
     @staticmethod
     def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
-        x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask = ctx.saved_tensors
+        x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask, weights = ctx.saved_tensors
         d, nh, last_only = x.shape[-1], ctx.num_heads, ctx.last_only
         g_o = masked_scale(grad, mask, 1.0 / (1.0 - ctx.p_out)) if mask is not None else grad
         qh, kh, vh = _heads(q, nh), _heads(k, nh), _heads(v, nh)
-        weights = _attention_weights(qh, kh, causal=not last_only)
         s_attn = 1.0 / (1.0 - ctx.p_attn)
         dropped = masked_scale(weights, keep, s_attn) if keep is not None else weights
         g_rows = g_o.reshape(-1, d)
