@@ -218,45 +218,6 @@ def _attention_backward(
     return grad_query, grad_key, grad_value
 
 
-class _EdgeAttention(torch.autograd.Function):
-    """:func:`edge_attention` with a hand-written backward that keeps only the node queries,
-    the edge keys/values, the attention weights and the dropout mask."""
-
-    @staticmethod
-    def forward(  # type: ignore[override]
-        ctx, query: Tensor, key: Tensor, value: Tensor, index: Tensor, num_heads: int, p_drop: float
-    ) -> Tensor:
-        out, alpha, keep = _attention_forward(query, key, value, index, num_heads, p_drop)
-        ctx.save_for_backward(query, key, value, index, alpha, keep)
-        ctx.num_heads, ctx.p_drop = num_heads, p_drop
-        return out
-
-    @staticmethod
-    def backward(ctx, grad: Tensor) -> tuple[Tensor, Tensor, Tensor, None, None, None]:  # type: ignore[override]
-        query, key, value, index, alpha, keep = ctx.saved_tensors
-        grads = _attention_backward(grad, query, key, value, index, alpha, keep, ctx.num_heads, ctx.p_drop)
-        return (*grads, None, None, None)
-
-
-def edge_attention(
-    query: Tensor,
-    key: Tensor,
-    value: Tensor,
-    index: Tensor,
-    num_heads: int,
-    p_drop: float,
-    training: bool,
-) -> Tensor:
-    """HiVT's graph attention: per-head dot products of each target's query with its edges' keys,
-    a softmax over the target's edges, dropout on the weights, and the weighted sum of the
-    edges' values.
-
-    query [R, D] per target row, key/value [E, D], index [E] target rows -> [R, D]; targets
-    without edges get zeros.
-    """
-    return _EdgeAttention.apply(query, key, value, index, num_heads, p_drop if training else 0.0)
-
-
 KeyValueFn = Callable[..., tuple[Tensor, Tensor]]
 
 
@@ -307,9 +268,13 @@ def embedded_edge_attention(
     p_drop: float,
     training: bool,
 ) -> Tensor:
-    """:func:`edge_attention` with ``key, value = embed(*inputs)`` computed per edge; when
-    gradients are needed, the embedding is recomputed in the backward pass rather than kept.
-    ``params`` are the parameters ``embed`` uses."""
+    """HiVT's graph attention over edges whose keys and values are ``embed(*inputs)``: per-head
+    dot products of each target's query with its edges' keys, a softmax over the target's
+    edges, dropout on the weights, and the weighted sum of the edges' values.
+
+    query [R, D] per target row, keys/values [E, D], index [E] target rows -> [R, D]; targets
+    without edges get zeros. Under autograd the embedding is recomputed in the backward pass
+    rather than kept; ``params`` are the parameters ``embed`` uses."""
     p = p_drop if training else 0.0
     if not torch.is_grad_enabled():
         key, value = embed(*inputs)

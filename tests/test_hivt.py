@@ -315,24 +315,37 @@ def test_segment_softmax_matches_dense() -> None:
             assert torch.allclose(out[rows], torch.softmax(scores[rows], dim=0), atol=1e-6)
 
 
+def _reference_edge_attention(q, k, v, index, heads: int, p: float):
+    """HiVT's graph attention in plain autograd: per-head scores, softmax per target, dropout."""
+    from fltp.model.embedding import keep_mask, segment_softmax
+
+    e, d = k.shape
+    score = (q[index] * k).view(e, heads, d // heads).sum(-1) / math.sqrt(d // heads)
+    alpha = segment_softmax(score, index, q.shape[0])
+    weights = alpha * keep_mask(alpha, p) / (1 - p) if p > 0 else alpha
+    msg = (v.view(e, heads, d // heads) * weights[..., None]).view(e, d)
+    return torch.zeros_like(q).index_add(0, index, msg)
+
+
 def test_edge_attention_gradients() -> None:
-    from fltp.model.embedding import _EdgeAttention, keep_mask, segment_softmax
+    from fltp.model.embedding import embedded_edge_attention
+
+    def identity(k_: torch.Tensor, v_: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return k_ * 1.0, v_ * 1.0
 
     torch.manual_seed(0)
     q = torch.randn(6, 8, dtype=torch.float64, requires_grad=True)
     k, v = (torch.randn(30, 8, dtype=torch.float64, requires_grad=True) for _ in range(2))
     index = torch.randint(0, 5, (30,))  # row 5 gets no edges
-    assert torch.autograd.gradcheck(lambda a, b, c: _EdgeAttention.apply(a, b, c, index, 2, 0.0), (q, k, v))
+    attend = lambda a, b, c, p: embedded_edge_attention(identity, [], (b, c), a, index, 2, p, True)  # noqa: E731
+    assert torch.autograd.gradcheck(lambda a, b, c: attend(a, b, c, 0.0), (q, k, v))
 
     g = torch.randn(6, 8, dtype=torch.float64)
     torch.manual_seed(4)
-    out = _EdgeAttention.apply(q, k, v, index, 2, 0.25)
+    out = attend(q, k, v, 0.25)
     grads = torch.autograd.grad(out, (q, k, v), g)
     torch.manual_seed(4)
-    score = (q[index] * k).view(30, 2, 4).sum(-1) / 2.0
-    alpha = segment_softmax(score, index, 6)
-    weights = alpha * keep_mask(alpha, 0.25) / 0.75
-    ref = torch.zeros(6, 8, dtype=torch.float64).index_add(0, index, (v.view(30, 2, 4) * weights[..., None]).view(30, 8))
+    ref = _reference_edge_attention(q, k, v, index, 2, 0.25)
     ref_grads = torch.autograd.grad(ref, (q, k, v), g)
     assert torch.allclose(out, ref)
     for a, b in zip(grads, ref_grads):
@@ -342,7 +355,7 @@ def test_edge_attention_gradients() -> None:
 def test_embedded_edge_attention_matches_autograd() -> None:
     """Recomputing the edge embedding in the backward pass gives the gradients of keeping it,
     dropout on the weights included (same masks from the same seed)."""
-    from fltp.model.embedding import edge_attention, embedded_edge_attention
+    from fltp.model.embedding import embedded_edge_attention
 
     torch.manual_seed(0)
     lin = torch.nn.Linear(3, 16).double()
@@ -362,15 +375,14 @@ def test_embedded_edge_attention_matches_autograd() -> None:
     out = embedded_edge_attention(embed, list(lin.parameters()), (x, lane, table), q, index, 4, 0.3, True)
     grads = torch.autograd.grad(out, wrt, g)
     torch.manual_seed(9)
-    ref = edge_attention(q, *embed(x, lane, table), index, 4, 0.3, True)
+    ref = _reference_edge_attention(q, *embed(x, lane, table), index, 4, 0.3)
     ref_grads = torch.autograd.grad(ref, wrt, g)
     assert torch.allclose(out, ref)
     for a, b in zip(grads, ref_grads):
         assert torch.allclose(a, b)
-    with torch.no_grad():  # inference takes the direct path
-        torch.manual_seed(9)
+    with torch.no_grad():  # inference takes the direct path, without dropout
         assert torch.allclose(embedded_edge_attention(embed, [], (x, lane, table), q, index, 4, 0.3, False),
-                              edge_attention(q, *embed(x, lane, table), index, 4, 0.3, False))
+                              _reference_edge_attention(q, *embed(x, lane, table), index, 4, 0.0))
 
 
 def test_feed_forward_matches_autograd() -> None:
