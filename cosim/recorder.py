@@ -7,8 +7,9 @@ results in one pass into flat arrays (one row per ego and sensed agent), convert
 front-bumper positions and compass angles to vehicle centres and math headings, applies the
 optional missed detections and position noise, and writes the rows into a
 :class:`~fltp.cosim.windowing.PairRing` of the last 50 steps. Every ``stride`` steps it cuts
-one 5 s :class:`~fltp.cosim.extract.Window` per ego that was recorded throughout it. There is no Python object per vehicle: per step the work is a few ``map``
-passes (C loops) over libsumo's subscription results, then numpy on the arrays.
+one 5 s :class:`~fltp.cosim.extract.Window` per ego that was recorded throughout it. There
+is no Python object per vehicle: per step the work is a few ``map`` passes (C loops) over
+libsumo's subscription results, then numpy on the arrays.
 
 A vehicle that teleports starts a new track id (``veh3#1``), so its jump never joins one
 track; an ego that teleports gets no window that spans the jump.
@@ -18,7 +19,6 @@ from __future__ import annotations
 
 import itertools
 import operator
-from array import array
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from typing import Any
@@ -74,7 +74,10 @@ class Rows:
     @staticmethod
     def empty() -> Rows:
         z = np.zeros(0)
-        return Rows(z.astype(np.int64), z.astype(np.int32), z.astype(np.int64), np.zeros((0, 2)), z, z.astype(np.int8), z.astype(bool))
+        return Rows(
+            z.astype(np.int64), z.astype(np.int32), z.astype(np.int64), np.zeros((0, 2)), z, z.astype(np.int8),
+            z.astype(bool),
+        )
 
 
 class FleetRecorder:

@@ -155,8 +155,8 @@ def feed_forward(
     with fused ReLU-dropout and, under autograd, the memory-light backward of :class:`_FeedForward`."""
     p1, p2 = (p1, p2) if training else (0.0, 0.0)
     if not torch.is_grad_enabled():
-        hidden = relu_dropout(lin1(norm(x)), p1, p1 > 0.0)
-        return x + dropout(lin2(hidden), p2, p2 > 0.0)
+        hidden = relu_dropout(lin1(norm(x)), p1, training)
+        return x + dropout(lin2(hidden), p2, training)
     return _FeedForward.apply(
         x, norm.weight, norm.bias, lin1.weight, lin1.bias, lin2.weight, lin2.bias, norm.eps, p1, p2
     )
@@ -396,15 +396,11 @@ class MultipleInputEmbedding(nn.Module):
     def forward(self, continuous_inputs: Sequence[Tensor], categorical: Tensor | None = None) -> Tensor:
         """continuous_inputs: one [..., C_i] per branch; categorical: [..., D] summed categorical
         embeddings (or None) -> [..., D]."""
-        out: Tensor | None = None
+        out: Tensor | None = categorical
         for branch, x in zip(self.module_list, continuous_inputs):
             lin0, norm, _, lin1 = branch
             hidden = F.relu(norm(lin0(x)))
-            if out is None:  # the first branch's matmul adds every branch's bias at once
-                out = F.linear(hidden, lin1.weight, sum(b[3].bias for b in self.module_list[: len(continuous_inputs)]))
-            else:  # the others accumulate into it in place: no copies of the [..., D] sum
-                out = out.addmm_(hidden, lin1.weight.t()) if out.dim() == 2 else out + F.linear(hidden, lin1.weight)
+            # accumulate the branch sum in the matmul: out + hidden @ W^T (+ b)
+            out = lin1(hidden) if out is None else torch.addmm(out + lin1.bias, hidden, lin1.weight.t())
         assert out is not None
-        if categorical is not None:
-            out = out + categorical
         return self.aggr_embed(out)

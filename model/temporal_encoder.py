@@ -30,6 +30,16 @@ def _merge(x: Tensor) -> Tensor:
     return x.transpose(1, 2).reshape(b, length, h * d)
 
 
+def _project_qkv(h: Tensor, w_in: Tensor, b_in: Tensor, last_only: bool) -> tuple[Tensor, Tensor, Tensor]:
+    """The packed q/k/v projection of h [B, L, D]; with ``last_only`` the query of the last row only."""
+    d = h.shape[-1]
+    if last_only:
+        k, v = F.linear(h, w_in[d:], b_in[d:]).split(d, dim=-1)
+        return F.linear(h[:, -1:], w_in[:d], b_in[:d]), k, v
+    q, k, v = F.linear(h, w_in, b_in).split(d, dim=-1)
+    return q, k, v
+
+
 def _attention_weights(q: Tensor, k: Tensor, causal: bool) -> Tensor:
     """softmax(q k^T / sqrt(d)), causal: step i attends to steps <= i. [B, H, Lq, L]."""
     scores = torch.matmul(q, k.transpose(-2, -1)).mul_(q.shape[-1] ** -0.5)
@@ -50,14 +60,7 @@ class _AttentionResidual(torch.autograd.Function):
         ctx, x: Tensor, norm_w: Tensor, norm_b: Tensor, w_in: Tensor, b_in: Tensor, w_out: Tensor, b_out: Tensor,
         eps: float, num_heads: int, p_attn: float, p_out: float, last_only: bool,
     ) -> Tensor:
-        d = x.shape[-1]
-        h = F.layer_norm(x, (d,), norm_w, norm_b, eps)
-        if last_only:
-            q = F.linear(h[:, -1:], w_in[:d], b_in[:d])
-            k, v = F.linear(h, w_in[d:], b_in[d:]).split(d, dim=-1)
-        else:
-            q, k, v = F.linear(h, w_in, b_in).split(d, dim=-1)
-        del h
+        q, k, v = _project_qkv(F.layer_norm(x, x.shape[-1:], norm_w, norm_b, eps), w_in, b_in, last_only)
         weights = _attention_weights(_heads(q, num_heads), _heads(k, num_heads), causal=not last_only)
         keep = keep_mask(weights, p_attn) if p_attn > 0.0 else None
         dropped = masked_scale(weights, keep, 1.0 / (1.0 - p_attn)) if keep is not None else weights
@@ -138,14 +141,11 @@ class _SelfAttention(nn.Module):
     def forward(self, x: Tensor, last_only: bool = False) -> Tensor:
         """x [B, L, D] -> [B, L, D] with causal attention, or [B, 1, D] for the last row only
         (which attends to every row, as causal attention lets it)."""
-        d, p = self.embed_dim, (self.dropout if self.training else 0.0)
-        if last_only:
-            q = F.linear(x[:, -1:], self.in_proj_weight[:d], self.in_proj_bias[:d])
-            k, v = F.linear(x, self.in_proj_weight[d:], self.in_proj_bias[d:]).split(d, dim=-1)
-        else:
-            q, k, v = F.linear(x, self.in_proj_weight, self.in_proj_bias).split(d, dim=-1)
-        h = self.num_heads
-        out = F.scaled_dot_product_attention(_heads(q, h), _heads(k, h), _heads(v, h), dropout_p=p, is_causal=not last_only)
+        p, h = (self.dropout if self.training else 0.0), self.num_heads
+        q, k, v = _project_qkv(x, self.in_proj_weight, self.in_proj_bias, last_only)
+        out = F.scaled_dot_product_attention(
+            _heads(q, h), _heads(k, h), _heads(v, h), dropout_p=p, is_causal=not last_only
+        )
         return self.out_proj(_merge(out))
 
 

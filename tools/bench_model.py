@@ -179,7 +179,7 @@ def main(argv: list[str] | None = None) -> int:
 
     # Both models run under the process settings the fltp command applies (huge-page tensor
     # allocation), and --plain-runs more times without them, for comparison.
-    fltp_env = {**cpu_memory_env(), **CPU_MEMORY_ENV}
+    fltp_env = cpu_memory_env()
     plain_env = {k: v for k, v in os.environ.items() if k not in CPU_MEMORY_ENV}
     # Alternate the models and keep each one's best run: on a shared machine the best of a few
     # runs is the least disturbed estimate, and alternating exposes both to the same load.
