@@ -7,6 +7,9 @@ schedule, run directory and resume).
   a fresh AdamW state, exactly as a federated client's update.
 * :func:`run_centralised`: all training data pooled into one client trained every round (a
   round is E epochs over the pooled set).
+* :func:`run_constant_velocity`: no training; the constant-velocity extrapolation
+  (``fltp.model.ConstantVelocity``) scored on the validation set by the same metric code,
+  written as a run directory whose only row is round 0, so reports draw it as a line.
 """
 
 from __future__ import annotations
@@ -15,9 +18,16 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from collections import OrderedDict
+from datetime import datetime, timezone
+
+from fltp.model import ConstantVelocity
+
 from .clients import ClientData, PooledClient
 from .config import FederatedConfig
-from .server import ModelFactory, RunResult, Validation, run_federated
+from .local_update import evaluate
+from .run_dir import package_versions, write_manifest, write_rounds
+from .server import REFERENCE_METRICS, ModelFactory, RunResult, Validation, run_federated
 
 POOLED_ID = "centralised"
 
@@ -47,3 +57,24 @@ def run_centralised(
     pooled = PooledClient(POOLED_ID, clients)
     cfg = config.with_(strategy="fixed", strategy_params={"client_ids": [POOLED_ID]})
     return run_federated(cfg, [pooled], validation, run_dir, model_factory, resume, **kwargs)
+
+
+def run_constant_velocity(config: FederatedConfig, validation: Sequence[Any], run_dir: str | Path) -> RunResult:
+    """Score the constant-velocity baseline on ``validation`` into ``run_dir`` (round 0 only)."""
+    if not validation:
+        raise ValueError("baseline = \"constant_velocity\" needs a validation set to score; the data gave none")
+    run_dir = Path(run_dir)
+    metrics = evaluate(ConstantVelocity(), None, list(validation), config.eval_batch_size, config.device)
+    row = {"round": 0, "strategy": "constant_velocity", **{f"val_{k}": v for k, v in metrics.items()},
+           **{f"cv_{k}": metrics[k] for k in REFERENCE_METRICS}}
+    write_manifest(run_dir, {
+        "format": "fltp-fl-run-v1",
+        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "config": config.to_dict(),
+        "strategy": {"name": "constant_velocity", "class": ConstantVelocity.__name__, "params": {}},
+        "data": {"validation_scenes": len(validation)},
+        "versions": package_versions(),
+    })
+    write_rounds(run_dir, [row])
+    return RunResult(run_dir=run_dir, weights=OrderedDict(), rounds=0, history=[row],
+                     initial_metrics=metrics, final_metrics=metrics)

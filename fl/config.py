@@ -29,6 +29,7 @@ from typing import Any
 import torch
 
 from .local_update import LocalUpdateConfig
+from .schedule import SCHEDULES, epoch_learning_rates
 
 #: one line per field, for --help and error messages
 FIELD_HELP: dict[str, str] = {
@@ -39,7 +40,10 @@ FIELD_HELP: dict[str, str] = {
     "f2": "candidate sampling rate (ALFLTP, Power-of-Choice): floor(f2 * C) clients are valued",
     "epochs": "local epochs E",
     "batch_size": "local minibatch size B",
-    "lr": "AdamW learning rate",
+    "lr": "AdamW learning rate (the peak of a schedule)",
+    "lr_schedule": "constant (the paper's) or cosine (the official HiVT's annealing over rounds x local epochs)",
+    "lr_min": "the cosine schedule's final learning rate",
+    "warmup_rounds": "rounds of linear learning-rate warm-up before the schedule",
     "weight_decay": "AdamW weight decay (on HiVT's decay group only)",
     "betas": "AdamW betas",
     "eps": "AdamW epsilon",
@@ -73,6 +77,9 @@ class FederatedConfig:
     epochs: int = 4
     batch_size: int = 32
     lr: float = 5e-4
+    lr_schedule: str = "constant"
+    lr_min: float = 0.0
+    warmup_rounds: int = 0
     weight_decay: float = 1e-4
     betas: tuple[float, float] = (0.9, 0.999)
     eps: float = 1e-8
@@ -87,12 +94,12 @@ class FederatedConfig:
     def __post_init__(self) -> None:
         object.__setattr__(self, "strategy_params", dict(self.strategy_params))
         object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
-        ints = ("rounds", "epochs", "batch_size", "eval_every", "eval_batch_size", "seed", "workers")
+        ints = ("rounds", "epochs", "batch_size", "eval_every", "eval_batch_size", "seed", "workers", "warmup_rounds")
         for name in ints:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ValueError(f"[fl] {name} must be an integer, got {value!r}")
-        for name in ("f1", "f2", "lr", "weight_decay", "eps", "timeout"):
+        for name in ("f1", "f2", "lr", "lr_min", "weight_decay", "eps", "timeout"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"[fl] {name} must be a number, got {value!r}")
@@ -104,8 +111,13 @@ class FederatedConfig:
         for name in ("f1", "f2"):
             if not 0.0 < getattr(self, name) <= 1.0:
                 raise ValueError(f"[fl] {name} must be in (0, 1], got {getattr(self, name)}")
-        if self.eval_every < 0 or self.workers < 0 or self.timeout < 0:
-            raise ValueError("[fl] eval_every, workers and timeout must be >= 0")
+        if self.eval_every < 0 or self.workers < 0 or self.timeout < 0 or self.warmup_rounds < 0:
+            raise ValueError("[fl] eval_every, workers, timeout and warmup_rounds must be >= 0")
+        if self.lr_schedule not in SCHEDULES:
+            raise ValueError(f"[fl] lr_schedule {self.lr_schedule!r} is not one of {', '.join(SCHEDULES)}"
+                             f"{_nearest(str(self.lr_schedule), list(SCHEDULES))}")
+        if not 0.0 <= self.lr_min <= self.lr:
+            raise ValueError(f"[fl] lr_min must be in [0, lr = {self.lr}], got {self.lr_min}")
         if len(self.betas) != 2 or not all(0.0 <= b < 1.0 for b in self.betas):
             raise ValueError(f"[fl] betas must be two numbers in [0, 1), got {self.betas}")
         self.local_update()  # validates epochs, batch_size, lr, weight_decay
@@ -155,10 +167,15 @@ class FederatedConfig:
 
     # --- what the server needs ---
 
-    def local_update(self) -> LocalUpdateConfig:
+    def local_update(self, round_num: int = 1) -> LocalUpdateConfig:
+        """ClientUpdate's settings in round ``round_num``: the schedule's rate per local epoch."""
+        rates = epoch_learning_rates(
+            self.lr_schedule, self.lr, self.lr_min, self.rounds, self.epochs, self.warmup_rounds, round_num
+        )
         return LocalUpdateConfig(
-            epochs=self.epochs, batch_size=self.batch_size, lr=self.lr, weight_decay=self.weight_decay,
+            epochs=self.epochs, batch_size=self.batch_size, lr=rates[0], weight_decay=self.weight_decay,
             betas=self.betas, eps=self.eps, device=self.device,
+            epoch_lrs=() if self.lr_schedule == "constant" and not self.warmup_rounds else rates,
         )
 
     def strategy_arguments(self) -> dict[str, Any]:

@@ -3,7 +3,7 @@ validation set and a model, then run into a run directory.
 
 ```toml
 name = "ALFLTP-AU"          # label in reports (default: from the strategy)
-baseline = ""               # "", "local_only" or "centralised"
+baseline = ""               # "", "local_only", "centralised" or "constant_velocity"
 
 [data]
 source = "sumo"             # synthetic | sumo | argoverse
@@ -38,7 +38,7 @@ from typing import Any, Mapping, Sequence
 from fltp.model import Scene, atomic_write_text, synthetic_scenes
 from fltp.model.hivt import HiVT, HiVTConfig
 
-from .baselines import run_centralised, run_local_only
+from .baselines import run_centralised, run_constant_velocity, run_local_only
 from .clients import ClientData, ClientPool, InMemoryClient, LazyClient
 from .config import FederatedConfig
 from .report import EXPERIMENT_FILE, write_report
@@ -53,7 +53,7 @@ log = logging.getLogger(__name__)
 
 TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim")
 RUNTIMES = ("inprocess", "flower-simulation")
-BASELINES = ("", "local_only", "centralised")
+BASELINES = ("", "local_only", "centralised", "constant_velocity")
 SOURCES = ("synthetic", "sumo", "argoverse", "sumo-online")
 
 
@@ -115,7 +115,7 @@ class ExperimentConfig:
 
     def __post_init__(self) -> None:
         if self.baseline not in BASELINES:
-            raise ValueError(f"baseline {self.baseline!r} is not one of local_only, centralised{_nearest(self.baseline, BASELINES)}")
+            raise ValueError(f"baseline {self.baseline!r} is not one of local_only, centralised, constant_velocity{_nearest(self.baseline, BASELINES)}")
         if self.runtime not in RUNTIMES:
             raise ValueError(f"runtime {self.runtime!r} is not one of {', '.join(RUNTIMES)}{_nearest(self.runtime, RUNTIMES)}")
         if self.runtime != "inprocess" and self.baseline:
@@ -313,6 +313,8 @@ def run_experiment(
         result = run_local_only(fl, chosen, val, out, factory, resume, **kwargs)
     elif config.baseline == "centralised":
         result = run_centralised(fl, pool, val, out, factory, resume, **kwargs)
+    elif config.baseline == "constant_velocity":
+        result = run_constant_velocity(fl, val, out)
     elif config.runtime == "flower-simulation":
         result = _flower_simulation(config, clients, val, out, resume)
     else:

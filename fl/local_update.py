@@ -50,6 +50,8 @@ class LocalUpdateConfig:
     betas: tuple[float, float] = (0.9, 0.999)
     eps: float = 1e-8
     device: str = "cpu"
+    #: one learning rate per epoch (a schedule's slice for this round); empty = ``lr`` throughout
+    epoch_lrs: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
@@ -57,6 +59,13 @@ class LocalUpdateConfig:
         if self.lr <= 0 or self.weight_decay < 0:
             raise ValueError(f"lr must be > 0 and weight_decay >= 0, got {self.lr} and {self.weight_decay}")
         object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
+        object.__setattr__(self, "epoch_lrs", tuple(float(r) for r in self.epoch_lrs))
+        if self.epoch_lrs and (len(self.epoch_lrs) != self.epochs or min(self.epoch_lrs) < 0):
+            raise ValueError(f"epoch_lrs must hold {self.epochs} rates >= 0, got {self.epoch_lrs}")
+
+    def epoch_lr(self, epoch: int) -> float:
+        """The learning rate of local epoch ``epoch`` (0-based)."""
+        return self.epoch_lrs[epoch] if self.epoch_lrs else self.lr
 
 
 @dataclass(frozen=True)
@@ -168,7 +177,9 @@ def local_update(
     shuffle = np.random.default_rng(seed)
     reg_sum = cls_sum = 0.0
     steps = 0
-    for _ in range(config.epochs):
+    for epoch in range(config.epochs):
+        for group in optimizer.param_groups:
+            group["lr"] = config.epoch_lr(epoch)
         for batch in batches(scenes, config.batch_size, shuffle.permutation(len(scenes))):
             if deadline is not None and time.monotonic() > deadline:
                 raise ClientTimeout(f"ran past its time budget after {steps} steps")

@@ -4,6 +4,11 @@ Runs are grouped by label (the experiment's name, else the strategy with its met
 f2, e.g. ``ALFLTP-AU(f2=0.15)``); runs of one label with different seeds become a mean
 curve with a min-max band. The table sets each label's validation metrics at chosen rounds
 beside the paper's own numbers where the label is one of the paper's.
+
+The constant-velocity baseline is on every displacement curve and in every table: a
+``constant_velocity`` run is drawn as a horizontal line, and where no such run is given, the
+``cv_*`` metrics every run records at round 0 (on its own validation set) make the line.
+Its NLL is left blank: the baseline has no uncertainty to score.
 """
 
 from __future__ import annotations
@@ -36,6 +41,7 @@ CURVES = (
     ("val_nll", "NLL"),
 )
 TABLE_METRICS = ("nll", "min_ade", "min_fde", "mr")
+CV_LABEL = "Constant velocity"
 #: the metrics of the paper's round-wise figures
 PAPER_PANEL = CURVES[:4]
 
@@ -66,7 +72,7 @@ def run_label(manifest: dict, experiment: dict | None = None) -> str:
         metric = str(params.get("metric") or (lower.split("-")[1] if "-" in lower else "nll")).upper()
         return f"ALFLTP-{metric}(f2={float(cfg.get('f2', 0)):.2f})"
     names = {"fltp": "FLTP", "uniform": "FedAvg-uniform", "power_of_choice": "Power-of-Choice",
-             "loss_softmax": "Loss-softmax", "fixed": "Client 0 w/o FL"}
+             "loss_softmax": "Loss-softmax", "fixed": "Client 0 w/o FL", "constant_velocity": CV_LABEL}
     return names.get(lower, strategy)
 
 
@@ -89,16 +95,44 @@ def _curve(runs: Sequence[Run], column: str) -> pd.DataFrame:
     return pd.DataFrame({"mean": table.mean(axis=1), "min": table.min(axis=1), "max": table.max(axis=1)})
 
 
+def _untrained(runs: Sequence[Run]) -> bool:
+    """Runs that only scored a fixed predictor (round 0 alone): drawn as horizontal lines."""
+    return all(int(r.rounds["round"].max()) == 0 for r in runs)
+
+
+def cv_reference(runs: Sequence[Run]) -> dict[str, float]:
+    """The constant-velocity metrics the runs recorded at round 0 (mean over the runs)."""
+    values: dict[str, list[float]] = {}
+    for run in runs:
+        first = run.rounds[run.rounds["round"] == 0]
+        for col in (c for c in first.columns if c.startswith("cv_")):
+            if first[col].notna().any():
+                values.setdefault(col[3:], []).append(float(first[col].dropna().iloc[0]))
+    return {k: float(np.mean(v)) for k, v in values.items()}
+
+
 def _draw(ax: plt.Axes, groups: dict[str, list[Run]], column: str, title: str) -> bool:
-    """One metric's curves (a line per label, a min-max band over seeds); False if none."""
+    """One metric's curves (a line per label, a min-max band over seeds, horizontal lines for
+    untrained baselines and the constant-velocity reference); False if none."""
     drawn = False
+    lines: dict[str, float] = {}
     for label, runs in groups.items():
         curve = _curve(runs, column)
         if curve.empty:
             continue
+        if _untrained(runs):
+            lines[label] = float(curve["mean"].iloc[0])
+            continue
         ax.plot(curve.index, curve["mean"], label=label, marker="o" if len(curve) < 30 else None, ms=3)
         if len(runs) > 1:
             ax.fill_between(curve.index, curve["min"], curve["max"], alpha=0.2)
+        drawn = True
+    metric = column[4:] if column.startswith("val_") else ""
+    reference = cv_reference([r for runs in groups.values() for r in runs])
+    if CV_LABEL not in lines and metric in reference:
+        lines[CV_LABEL] = reference[metric]
+    for i, (label, value) in enumerate(lines.items()):
+        ax.axhline(value, color="black" if label == CV_LABEL else f"C{7 + i}", ls="--", lw=1.2, label=label)
         drawn = True
     ax.set_xlabel("round")
     ax.set_title(title)
@@ -184,7 +218,14 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
             ref = paper[(paper["model"] == label) & ((paper["round"] == rnd) | paper["round"].isna())]
             for m in TABLE_METRICS:
                 row[f"paper_{m}"] = float(ref[m].iloc[0]) if len(ref) else math.nan
+            if _untrained(runs):
+                row["nll"] = math.nan
             rows.append(row)
+    reference = cv_reference([r for runs in groups.values() for r in runs])
+    if CV_LABEL not in groups and reference:
+        rows.append({"model": f"{CV_LABEL} (round-0 reference)", "round": 0, "seeds": len(groups),
+                     **{m: reference.get(m, math.nan) if m != "nll" else math.nan for m in TABLE_METRICS},
+                     **{f"paper_{m}": math.nan for m in TABLE_METRICS}})
     return pd.DataFrame(rows)
 
 
@@ -196,6 +237,26 @@ def _markdown(df: pd.DataFrame) -> str:
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     lines += ["| " + " | ".join(fmt(v) for v in row) + " |" for row in df.itertuples(index=False)]
     return "\n".join(lines) + "\n"
+
+
+def _against_cv(table: pd.DataFrame) -> list[str]:
+    """One line per trained label: its minFDE and minADE as a share of the constant-velocity
+    baseline's, at the table's last round for that label."""
+    if table.empty:
+        return []
+    cv = table[table["model"].str.startswith(CV_LABEL)]
+    if cv.empty:
+        return []
+    base = cv.iloc[0]
+    lines = ["### Against constant velocity\n",
+             f"Constant velocity: minADE {base['min_ade']:.3f} m, minFDE {base['min_fde']:.3f} m, MR {base['mr']:.3f}. "
+             "A ratio below 1 means the model predicts better than extrapolating the target's last 0.5 s.\n"]
+    for label, rows in table[~table["model"].str.startswith(CV_LABEL)].groupby("model", sort=False):
+        last = rows.iloc[-1]
+        verdict = "beats" if last["min_fde"] < base["min_fde"] else "does not beat"
+        lines.append(f"- **{label}** (round {int(last['round'])}): minFDE {last['min_fde'] / base['min_fde']:.2f}x, "
+                     f"minADE {last['min_ade'] / base['min_ade']:.2f}x constant velocity: {verdict} it on minFDE")
+    return [*lines, ""]
 
 
 def write_report(
@@ -234,6 +295,7 @@ def write_report(
         md.append(f"- **{label}**: {len(group)} run(s), seeds {sorted(r.seed for r in group)}, {last} rounds "
                   f"({', '.join(f'`{r.path.name}`' for r in group)})")
     md += ["", "## Validation metrics (target agent)\n", _markdown(table)]
+    md += _against_cv(table)
     md.append("`paper_*` columns: the paper's Argoverse v1.1 validation numbers for the same model and round, "
               "where the label is one of the paper's.\n")
     md += ["## Round-wise curves\n", *[f"![{p.stem}]({rel(p)})\n" for p in curve_paths]]

@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 import torch
-from fltp.model import Scene
+from fltp.model import ConstantVelocity, Scene
 from torch import Tensor, nn
 
 from .aggregation import WeightedMean, check_update, state_bytes
@@ -57,6 +57,8 @@ from .strategies import Strategy
 log = logging.getLogger(__name__)
 
 Validation = Sequence[Scene] | ClientData | None
+#: the constant-velocity baseline's metrics recorded at round 0 (as ``cv_<metric>``)
+REFERENCE_METRICS = ("min_ade", "min_fde", "mr", "brier_min_fde")
 #: bytes a value reply costs on the wire (three float64 values)
 VALUE_REPLY_BYTES = 24
 
@@ -142,7 +144,6 @@ class FederatedServer:
         self.config = config
         self.pool = pool
         self.device = resolve_device(config.device)
-        self.update_config = config.local_update()
         self.strategy = strategy or config.build_strategy()
         self.strategy_label = config.strategy if strategy is None else strategy.name
         self.runtime = runtime
@@ -168,14 +169,23 @@ class FederatedServer:
 
     # --- evaluation ---
 
-    def evaluate(self) -> dict[str, float]:
+    def evaluate(self, model: nn.Module | None = None) -> dict[str, float]:
+        """Metrics of the global model (or of ``model``, as it is) on the validation set."""
         if not self.has_validation:
             return {}
         if self.validation_batches:
             data: Any = self.validation_batches
         else:
             data = self.validation.scenes() if _is_client(self.validation) else self.validation  # type: ignore[union-attr]
+        if model is not None:
+            return evaluate(model, None, data, self.config.eval_batch_size, str(self.device))
         return evaluate(self.model, self.weights, data, self.config.eval_batch_size, str(self.device))
+
+    def evaluate_reference(self) -> dict[str, float]:
+        """The constant-velocity baseline on the validation set: the line a model must beat
+        (displacement metrics only; the baseline has no uncertainty to score)."""
+        metrics = self.evaluate(ConstantVelocity())
+        return {k: metrics[k] for k in REFERENCE_METRICS if k in metrics}
 
     def _due(self, round_num: int) -> bool:
         every = self.config.eval_every
@@ -229,7 +239,7 @@ class FederatedServer:
         selected = self.strategy.select_train(round_num, infos, round_rng(cfg.seed, round_num, "train"), values)
         self._check_ids(selected, sizes, "select_train")
         tasks_t = [
-            TrainTask(round_num, cid, sizes[cid], client_seed(cfg.seed, round_num, cid), self.update_config, timeout)
+            TrainTask(round_num, cid, sizes[cid], client_seed(cfg.seed, round_num, cid), cfg.local_update(round_num), timeout)
             for cid in selected
         ]
         bytes_sent += self.model_bytes * len(tasks_t)
@@ -393,7 +403,9 @@ def run_federated(
         initial: dict[str, float] = {}
         if server.round == 0 and config.eval_every > 0 and server.has_validation:
             initial = server.evaluate()
-            server.history.append({"round": 0, "strategy": server.strategy_label, **{f"val_{k}": v for k, v in initial.items()}})
+            reference = server.evaluate_reference()
+            server.history.append({"round": 0, "strategy": server.strategy_label, **{f"val_{k}": v for k, v in initial.items()},
+                                   **{f"cv_{k}": v for k, v in reference.items()}})
         elif server.history and server.history[0].get("round") == 0:
             initial = {k[4:]: v for k, v in server.history[0].items() if k.startswith("val_")}
 

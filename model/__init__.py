@@ -1,6 +1,7 @@
 """HiVT, its losses and metrics, and the scene representation every data source emits."""
 
 from .checkpoint import CheckpointError, import_hivt_checkpoint, load_model, save_model
+from .constant_velocity import ConstantVelocity, constant_velocity_prediction
 from .hivt import HiVT, HiVTConfig
 from .losses import LossTerms, hivt_loss
 from .metrics import TargetMetrics, TargetValues, target_values
@@ -24,8 +25,8 @@ from .synthetic import synthetic_scene, synthetic_scenes
 
 __all__ = [
     "FUTURE_STEPS", "HISTORY_STEPS", "LOCAL_RADIUS", "TOTAL_STEPS", "TURN_LEFT", "TURN_NONE", "TURN_RIGHT",
-    "CheckpointError", "HiVT", "HiVTConfig", "Lane", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_write_text", "collate",
+    "CheckpointError", "ConstantVelocity", "HiVT", "HiVTConfig", "Lane", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_write_text", "collate",
     "load_batch", "load_scenes", "save_scenes", "scene_from_world", "synthetic_scene", "synthetic_scenes",
     "TargetMetrics", "TargetValues", "hivt_loss", "import_hivt_checkpoint", "load_model", "save_model",
-    "target_values",
+    "constant_velocity_prediction", "target_values",
 ]

@@ -50,3 +50,29 @@ def test_report_means_over_seeds_beside_the_paper(tmp_path):
 def test_report_needs_run_directories(tmp_path):
     with pytest.raises(FileNotFoundError, match="no rounds.csv"):
         write_report([tmp_path], tmp_path / "out")
+
+
+def test_constant_velocity_reference_is_in_table_and_verdict(tmp_path):
+    """Round-0 cv_* columns give a reference row and a verdict per label; a
+    constant_velocity run replaces the reference and is drawn as a line, not a curve."""
+    run = _run(tmp_path / "fltp", "fltp", 0, 1.2)
+    rows = pd.read_csv(run / "rounds.csv").to_dict("records")
+    rows[0].update({"cv_min_fde": 2.4, "cv_min_ade": 1.1, "cv_mr": 0.3})
+    write_rounds(run, rows)
+    report = write_report([run], tmp_path / "out").read_text()
+    table = pd.read_csv(tmp_path / "out" / "summary.csv").set_index("model")
+    ref = table.loc["Constant velocity (round-0 reference)"]
+    assert ref["min_fde"] == pytest.approx(2.4) and pd.isna(ref["nll"])
+    assert "minFDE 0.50x" in report and "beats it on minFDE" in report
+
+    cv = tmp_path / "cv"
+    cv.mkdir()
+    (cv / "manifest.json").write_text(json.dumps({"config": {"strategy": "fixed"}}))
+    (cv / "experiment.json").write_text(json.dumps({"label": "Constant velocity", "baseline": "constant_velocity"}))
+    write_rounds(cv, [{"round": 0, "val_min_fde": 3.0, "val_min_ade": 1.5, "val_mr": 0.4, "val_nll": 9.0}])
+    slow = _run(tmp_path / "slow", "uniform", 0, 3.5)
+    report = write_report([cv, slow], tmp_path / "out2").read_text()
+    table = pd.read_csv(tmp_path / "out2" / "summary.csv").set_index("model")
+    assert "Constant velocity (round-0 reference)" not in table.index
+    assert table.loc["Constant velocity", "min_fde"] == pytest.approx(3.0) and pd.isna(table.loc["Constant velocity", "nll"])
+    assert "FedAvg-uniform** (round 50): minFDE 1.17x" in report and "does not beat it" in report
