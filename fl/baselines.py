@@ -14,12 +14,11 @@ schedule, run directory and resume).
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Sequence
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
-
-from collections import OrderedDict
-from datetime import datetime, timezone
 
 from fltp.model import ConstantVelocity
 

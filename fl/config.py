@@ -44,6 +44,7 @@ FIELD_HELP: dict[str, str] = {
     "lr_schedule": "constant (the paper's) or cosine (the official HiVT's annealing over rounds x local epochs)",
     "lr_min": "the cosine schedule's final learning rate",
     "warmup_rounds": "rounds of linear learning-rate warm-up before the schedule",
+    "output_lr_scale": "factor on the learning rate of HiVT's location output layer (1 = plain AdamW; see README)",
     "weight_decay": "AdamW weight decay (on HiVT's decay group only)",
     "betas": "AdamW betas",
     "eps": "AdamW epsilon",
@@ -80,6 +81,7 @@ class FederatedConfig:
     lr_schedule: str = "constant"
     lr_min: float = 0.0
     warmup_rounds: int = 0
+    output_lr_scale: float = 1.0
     weight_decay: float = 1e-4
     betas: tuple[float, float] = (0.9, 0.999)
     eps: float = 1e-8
@@ -99,7 +101,7 @@ class FederatedConfig:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ValueError(f"[fl] {name} must be an integer, got {value!r}")
-        for name in ("f1", "f2", "lr", "lr_min", "weight_decay", "eps", "timeout"):
+        for name in ("f1", "f2", "lr", "lr_min", "output_lr_scale", "weight_decay", "eps", "timeout"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"[fl] {name} must be a number, got {value!r}")
@@ -174,7 +176,7 @@ class FederatedConfig:
         )
         return LocalUpdateConfig(
             epochs=self.epochs, batch_size=self.batch_size, lr=rates[0], weight_decay=self.weight_decay,
-            betas=self.betas, eps=self.eps, device=self.device,
+            betas=self.betas, eps=self.eps, device=self.device, output_lr_scale=self.output_lr_scale,
             epoch_lrs=() if self.lr_schedule == "constant" and not self.warmup_rounds else rates,
         )
 

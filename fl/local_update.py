@@ -52,6 +52,9 @@ class LocalUpdateConfig:
     device: str = "cpu"
     #: one learning rate per epoch (a schedule's slice for this round); empty = ``lr`` throughout
     epoch_lrs: tuple[float, ...] = ()
+    #: factor on the rate of the model's location output layer (``REGRESSION_OUTPUT``); see
+    #: :func:`make_optimizer`
+    output_lr_scale: float = 1.0
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
@@ -62,6 +65,8 @@ class LocalUpdateConfig:
         object.__setattr__(self, "epoch_lrs", tuple(float(r) for r in self.epoch_lrs))
         if self.epoch_lrs and (len(self.epoch_lrs) != self.epochs or min(self.epoch_lrs) < 0):
             raise ValueError(f"epoch_lrs must hold {self.epochs} rates >= 0, got {self.epoch_lrs}")
+        if not self.output_lr_scale > 0:
+            raise ValueError(f"output_lr_scale must be > 0, got {self.output_lr_scale}")
 
     def epoch_lr(self, epoch: int) -> float:
         """The learning rate of local epoch ``epoch`` (0-based)."""
@@ -127,7 +132,24 @@ def parameter_groups(model: nn.Module, weight_decay: float) -> list[dict]:
 
 
 def make_optimizer(model: nn.Module, config: LocalUpdateConfig) -> torch.optim.AdamW:
-    groups = [{k: v for k, v in g.items() if k != "names"} for g in parameter_groups(model, config.weight_decay)]
+    """AdamW over HiVT's (decay, no decay) groups; each group's ``lr_scale`` multiplies the rate.
+
+    With ``output_lr_scale`` != 1 the model's location output layer (its ``REGRESSION_OUTPUT``
+    attribute names it) gets its own groups at that factor. Why: Adam moves each weight by
+    about the rate per step, and that layer must grow from its initial +-0.1 to weights that
+    output tens of metres, so at HiVT's rates a freshly initialised model spends its first
+    thousands of steps predicting too short; a larger rate on that one layer closes the gap
+    in a few hundred steps. Every other layer keeps the schedule's rate.
+    """
+    prefix = getattr(model, "REGRESSION_OUTPUT", None)
+    groups = []
+    for g in parameter_groups(model, config.weight_decay):
+        fast = {n for n in g["names"] if prefix and config.output_lr_scale != 1.0 and n.startswith(prefix + ".")}
+        for names, scale in (([n for n in g["names"] if n not in fast], 1.0), (sorted(fast), config.output_lr_scale)):
+            if names:
+                by_name = dict(zip(g["names"], g["params"]))
+                groups.append({"params": [by_name[n] for n in names], "weight_decay": g["weight_decay"],
+                               "lr": config.lr * scale, "lr_scale": scale})
     return torch.optim.AdamW(groups, lr=config.lr, betas=config.betas, eps=config.eps, weight_decay=config.weight_decay)
 
 
@@ -179,7 +201,7 @@ def local_update(
     steps = 0
     for epoch in range(config.epochs):
         for group in optimizer.param_groups:
-            group["lr"] = config.epoch_lr(epoch)
+            group["lr"] = config.epoch_lr(epoch) * group["lr_scale"]
         for batch in batches(scenes, config.batch_size, shuffle.permutation(len(scenes))):
             if deadline is not None and time.monotonic() > deadline:
                 raise ClientTimeout(f"ran past its time budget after {steps} steps")

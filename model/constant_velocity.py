@@ -15,7 +15,8 @@ it on the displacement metrics.
 
 from __future__ import annotations
 
-from typing import Final, Sequence
+from collections.abc import Sequence
+from typing import Final
 
 import torch
 from torch import Tensor, nn

@@ -108,6 +108,9 @@ class HiVT(nn.Module):
     frame and pi [N, F] logits.
     """
 
+    #: the layer that outputs the predicted locations (metres); optimisers may give it its own rate
+    REGRESSION_OUTPUT: ClassVar[str] = "decoder.loc.3"
+
     def __init__(self, config: HiVTConfig | None = None) -> None:
         super().__init__()
         self.config = config = config or HiVTConfig()

@@ -5,9 +5,12 @@ import math
 import numpy as np
 import pytest
 import torch
-
 from fltp.model import TOTAL_STEPS, ConstantVelocity, TargetMetrics, collate, scene_from_world
-from fltp.model.constant_velocity import ACCELERATIONS, constant_velocity_prediction, observed_velocity
+from fltp.model.constant_velocity import (
+    ACCELERATIONS,
+    constant_velocity_prediction,
+    observed_velocity,
+)
 
 T = np.arange(TOTAL_STEPS) * 0.1
 

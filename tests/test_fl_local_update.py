@@ -120,3 +120,19 @@ def test_local_update_config_validates():
         LocalUpdateConfig(epochs=0)
     with pytest.raises(ValueError):
         LocalUpdateConfig(lr=0)
+
+
+def test_output_layer_gets_its_own_rate():
+    """With output_lr_scale the location output layer (and nothing else) runs at that factor,
+    in both of HiVT's weight-decay groups."""
+    from fltp.model import HiVT, HiVTConfig
+
+    model = HiVT(HiVTConfig(embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1))
+    names = {id(p): n for n, p in model.named_parameters()}
+    opt = make_optimizer(model, LocalUpdateConfig(lr=1e-3, output_lr_scale=10.0))
+    fast = {names[id(p)] for g in opt.param_groups if g["lr_scale"] == 10.0 for p in g["params"]}
+    assert fast == {f"{HiVT.REGRESSION_OUTPUT}.weight", f"{HiVT.REGRESSION_OUTPUT}.bias"}
+    assert {g["lr"] for g in opt.param_groups} == {1e-3, 1e-2}
+    assert sum(len(g["params"]) for g in opt.param_groups) == len(names)
+    plain = make_optimizer(model, LocalUpdateConfig(lr=1e-3))
+    assert {g["lr_scale"] for g in plain.param_groups} == {1.0}

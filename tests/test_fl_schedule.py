@@ -4,7 +4,6 @@ import math
 
 import pytest
 import torch
-
 from fltp.fl.config import FederatedConfig
 from fltp.fl.local_update import LocalUpdateConfig, local_update
 from fltp.fl.schedule import epoch_learning_rates

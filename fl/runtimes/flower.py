@@ -113,6 +113,7 @@ def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
                 "batch-size": int(u.batch_size),
                 "lr": float(u.lr),
                 "epoch-lrs": [u.epoch_lr(e) for e in range(u.epochs)],
+                "output-lr-scale": float(u.output_lr_scale),
                 "weight-decay": float(u.weight_decay),
                 "betas": [float(b) for b in u.betas],
                 "eps": float(u.eps),
@@ -136,6 +137,7 @@ def train_task_from(cfg: Mapping[str, Any]) -> TrainTask:
         weight_decay=float(cfg["weight-decay"]), betas=tuple(float(b) for b in cfg["betas"]),  # type: ignore[arg-type]
         eps=float(cfg["eps"]), device=str(cfg["device"]),
         epoch_lrs=tuple(float(r) for r in cfg.get("epoch-lrs", [])),
+        output_lr_scale=float(cfg.get("output-lr-scale", 1.0)),
     )
     return TrainTask(
         int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["seed"]), update,
