@@ -1,9 +1,11 @@
 """``fltp demo --out DIR``: the main job end to end in minutes on a small CPU.
 
-A shipped SUMO scenario runs with a small ego fleet that records per-ego datasets; then
-FLTP, ALFLTP-AU, ALFLTP-NLL and the local-only baseline train a small HiVT on them for a
-few rounds, and a report compares them (curves, selection heatmaps, table, a scene with
-its predicted modes, the fleet's data).
+A shipped SUMO scenario runs with an ego fleet that records per-ego datasets; then FLTP,
+ALFLTP-AU, ALFLTP-NLL and the local-only baseline train a small HiVT on them with the
+recipe of :mod:`fltp.fl.recipe`, the constant-velocity baseline is scored on the same
+held-out egos, and a report compares them (curves with the constant-velocity line,
+selection heatmaps, a table with each model's ratio to constant velocity, a scene with its
+predicted modes, the fleet's data).
 """
 
 from __future__ import annotations
@@ -13,16 +15,17 @@ import logging
 from pathlib import Path
 from typing import Any
 
+from .recipe import FAST_TRAINING, SMALL_MODEL
+
 log = logging.getLogger(__name__)
 
 #: the small defaults: a few minutes on 2 CPU cores
 DEMO_DEFAULTS: dict[str, Any] = {
     "scenario": "grid", "egos": 10, "duration": 150.0, "stride": 2.0, "rounds": 20, "seed": 0,
 }
-DEMO_MODEL = {"embed_dim": 32, "num_heads": 4, "num_temporal_layers": 2, "num_global_layers": 1, "dropout": 0.1}
-#: a higher learning rate than the paper's 5e-4, so that a small HiVT learns within minutes
-DEMO_FL = {"f1": 0.5, "f2": 0.8, "epochs": 4, "batch_size": 16, "lr": 4e-3, "eval_every": 2}
+DEMO_FL = {**FAST_TRAINING, "f1": 0.2, "f2": 0.3, "epochs": 2, "eval_every": 2}
 DEMO_RUNS = (
+    ("Constant velocity", {}, "constant_velocity"),
     ("FLTP", {"strategy": "fltp"}, ""),
     ("ALFLTP-AU", {"strategy": "alfltp", "strategy_params": {"metric": "au"}}, ""),
     ("ALFLTP-NLL", {"strategy": "alfltp", "strategy_params": {"metric": "nll"}}, ""),
@@ -51,21 +54,11 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
              seed: int = 0, device: str = "cpu", stride: float = 2.0, progress: bool = True) -> Path:
     """Record, train every strategy, report; returns the report's path. Resumable: a
     finished recording or run is kept and skipped when run again."""
-    from tqdm.auto import tqdm
-
-    from fltp.cosim.fleet import Fleet
-    from fltp.cosim.schema import FleetConfig
-
     from .experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
     from .report import write_report
 
     out = Path(out)
-    recording = out / "recording"
-    if not (recording / "fleet.json").exists():
-        cfg = FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride)
-        with Fleet(cfg, out=recording) as fleet:
-            with tqdm(total=int(duration * 10), unit="step", desc=f"simulate {scenario}", disable=not progress) as bar:
-                fleet.run(duration, progress=bar.update)
+    recording = record_fleet(out / "recording", scenario, egos, duration, stride=stride, seed=seed, progress=progress)
     data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
     clients, validation = sumo_recording(DataConfig(**data))  # read once, shared by every run
     run_dirs = []
@@ -74,16 +67,43 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
         doc = {
             "name": label, "baseline": baseline,
             "data": data,
-            "model": dict(DEMO_MODEL),
+            "model": dict(SMALL_MODEL),
             "fl": {**DEMO_FL, **fl_table, "rounds": rounds, "seed": seed, "device": device, "progress": progress},
         }
         config = config_from_dict(doc, where="demo")
         done = (run_dir / "rounds.csv").exists()
-        run_experiment(config, run_dir, resume=done, clients=clients, validation=validation)
         run_dirs.append(run_dir)
-    extra = _scene_section(out, run_dirs[0], recording, validation, device)
+        if done and baseline == "constant_velocity":
+            continue  # nothing trained: its one row is final
+        run_experiment(config, run_dir, resume=done, clients=clients, validation=validation)
+    fltp_run = run_dirs[[label for label, _, _ in DEMO_RUNS].index("FLTP")]
+    extra = _scene_section(out, fltp_run, recording, validation, device)
     return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds",
                         extra_sections=extra)
+
+
+def record_fleet(recording: Path, scenario: str, egos: int, duration: float, stride: float = 1.0, seed: int = 0,
+                 progress: bool = True) -> Path:
+    """Simulate ``scenario`` with ``egos`` equipped vehicles into ``recording`` (kept and
+    reused when it is already complete)."""
+    import json
+
+    from tqdm.auto import tqdm
+
+    from fltp.cosim.fleet import Fleet
+    from fltp.cosim.schema import FleetConfig
+
+    fleet_file = recording / "fleet.json"
+    if fleet_file.exists():
+        if not json.loads(fleet_file.read_text()).get("finished"):
+            raise ValueError(f"{recording}: an unfinished recording (its simulation was interrupted); "
+                             "delete the folder to record it again")
+    else:
+        cfg = FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride)
+        with Fleet(cfg, out=recording) as fleet:
+            with tqdm(total=int(duration * 10), unit="step", desc=f"simulate {scenario}", disable=not progress) as bar:
+                fleet.run(duration, progress=bar.update)
+    return recording
 
 
 def _scene_section(out: Path, run_dir: Path, recording: Path, validation: list, device: str) -> list[str]:

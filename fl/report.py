@@ -19,7 +19,7 @@ import os
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import matplotlib
 
@@ -145,7 +145,12 @@ def plot_panel(groups: dict[str, list[Run]], curves: Sequence[tuple[str, str]], 
     fig, axes = plt.subplots(1, len(curves), figsize=(4.2 * len(curves), 3.4), squeeze=False)
     for ax, (column, name) in zip(axes[0], curves):
         _draw(ax, groups, column, name)
-    axes[0][0].legend(fontsize=7)
+    legend: dict[str, Any] = {}
+    for ax in axes[0]:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            legend.setdefault(label, handle)
+    if legend:
+        axes[0][-1].legend(legend.values(), legend.keys(), fontsize=7)
     if title:
         fig.suptitle(title)
     fig.tight_layout()

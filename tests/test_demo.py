@@ -11,7 +11,10 @@ def test_demo_finishes_with_every_strategy_in_the_report(tmp_path):
     summary = pd.read_csv(tmp_path / "demo" / "summary.csv")
     labels = [label for label, _, _ in DEMO_RUNS]
     assert sorted(summary["model"]) == sorted(labels)
-    assert (summary["round"] == 2).all() and summary["min_fde"].notna().all()
+    trained = summary[summary["model"] != "Constant velocity"]
+    assert (trained["round"] == 2).all() and summary["min_fde"].notna().all()
+    assert summary.set_index("model").loc["Constant velocity", "round"] == 0
+    assert "### Against constant velocity" in text
     for label in labels:
         assert f"**{label}**" in text
     for name in ("curves.png", "scene_prediction.png", "fleet_map.png", "dataset_growth.png", "selection_fltp.png"):

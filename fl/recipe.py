@@ -1,0 +1,30 @@
+"""A training recipe under which a small HiVT learns SUMO traffic within minutes on a CPU.
+
+Chosen by measurement (``tools/bench_learning.py``; docs/benchmarks.md has the numbers):
+
+* a small HiVT (32 wide, 2 temporal layers, 1 global layer): on 2 cores it takes several
+  times more optimiser steps per minute than HiVT-64, and within minutes steps matter more
+  than width;
+* the official schedule, cosine annealing of AdamW's rate, over rounds x local epochs
+  (:mod:`fltp.fl.schedule`), after one round of warm-up, from a peak of 3e-3 with batches of
+  16 scenes;
+* ten times that rate on the location output layer (``output_lr_scale``): without it the
+  model spends its first thousands of steps predicting too short (see
+  :func:`fltp.fl.local_update.make_optimizer`).
+
+Nothing here changes HiVT itself: official weights load and predict as before.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Final
+
+#: the small HiVT's [model] fields
+SMALL_MODEL: Final[dict[str, Any]] = {
+    "embed_dim": 32, "num_heads": 4, "num_temporal_layers": 2, "num_global_layers": 1, "dropout": 0.1,
+}
+#: the [fl] fields of the recipe (rounds, f1, f2 and epochs are the caller's)
+FAST_TRAINING: Final[dict[str, Any]] = {
+    "batch_size": 16, "lr": 3e-3, "lr_schedule": "cosine", "warmup_rounds": 1, "output_lr_scale": 10.0,
+    "weight_decay": 1e-4,
+}
