@@ -63,9 +63,10 @@ def run_constant_velocity(config: FederatedConfig, validation: Sequence[Any], ru
     if not validation:
         raise ValueError("baseline = \"constant_velocity\" needs a validation set to score; the data gave none")
     run_dir = Path(run_dir)
-    metrics = evaluate(ConstantVelocity(), None, list(validation), config.eval_batch_size, config.device)
+    scored = evaluate(ConstantVelocity(), None, list(validation), config.eval_batch_size, config.device)
+    metrics = {k: scored[k] for k in REFERENCE_METRICS}  # it has no uncertainty to score
     row = {"round": 0, "strategy": "constant_velocity", **{f"val_{k}": v for k, v in metrics.items()},
-           **{f"cv_{k}": metrics[k] for k in REFERENCE_METRICS}}
+           **{f"cv_{k}": v for k, v in metrics.items()}}
     write_manifest(run_dir, {
         "format": "fltp-fl-run-v1",
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),

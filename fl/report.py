@@ -218,7 +218,8 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
         for rnd in wanted:
             row = {"model": label, "round": int(rnd), "seeds": len(runs)}
             for m in TABLE_METRICS:
-                vals = [float(r.rounds.loc[r.rounds["round"] == rnd, f"val_{m}"].iloc[0]) for r in runs]
+                vals = [float(r.rounds.loc[r.rounds["round"] == rnd, f"val_{m}"].iloc[0]) if f"val_{m}" in r.rounds
+                        else math.nan for r in runs]
                 row[m] = float(np.mean(vals))
             ref = paper[(paper["model"] == label) & ((paper["round"] == rnd) | paper["round"].isna())]
             for m in TABLE_METRICS:

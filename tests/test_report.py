@@ -69,7 +69,7 @@ def test_constant_velocity_reference_is_in_table_and_verdict(tmp_path):
     cv.mkdir()
     (cv / "manifest.json").write_text(json.dumps({"config": {"strategy": "fixed"}}))
     (cv / "experiment.json").write_text(json.dumps({"label": "Constant velocity", "baseline": "constant_velocity"}))
-    write_rounds(cv, [{"round": 0, "val_min_fde": 3.0, "val_min_ade": 1.5, "val_mr": 0.4, "val_nll": 9.0}])
+    write_rounds(cv, [{"round": 0, "val_min_fde": 3.0, "val_min_ade": 1.5, "val_mr": 0.4}])
     slow = _run(tmp_path / "slow", "uniform", 0, 3.5)
     report = write_report([cv, slow], tmp_path / "out2").read_text()
     table = pd.read_csv(tmp_path / "out2" / "summary.csv").set_index("model")
