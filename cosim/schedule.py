@@ -2,8 +2,8 @@
 
 Demand level (``scale``), driver parameters of a vehicle type (``vtype``: sigma, tau,
 speedFactor, ...), the type mix and car-following model of new departures (``retype``), the
-route mix (``reroute``) and incidents (``close_lane``/``open_lane``) change at the given
-SUMO times, so each client's data drifts. Draws use their own seeded generator.
+route mix (``reroute``) and incidents (``close_lane``/``open_lane``, ``slow_lane``) change at
+the given SUMO times, so each client's data drifts. Draws use their own seeded generator.
 """
 
 from __future__ import annotations
@@ -56,11 +56,13 @@ class DriftSchedule:
         self._rules: list[_Rule] = []
         self._reopen: list[tuple[float, str]] = []
         self._closed: dict[str, list[str]] = {}
+        self._slowed: dict[str, float] = {}  # lane -> its own speed limit
         self.applied: list[tuple[float, str]] = []
 
     def check(self, sumo: Any, route_files: Sequence[str | Path] = ()) -> None:
         """Fail early, naming the event, on types, lanes or edges the network lacks (types
-        may also come from the route files, which SUMO loads incrementally)."""
+        may also come from the route files, which SUMO loads incrementally); warn about a
+        closure that cuts a turn, which stops SUMO if a vehicle needs that turn meanwhile."""
         types = set(sumo.vehicletype.getIDList()) | _declared_types(route_files)
         lanes = set(sumo.lane.getIDList())
         edges = set(sumo.edge.getIDList())
@@ -72,6 +74,12 @@ class DriftSchedule:
                     raise CosimError(f"{tag}: vehicle type {p[key]!r} is not defined; defined: {', '.join(sorted(types))}")
             if "lane" in p and p["lane"] not in lanes:
                 raise CosimError(f"{tag}: lane {p['lane']!r} is not in the network")
+            if ev.action == "close_lane" and (cut := _turns_only_served_by(sumo, p["lane"])):
+                log.warning(
+                    "%s: lane %r alone leads to %s; a vehicle routed through that turn while it is closed has "
+                    "no valid path and stops SUMO mid-run. Close another lane, or use action = \"slow_lane\" "
+                    "with speed = <m/s>", tag, p["lane"], ", ".join(cut),
+                )
             for e in p.get("edges", ()):
                 if e not in edges:
                     raise CosimError(f"{tag}: edge {e!r} is not in the network")
@@ -119,6 +127,13 @@ class DriftSchedule:
             if "until" in p:
                 self._reopen.append((float(p["until"]), lane))
                 self._reopen.sort()
+        elif ev.action == "slow_lane":
+            lane = p["lane"]
+            self._slowed.setdefault(lane, float(sumo.lane.getMaxSpeed(lane)))
+            sumo.lane.setMaxSpeed(lane, float(p["speed"]))
+            if "until" in p:
+                self._reopen.append((float(p["until"]), lane))
+                self._reopen.sort()
         elif ev.action == "open_lane":
             self._open(sumo, p["lane"], time)
         self.applied.append((time, ev.action))
@@ -128,6 +143,24 @@ class DriftSchedule:
         if lane in self._closed:
             sumo.lane.setAllowed(lane, self._closed.pop(lane))
             self.applied.append((time, "open_lane"))
+        if lane in self._slowed:
+            sumo.lane.setMaxSpeed(lane, self._slowed.pop(lane))
+            self.applied.append((time, "open_lane"))
+
+
+def _turns_only_served_by(sumo: Any, lane: str) -> list[str]:
+    """The edges ``lane`` leads to that no other lane of its edge open to cars leads to."""
+    def targets(lane_id: str) -> set[str]:
+        return {sumo.lane.getEdgeID(link[0]) for link in sumo.lane.getLinks(lane_id)}
+
+    def open_to_cars(lane_id: str) -> bool:
+        allowed = sumo.lane.getAllowed(lane_id)
+        return not allowed or "passenger" in allowed
+
+    edge = sumo.lane.getEdgeID(lane)
+    others = (f"{edge}_{i}" for i in range(sumo.edge.getLaneNumber(edge)))
+    served = set().union(*(targets(o) for o in others if o != lane and open_to_cars(o)))
+    return sorted(targets(lane) - served)
 
 
 def _declared_types(route_files: Sequence[str | Path]) -> set[str]:

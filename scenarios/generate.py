@@ -315,10 +315,14 @@ def _write_sumocfg(path: Path, net: str, rou: str, duration: float) -> None:
 """)
 
 
+#: speed limit (m/s) of a lane an incident slows
+SLOWED_LANE_SPEED = 2.0
+
+
 def _write_scenario_toml(path: Path, name: str, kind: str, seed: int, duration: float, net: Path) -> None:
     """Label, description and a drift schedule (driver parameters, type mix, an incident)."""
     t1, t2 = duration / 3.0, 2 * duration / 3.0
-    lane = _incident_lane(net, kind)
+    incident = _incident(net, kind)
     events = [
         f"[[schedule]]\nat = {t1 * 0.5:.1f}\naction = \"vtype\"\ntype = \"car\"\nsigma = 0.8\ntau = 1.4\nspeedFactor = 0.9\n",
         f"[[schedule]]\nat = {t1:.1f}\naction = \"retype\"\nfrom = \"car\"\nto = \"car_idm\"\nshare = 0.5\n",
@@ -331,9 +335,11 @@ def _write_scenario_toml(path: Path, name: str, kind: str, seed: int, duration: 
         events.append(
             f"[[schedule]]\nat = {t2:.1f}\naction = \"reroute\"\nshare = 0.25\nedges = [{edges}]\nuntil = {duration:g}\n"
         )
-    if lane:
+    if incident:
+        action, lane = incident
+        speed = f"speed = {SLOWED_LANE_SPEED}\n" if action == "slow_lane" else ""
         events.append(
-            f"[[schedule]]\nat = {t1 * 1.2:.1f}\naction = \"close_lane\"\nlane = \"{lane}\"\nuntil = {t2 * 1.1:.1f}\n"
+            f"[[schedule]]\nat = {t1 * 1.2:.1f}\naction = \"{action}\"\nlane = \"{lane}\"\n{speed}until = {t2 * 1.1:.1f}\n"
         )
     descriptions = {
         "grid": "signalised grid with pedestrians; peak, off-peak and a reversed peak",
@@ -357,12 +363,14 @@ def _reroute_edges(net: Path, kind: str) -> list[str]:
     return [e for _, e in sorted(usable, reverse=True)[:2]]
 
 
-def _incident_lane(net: Path, kind: str) -> str | None:
-    """A lane whose closure leaves its edge open (the rightmost lane of a multi-lane edge)."""
+def _incident(net: Path, kind: str) -> tuple[str, str] | None:
+    """An incident on the rightmost lane of a multi-lane edge: ``close_lane`` where the edge's
+    other lanes serve every edge that lane leads to, else ``slow_lane`` (closing a lane that
+    alone serves a turn would leave routes through that turn without a valid path)."""
     import sumolib
 
     edges = [e for e in sumolib.net.readNet(str(net)).getEdges(withInternal=False) if e.getLaneNumber() >= 2]
-    edges = [e for e in edges if any(l.allows("passenger") for l in e.getLanes())]
+    edges = [e for e in edges if sum(l.allows("passenger") for l in e.getLanes()) >= 2]
     if not edges:
         return None
     if kind == "highway":
@@ -370,4 +378,7 @@ def _incident_lane(net: Path, kind: str) -> str | None:
     else:
         chosen = sorted(edges, key=lambda e: e.getID())[len(edges) // 2]
     lanes = [l for l in chosen.getLanes() if l.allows("passenger")]
-    return lanes[0].getID()
+    lane = lanes[0]
+    served_elsewhere = {c.getTo().getID() for other in lanes[1:] for c in other.getOutgoing()}
+    keeps_routes = {c.getTo().getID() for c in lane.getOutgoing()} <= served_elsewhere
+    return ("close_lane" if keeps_routes else "slow_lane"), lane.getID()

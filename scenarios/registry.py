@@ -56,8 +56,11 @@ ACTIONS: Final[dict[str, tuple[frozenset[str], frozenset[str]]]] = {
     "retype": (frozenset({"to", "share"}), frozenset({"from", "until"})),
     # send a share of the vehicles departing from now on to one of the given edges
     "reroute": (frozenset({"share", "edges"}), frozenset({"until"})),
-    # an incident: close a lane to traffic, optionally reopening it at "until"
+    # an incident: close a lane to traffic, optionally reopening it at "until"; only where
+    # the edge's other lanes keep every turn the lane serves (else routes through it break)
     "close_lane": (frozenset({"lane"}), frozenset({"until"})),
+    # an incident that leaves every route valid: the lane's speed limit drops to "speed" (m/s)
+    "slow_lane": (frozenset({"lane", "speed"}), frozenset({"until"})),
     "open_lane": (frozenset({"lane"}), frozenset()),
 }
 

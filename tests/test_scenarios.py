@@ -144,3 +144,32 @@ def test_bad_schedule_entries_named(entry, message):
 def test_schedule_sorted():
     events = parse_schedule([{"at": 9, "action": "scale", "value": 1}, {"at": 2, "action": "scale", "value": 0.5}])
     assert [e.at for e in events] == [2.0, 9.0]
+
+
+def test_a_closure_that_cuts_a_turn_is_named_before_the_run(caplog):
+    """Closing the one lane that serves a turn stops SUMO mid-run at the next vehicle routed
+    through it (the shipped grid did at 359 s); the schedule check says so and names the way
+    out, and the shipped schedules slow such lanes instead."""
+    import logging
+
+    from fltp.cosim.schedule import DriftSchedule
+    from fltp.scenarios.registry import ScheduleEvent
+
+    grid = load_scenario("grid")
+    with Fleet(FleetConfig("grid", egos=1, seed=0)) as fleet:
+        fleet.advance(0.1)  # the shipped schedule passed its own check at start
+        sumo = fleet.driver.sumo
+        caplog.clear()
+        with caplog.at_level(logging.WARNING, logger="fltp.cosim.schedule"):
+            DriftSchedule([ScheduleEvent(10.0, "slow_lane", {"lane": "C2B2_1", "speed": 2.0})], seed=0).check(sumo)
+            assert not caplog.records
+            DriftSchedule([ScheduleEvent(10.0, "close_lane", {"lane": "C2B2_1"})], seed=0, where="grid").check(sumo)
+        assert len(caplog.records) == 1
+        assert "'C2B2_1' alone leads to B2B3" in caplog.text and "slow_lane" in caplog.text
+        assert not [e for e in grid.schedule if e.action == "close_lane"]
+        slow = DriftSchedule([ScheduleEvent(1.0, "slow_lane", {"lane": "C2B2_1", "speed": 2.0, "until": 2.0})], seed=0)
+        limit = sumo.lane.getMaxSpeed("C2B2_1")
+        slow.apply(sumo, 1.0, [])
+        assert sumo.lane.getMaxSpeed("C2B2_1") == pytest.approx(2.0)
+        slow.apply(sumo, 2.0, [])
+        assert sumo.lane.getMaxSpeed("C2B2_1") == pytest.approx(limit)
