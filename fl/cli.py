@@ -7,12 +7,17 @@ own ``cli`` module; this module only assembles them, so packages stay independen
 from __future__ import annotations
 
 import argparse
+import errno
 import importlib
 import logging
+import pickle
 import sys
+import traceback
+import zipfile
 from importlib.metadata import PackageNotFoundError, version
 from typing import Sequence
 
+from ..model.errors import FltpError
 from ..model.memory import apply_cpu_memory_settings
 
 # modules whose ``register(subparsers)`` adds subcommands; missing ones are skipped
@@ -66,12 +71,59 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     try:
         return int(args.func(args) or 0)
-    except (ValueError, FileNotFoundError, RuntimeError) as exc:
-        # Library errors carry the file, the field and the fix; show them without a traceback.
+    except _expected_errors() as exc:
+        # Expected failures carry the file, the field and the fix; the traceback only on request.
         if args.log_level == "DEBUG":
-            raise
-        print(f"fltp: error: {exc}", file=sys.stderr)
+            traceback.print_exc()
+        print(f"fltp: error: {describe_error(exc, getattr(args, 'out', None))}", file=sys.stderr)
         return 2
+
+
+def _sumo_errors() -> tuple[type[BaseException], ...]:
+    """libsumo's and traci's exception types, where they are installed."""
+    found: list[type[BaseException]] = []
+    for module, names in (("libsumo", ("TraCIException",)), ("traci.exceptions", ("TraCIException", "FatalTraCIError"))):
+        try:
+            mod = importlib.import_module(module)
+        except ImportError:
+            continue
+        found += [getattr(mod, n) for n in names if isinstance(getattr(mod, n, None), type)]
+    return tuple(found)
+
+
+def _expected_errors() -> tuple[type[BaseException], ...]:
+    return (FltpError, ValueError, RuntimeError, OSError, EOFError, zipfile.BadZipFile, pickle.UnpicklingError,
+            *_sumo_errors())
+
+
+#: what to do about an OSError, by errno
+_OS_HINTS = {
+    errno.ENOSPC: "the disk is full: free space or choose a folder on another disk",
+    errno.EDQUOT: "the disk quota is used up: free space or choose another folder",
+    errno.EACCES: "check the permissions, or choose a folder you can write to",
+    errno.EPERM: "check the permissions, or choose a folder you can write to",
+    errno.EROFS: "the file system is read-only: choose a writable folder",
+    errno.EFBIG: "the file exceeds the size limit (ulimit -f): raise it or write less",
+    errno.ENOENT: "check the path",
+    errno.ENOTDIR: "a part of the path is a file, not a folder: check the path",
+    errno.EISDIR: "the path is a folder, not a file: check the path",
+}
+
+
+def describe_error(exc: BaseException, out: str | None = None) -> str:
+    """One line: what failed, which file, what to do."""
+    if isinstance(exc, OSError) and exc.errno is not None:
+        where = exc.filename if exc.filename is not None else "a file"
+        hint = _OS_HINTS.get(exc.errno, "check the file and the folder")
+        target = f" -> {exc.filename2}" if exc.filename2 else ""
+        return f"{where}{target}: {exc.strerror or exc}; {hint}"
+    if isinstance(exc, _sumo_errors()):
+        kept = f"; the files written so far under {out} stay readable" if out else ""
+        resume = f" and continue with --resume {out}" if out else ""
+        return f"SUMO failed: {exc}{kept}; fix the scenario (routes, network){resume}"
+    if isinstance(exc, (zipfile.BadZipFile, EOFError, pickle.UnpicklingError)):
+        return f"a file is truncated or not in fltp's format ({type(exc).__name__}: {exc}); re-create it"
+    return str(exc).strip() or type(exc).__name__
 
 
 if __name__ == "__main__":

@@ -10,7 +10,8 @@ from fltp.model import Scene, collate, load_scenes, synthetic_scenes
 from fltp.model.hivt import HiVT
 
 from .local_update import evaluate
-from .run_dir import checkpoint_path, load_checkpoint
+from .aggregation import check_update
+from .run_dir import RunDirError, checkpoint_path, load_checkpoint
 
 
 def load_scenes_from(spec: str) -> list[Scene]:
@@ -40,7 +41,12 @@ def load_model(target: str | os.PathLike[str]) -> HiVT:
 
         config = load_config(path / "config.toml")
         model = HiVT(config.hivt_config())
-        state = load_checkpoint(checkpoint_path(path))
+        ckpt = checkpoint_path(path)
+        state = load_checkpoint(ckpt)
+        reason = check_update(model.state_dict(), state["weights"])
+        if reason is not None:
+            raise RunDirError(f"{ckpt}: the weights do not fit the model of {path / 'config.toml'} ({reason}); "
+                              "restore the run's files or retrain")
         model.load_state_dict(state["weights"])
         return model
     if not path.is_file():

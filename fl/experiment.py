@@ -42,6 +42,7 @@ from .baselines import run_centralised, run_local_only
 from .clients import ClientData, ClientPool, InMemoryClient, LazyClient
 from .config import FederatedConfig
 from .report import EXPERIMENT_FILE, write_report
+from .run_dir import open_run_dir
 from .server import RunResult, run_federated
 
 if sys.version_info >= (3, 11):
@@ -99,6 +100,14 @@ class DataConfig:
             raise ValueError("[data] source = \"sumo\" needs dir = a recording folder (make one with 'fltp simulate ... --out DIR')")
         if self.source == "argoverse" and not (self.partition and self.cache):
             raise ValueError("[data] source = \"argoverse\" needs partition and cache (see 'fltp argoverse prepare|partition')")
+        if self.source == "synthetic":
+            for name in ("clients", "scenes_min"):
+                if getattr(self, name) < 1:
+                    raise ValueError(f"[data] {name} must be >= 1, got {getattr(self, name)}")
+            if self.scenes_min > self.scenes_max:
+                raise ValueError(f"[data] scenes_min ({self.scenes_min}) must be <= scenes_max ({self.scenes_max})")
+            if self.validation_scenes < 0:
+                raise ValueError(f"[data] validation_scenes must be >= 0, got {self.validation_scenes}")
 
 
 @dataclass(frozen=True)
@@ -294,15 +303,48 @@ def run_experiment(
     ``clients``/``validation`` replace the ones ``config.data`` describes (online runs pass
     a growing pool)."""
     out = Path(out)
+    with open_run_dir(out, resume):
+        return _run_checked(config, out, resume, clients, validation, **kwargs)
+
+
+def check_resume_config(out: Path, config: ExperimentConfig) -> None:
+    """Refuse to resume ``out`` with a config that differs from its ``config.toml`` in any table
+    (only the [fl] keys that leave the results unchanged may differ)."""
+    from .config import RESUMABLE_CHANGES
+    from .run_dir import config_changes
+
+    stored = load_config(out / "config.toml")
+    changed = config_changes(stored.to_dict(), config.to_dict(), frozenset(f"fl.{k}" for k in RESUMABLE_CHANGES))
+    if changed:
+        raise ValueError(
+            f"{out}: cannot resume with a different config; changed: {'; '.join(changed)} "
+            f"(only fl.{', fl.'.join(sorted(RESUMABLE_CHANGES))} may change); start a new run with another --out"
+        )
+
+
+def _run_checked(
+    config: ExperimentConfig, out: Path, resume: bool, clients: list[ClientData] | ClientPool | None,
+    validation: Sequence[Scene] | None, **kwargs: Any,
+) -> RunResult:
+    """:func:`run_experiment` inside the run directory's lock: everything is checked before
+    ``config.toml`` and the other run files are written."""
+    from .run_dir import clean_stale_files
+
+    if resume:
+        check_resume_config(out, config)
     if clients is None:
         clients, built_validation = build_data(config.data)
         validation = built_validation if validation is None else validation
     factory = partial(HiVT, config.hivt_config())
     if not resume and (out / "rounds.csv").exists():
         raise ValueError(f"{out} already holds a run; use --resume to continue it or choose another --out")
-    out.mkdir(parents=True, exist_ok=True)
-    write_config(out / "config.toml", config)
-    atomic_write_text(out / EXPERIMENT_FILE, json.dumps({"label": config.name, "baseline": config.baseline}, indent=1))
+
+    def start() -> None:
+        if resume:
+            clean_stale_files(out)
+        write_config(out / "config.toml", config)
+        atomic_write_text(out / EXPERIMENT_FILE, json.dumps({"label": config.name, "baseline": config.baseline}, indent=1))
+
     fl, val = config.fl, list(validation or [])
     if config.baseline:
         pool = list(clients.available(1)) if hasattr(clients, "available") else list(clients)  # type: ignore[union-attr]
@@ -310,13 +352,14 @@ def run_experiment(
         chosen = next((c for c in pool if c.client_id == config.baseline_client), None) if config.baseline_client else pool[0]
         if chosen is None:
             raise ValueError(f"baseline_client {config.baseline_client!r} is not a client (first ones: {[c.client_id for c in pool[:5]]})")
-        result = run_local_only(fl, chosen, val, out, factory, resume, **kwargs)
+        result = run_local_only(fl, chosen, val, out, factory, resume, on_start=start, **kwargs)
     elif config.baseline == "centralised":
-        result = run_centralised(fl, pool, val, out, factory, resume, **kwargs)
+        result = run_centralised(fl, pool, val, out, factory, resume, on_start=start, **kwargs)
     elif config.runtime == "flower-simulation":
+        start()
         result = _flower_simulation(config, clients, val, out, resume)
     else:
-        result = run_federated(fl, clients, val, out, factory, resume, **kwargs)
+        result = run_federated(fl, clients, val, out, factory, resume, on_start=start, **kwargs)
     write_report([out], out, title=f"fltp run: {config.name or config.fl.strategy}")
     return result
 

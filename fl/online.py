@@ -19,7 +19,8 @@ from typing import Any, Sequence
 from fltp.model import Scene, atomic_write_text
 
 from .clients import ClientData, LazyClient
-from .experiment import ExperimentConfig, _held_out, run_experiment
+from .experiment import ExperimentConfig, _held_out, check_resume_config, run_experiment, write_config
+from .run_dir import clean_stale_files, open_run_dir
 from .server import RunResult
 
 log = logging.getLogger(__name__)
@@ -29,6 +30,9 @@ ONLINE_KEYS = ("warmup", "advance", "min_scenes")
 
 class FleetPool:
     """A :class:`~fltp.fl.clients.ClientPool` over a live :class:`~fltp.cosim.fleet.Fleet`."""
+
+    #: ``available(1)`` may be asked again (the server checks a resumed run's data with it)
+    replays_rounds = True
 
     def __init__(self, fleet: Any, warmup: float, advance: float, validation_fraction: float, seed: int,
                  min_scenes: int = 1, log_path: Path | None = None) -> None:
@@ -94,9 +98,13 @@ def fleet_config(table: dict[str, Any]):
     return FleetConfig(**kwargs)
 
 
-def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False) -> RunResult:
+def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False, **kwargs: Any) -> RunResult:
     """Simulate and train interleaved. Resuming re-simulates the same fleet (same seed, same
-    datasets) up to the checkpointed round, then goes on."""
+    datasets) up to the checkpointed round, then goes on.
+
+    The run directory, the resume config and [cosim] are checked before the simulation
+    writes its recording into ``out/fleet``; ``kwargs`` go to
+    :func:`~fltp.fl.server.run_federated` (e.g. a ``runtime``)."""
     from fltp.cosim.fleet import Fleet
 
     if config.data.source != "sumo-online":
@@ -104,10 +112,17 @@ def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False) 
     table = dict(config.cosim)
     warmup = float(table.get("warmup", 120.0))
     advance = float(table.get("advance", 30.0))
+    fleet_cfg = fleet_config(table)
     out = Path(out)
-    with Fleet(fleet_config(table), out=out / "fleet") as fleet:
-        pool = FleetPool(fleet, warmup, advance, config.data.validation_fraction, config.data.seed,
-                         int(table.get("min_scenes", 1)), log_path=out / "clients.csv")
-        if not pool.validation:
-            log.warning("no held-out ego recorded a scene during the warm-up; evaluation is off")
-        return run_experiment(config, out, resume=resume, clients=pool, validation=pool.validation)
+    with open_run_dir(out, resume):
+        if resume:
+            check_resume_config(out, config)
+            clean_stale_files(out)
+        else:
+            write_config(out / "config.toml", config)  # the run directory's marker, before SUMO writes
+        with Fleet(fleet_cfg, out=out / "fleet") as fleet:
+            pool = FleetPool(fleet, warmup, advance, config.data.validation_fraction, config.data.seed,
+                             int(table.get("min_scenes", 1)), log_path=out / "clients.csv")
+            if not pool.validation:
+                log.warning("no held-out ego recorded a scene during the warm-up; evaluation is off")
+            return run_experiment(config, out, resume=resume, clients=pool, validation=pool.validation, **kwargs)

@@ -4,6 +4,12 @@
 when evaluation is on). List-valued columns (candidates, their values, selected clients,
 their sizes, failures) hold JSON, so :func:`read_rounds` gives them back as lists/dicts;
 plain ``pandas.read_csv`` reads the file too. Every file is written atomically.
+
+A checkpoint holds tensors and plain types only and is read with
+``torch.load(weights_only=True)``: run directories are shared between people, and a crafted
+``last.pt`` must not run code. A folder is an fltp run directory when its ``manifest.json``
+says so (or, before the first manifest, when it has ``config.toml`` and fltp's lock file);
+fltp writes into no other non-empty folder.
 """
 
 from __future__ import annotations
@@ -11,21 +17,37 @@ from __future__ import annotations
 import csv
 import io
 import json
+import logging
 import os
+import pickle
 import platform
 import sys
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import torch
-from fltp.model import atomic_path, atomic_write_text
+from fltp.model import FltpError, atomic_torch_save, atomic_write_text
+from fltp.model.checkpoint import nonfinite_keys
+from fltp.model.scene_io import remove_stale_temp_files
+
+from .locks import LOCK_FILE, exclusive_lock, is_locked_here, probe_lock
+
+log = logging.getLogger(__name__)
 
 ROUNDS_FILE = "rounds.csv"
 MANIFEST_FILE = "manifest.json"
+CONFIG_FILE = "config.toml"
 CHECKPOINT_DIR = "checkpoints"
 LAST_CHECKPOINT = "last.pt"
-CHECKPOINT_FORMAT = "fltp-fl-checkpoint-v1"
+#: v2: RNG states as tensors and plain types (v1 pickled numpy's, so it needed unsafe loading)
+CHECKPOINT_FORMAT = "fltp-fl-checkpoint-v2"
+RUN_FORMAT = "fltp-fl-run-v1"
+
+
+class RunDirError(FltpError):
+    """A folder cannot be used as (or is not) a run directory; the message says what to do."""
 
 METRIC_KEYS = ("nll", "au", "min_ade", "min_fde", "mr", "brier_min_fde", "coverage_50", "coverage_90", "loss")
 JSON_COLUMNS = ("candidates", "candidate_values", "selected", "selected_sizes", "returned", "failures")
@@ -105,16 +127,159 @@ def write_manifest(run_dir: str | os.PathLike[str], manifest: Mapping[str, Any])
 
 
 def read_manifest(run_dir: str | os.PathLike[str]) -> dict[str, Any]:
-    return json.loads((Path(run_dir) / MANIFEST_FILE).read_text())
+    path = Path(run_dir) / MANIFEST_FILE
+    try:
+        manifest = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise RunDirError(f"{path}: not valid JSON ({exc}); restore it from a backup or start a new run") from exc
+    if not isinstance(manifest, dict):
+        raise RunDirError(f"{path}: not an fltp run manifest (a JSON object); restore it or start a new run")
+    return manifest
+
+
+def is_run_dir(folder: str | os.PathLike[str]) -> bool:
+    """Whether ``folder`` is (the start of) an fltp run directory."""
+    folder = Path(folder)
+    try:
+        manifest = json.loads((folder / MANIFEST_FILE).read_text())
+        if isinstance(manifest, dict) and manifest.get("format") == RUN_FORMAT:
+            return True
+    except (OSError, ValueError):
+        pass
+    return (folder / CONFIG_FILE).is_file() and (folder / LOCK_FILE).is_file()
 
 
 def save_checkpoint(path: str | os.PathLike[str], state: Mapping[str, Any]) -> None:
-    with atomic_path(path) as tmp:
-        torch.save({"format": CHECKPOINT_FORMAT, **state}, tmp)
+    atomic_torch_save(path, {"format": CHECKPOINT_FORMAT, **state})
 
 
 def load_checkpoint(path: str | os.PathLike[str]) -> dict[str, Any]:
-    state = torch.load(path, map_location="cpu", weights_only=False)
+    """A run checkpoint, read without unpickling anything but tensors and plain types; its
+    weights must be finite."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such checkpoint")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        raise RunDirError(
+            f"{path}: holds objects other than tensors and plain values, which fltp does not load "
+            "(a crafted file, or a checkpoint of fltp before format v2); start a new run"
+        ) from exc
+    except (RuntimeError, EOFError, OSError, ValueError) as exc:
+        raise RunDirError(
+            f"{path}: not a readable checkpoint ({type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}); "
+            "it may be truncated: restore it from a backup or start a new run"
+        ) from exc
     if not isinstance(state, dict) or state.get("format") != CHECKPOINT_FORMAT:
-        raise ValueError(f"{path}: not an fltp federated checkpoint (format {CHECKPOINT_FORMAT!r}); start a new run")
+        got = state.get("format") if isinstance(state, dict) else type(state).__name__
+        raise RunDirError(f"{path}: not an fltp federated checkpoint (format {got!r}, want {CHECKPOINT_FORMAT!r}); start a new run")
+    weights = state.get("weights")
+    if not isinstance(weights, Mapping):
+        raise RunDirError(f"{path}: field 'weights' is missing; restore the file or start a new run")
+    bad = nonfinite_keys(weights)
+    if bad:
+        raise RunDirError(f"{path}: NaN or inf in the weights ({', '.join(bad[:5])}); the file is corrupt: start a new run")
     return state
+
+
+# ----------------------------------------------------------------------------- the folder
+
+
+def check_out_dir(out: str | os.PathLike[str], resume: bool) -> None:
+    """Refuse a folder fltp must not write into, before anything is written.
+
+    A new run needs a new or empty folder (a lone lock file of a run that stopped before
+    writing counts as empty); ``resume`` needs a run directory whose progress is intact."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise RunDirError(f"{out}: exists and is not a folder; choose another --out")
+    if resume:
+        if not (out / CONFIG_FILE).is_file():
+            raise RunDirError(f"{out}: not an fltp run directory (no {CONFIG_FILE}); check the path given to --resume")
+        ckpt = checkpoint_path(out)
+        if not ckpt.is_file() and (out / ROUNDS_FILE).is_file():
+            raise RunDirError(
+                f"{ckpt}: missing, but {out / ROUNDS_FILE} records finished rounds; resuming would start over and "
+                "lose them: restore the checkpoint, or start a new run with another --out"
+            )
+        return
+    if not out.exists() or not [p for p in out.iterdir() if p.name != LOCK_FILE]:
+        return
+    if is_run_dir(out):
+        raise RunDirError(f"{out}: already holds a run; use --resume {out} to continue it, or choose another --out")
+    raise RunDirError(
+        f"{out}: not empty and not an fltp run directory; fltp writes only into a new or empty folder "
+        "so as not to touch your files: choose another --out"
+    )
+
+
+@contextmanager
+def open_run_dir(out: str | os.PathLike[str], resume: bool) -> Iterator[Path]:
+    """Check ``out`` (:func:`check_out_dir`), create it and hold its lock for the block.
+
+    A second writer fails with the holder's pid; if the block fails before writing anything,
+    the folders this created are removed again, so a refusal leaves the disk as it was.
+    Re-entrant: inside a block already holding ``out``, it checks nothing again."""
+    out = Path(out)
+    if is_locked_here(out):
+        yield out
+        return
+    if (out / LOCK_FILE).is_file():
+        probe_lock(out)  # a running writer is named before anything else is said about the folder
+    check_out_dir(out, resume)
+    created = [p for p in (out, *out.parents) if not p.exists()]
+    had_lock = (out / LOCK_FILE).exists()
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        with exclusive_lock(out, "run directory"):
+            check_out_dir(out, resume)  # a writer may have come and gone in between
+            yield out
+    except BaseException:
+        if not [p for p in out.iterdir() if p.name != LOCK_FILE]:
+            if not had_lock:
+                (out / LOCK_FILE).unlink(missing_ok=True)
+            for p in created:  # deepest first
+                try:
+                    p.rmdir()
+                except OSError:
+                    break
+        raise
+
+
+def clean_stale_files(run_dir: str | os.PathLike[str]) -> None:
+    """Remove temporary files that a killed writer left (call while holding the lock)."""
+    stale = remove_stale_temp_files(run_dir)
+    if stale:
+        log.info("%s: removed %d stale temporary file(s) of an interrupted write", run_dir, len(stale))
+
+
+def config_changes(old: Mapping[str, Any], new: Mapping[str, Any], resumable: frozenset[str] = frozenset()) -> list[str]:
+    """The keys (``name``, ``model.dropout``, ``cosim.seed``) whose values differ between two
+    config documents, as ``key (old -> new)``, leaving out the ``resumable`` dotted keys."""
+    flat_old, flat_new = _flatten(old), _flatten(new)
+    return [
+        f"{key} ({flat_old.get(key)!r} -> {flat_new.get(key)!r})"
+        for key in sorted(set(flat_old) | set(flat_new))
+        if key not in resumable and flat_old.get(key) != flat_new.get(key)
+    ]
+
+
+def _flatten(doc: Mapping[str, Any]) -> dict[str, Any]:
+    """Top-level keys, and the tables' keys as ``table.key``."""
+    out: dict[str, Any] = {}
+    for key, value in doc.items():
+        if isinstance(value, Mapping):
+            out.update({f"{key}.{k}": _normal(v) for k, v in value.items()})
+        else:
+            out[key] = _normal(value)
+    return out
+
+
+def _normal(value: Any) -> Any:
+    """Tuples as lists (TOML has only arrays), so a round trip through config.toml is no change."""
+    if isinstance(value, (list, tuple)):
+        return [_normal(v) for v in value]
+    if isinstance(value, Mapping):
+        return {k: _normal(v) for k, v in value.items()}
+    return value

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import logging
 import math
-import random
 import time
 from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
@@ -36,12 +35,13 @@ from fltp.model import Scene
 from torch import Tensor, nn
 
 from .aggregation import WeightedMean, check_update, state_bytes
-from .clients import ClientData, ClientPool, as_pool, client_infos, fingerprint
+from .clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, fingerprint
 from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
 from .local_update import batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
-from .rng import client_seed, derive_seed, round_rng
+from .rng import client_seed, derive_seed, global_rng_state, round_rng, set_global_rng_state
 from .run_dir import (
+    RunDirError,
     checkpoint_path,
     load_checkpoint,
     package_versions,
@@ -101,22 +101,18 @@ def _mean(values: Sequence[float]) -> float | None:
     return float(np.mean(vals)) if vals else None
 
 
-def _rng_state() -> dict[str, Any]:
-    state: dict[str, Any] = {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate()}
-    if torch.cuda.is_available():
-        state["cuda"] = torch.cuda.get_rng_state_all()
-    return state
-
-
-def _set_rng_state(state: Mapping[str, Any]) -> None:
-    if "torch" in state:
-        torch.set_rng_state(state["torch"])
-    if "numpy" in state:
-        np.random.set_state(state["numpy"])
-    if "python" in state:
-        random.setstate(state["python"])
-    if "cuda" in state and torch.cuda.is_available():
-        torch.cuda.set_rng_state_all(state["cuda"])
+def _check_data(run_dir: Path, manifest: Mapping[str, Any], pool: ClientPool, validation_ids: Sequence[str]) -> None:
+    """Refuse to resume on other data than the run's: its round-1 clients and validation set
+    must have the fingerprint in the manifest (checked where round 1 can be asked again)."""
+    recorded = (manifest.get("data") or {}).get("fingerprint")
+    if recorded is None or not (isinstance(pool, StaticPool) or getattr(pool, "replays_rounds", False)):
+        return
+    now = fingerprint(client_infos(list(pool.available(1))), validation_ids)
+    if now != recorded:
+        raise RunDirError(
+            f"{run_dir}: cannot resume on different data: the clients and validation scenes have fingerprint {now}, "
+            f"the run was made on {recorded} (manifest.json 'data'); point [data] at the run's data or start a new run"
+        )
 
 
 def _config_differences(old: Mapping[str, Any], new: Mapping[str, Any]) -> list[str]:
@@ -307,7 +303,7 @@ class FederatedServer:
             "weights": self.weights,
             "strategy_name": self.strategy.name,
             "strategy": self.strategy.state_dict(),
-            "rng": _rng_state(),
+            "rng": global_rng_state(),
             "history": self.history,
             "config": self.config.to_dict(),
             # a pool that changes over rounds (a SUMO fleet) may keep its own state
@@ -320,7 +316,7 @@ class FederatedServer:
             raise ValueError(f"checkpoint weights do not fit the model ({reason}); was it made with another model?")
         self.weights = OrderedDict(state["weights"])
         self.strategy.load_state_dict(state["strategy"])
-        _set_rng_state(state.get("rng", {}))
+        set_global_rng_state(state.get("rng", {}))
         self.history = list(state["history"])
         self.round = int(state["round"])
         if state.get("pool") is not None and hasattr(self.pool, "load_state_dict"):
@@ -338,6 +334,7 @@ def run_federated(
     runtime: Runtime | None = None,
     strategy: Strategy | None = None,
     callbacks: Sequence[Callable[[RoundRecord], None]] = (),
+    on_start: Callable[[], None] | None = None,
 ) -> RunResult:
     """Run (or resume) a federated training into ``run_dir``.
 
@@ -350,11 +347,15 @@ def run_federated(
     from ``run_dir/checkpoints/last.pt`` (a fresh start if there is none); without it, a
     run directory that already holds a run is an error. ``callbacks`` are called after each
     round's checkpoint is written (an exception there stops the run; it can be resumed).
+    ``on_start`` is called once every check has passed, before the first write.
     """
     run_dir = Path(run_dir)
     ckpt_file = checkpoint_path(run_dir)
     if not resume and (ckpt_file.exists() or (run_dir / "rounds.csv").exists()):
         raise ValueError(f"{run_dir} already holds a run; pass resume=True to continue it or choose a new directory")
+    if resume and not ckpt_file.exists() and (run_dir / "rounds.csv").exists():
+        raise RunDirError(f"{ckpt_file}: missing, but rounds.csv records finished rounds; restore the checkpoint "
+                          "or start a new run in another directory")
     pool = as_pool(clients)
     own_runtime = runtime is None
     runtime = runtime or InProcessRuntime(model_factory, workers=config.workers)
@@ -370,9 +371,10 @@ def run_federated(
                     f"{run_dir}: cannot resume with a different config; changed: {', '.join(diff)} "
                     f"(only {', '.join(sorted(RESUMABLE_CHANGES))} may change)"
                 )
+            manifest = read_manifest(run_dir) if (run_dir / "manifest.json").exists() else {}
+            _check_data(run_dir, manifest, pool, server.validation_ids)
             server.load_state(state)
             resumed_from = server.round
-            manifest = read_manifest(run_dir) if (run_dir / "manifest.json").exists() else {}
             manifest.setdefault("resumed", []).append(
                 {"after_round": resumed_from, "at": datetime.now(timezone.utc).isoformat(timespec="seconds")}
             )
@@ -389,6 +391,8 @@ def run_federated(
                 "data": {"validation_scenes": len(server.validation_ids)},  # completed after round 1
                 "versions": package_versions(),
             }
+        if on_start is not None:
+            on_start()
         write_manifest(run_dir, manifest)
         initial: dict[str, float] = {}
         if server.round == 0 and config.eval_every > 0 and server.has_validation:

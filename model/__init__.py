@@ -1,6 +1,7 @@
 """HiVT, its losses and metrics, and the scene representation every data source emits."""
 
 from .checkpoint import CheckpointError, import_hivt_checkpoint, load_model, save_model
+from .errors import FltpError
 from .hivt import HiVT, HiVTConfig
 from .losses import LossTerms, hivt_loss
 from .metrics import TargetMetrics, TargetValues, target_values
@@ -19,12 +20,12 @@ from .scene import (
     SceneError,
     collate,
 )
-from .scene_io import atomic_path, atomic_write_text, load_batch, load_scenes, save_scenes
+from .scene_io import atomic_path, atomic_torch_save, atomic_write_bytes, atomic_write_text, load_batch, load_scenes, save_scenes
 from .synthetic import synthetic_scene, synthetic_scenes
 
 __all__ = [
     "FUTURE_STEPS", "HISTORY_STEPS", "LOCAL_RADIUS", "TOTAL_STEPS", "TURN_LEFT", "TURN_NONE", "TURN_RIGHT",
-    "CheckpointError", "HiVT", "HiVTConfig", "Lane", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_write_text", "collate",
+    "CheckpointError", "FltpError", "HiVT", "HiVTConfig", "Lane", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_torch_save", "atomic_write_bytes", "atomic_write_text", "collate",
     "load_batch", "load_scenes", "save_scenes", "scene_from_world", "synthetic_scene", "synthetic_scenes",
     "TargetMetrics", "TargetValues", "hivt_loss", "import_hivt_checkpoint", "load_model", "save_model",
     "target_values",

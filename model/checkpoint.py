@@ -21,8 +21,9 @@ from typing import Any
 import torch
 from torch import Tensor
 
+from .errors import FltpError
 from .hivt import HiVT, HiVTConfig
-from .scene_io import atomic_path
+from .scene_io import atomic_torch_save
 
 FORMAT = "fltp-hivt/1"
 # state of the official LightningModule that is not the model's (losses and metrics)
@@ -31,8 +32,26 @@ _NON_MODEL_PREFIXES = ("reg_loss.", "cls_loss.", "minADE.", "minFDE.", "minMR.")
 _IGNORED_HPARAMS = {"parallel"}
 
 
-class CheckpointError(ValueError):
+class CheckpointError(FltpError, ValueError):
     """A checkpoint does not fit the model; the message names the file and the keys."""
+
+
+def nonfinite_keys(state: Mapping[str, Any], reference: Mapping[str, Tensor] | None = None) -> list[str]:
+    """The floating-point tensors of ``state`` holding NaN, or infinities that ``reference`` (a
+    fresh model's state: its masks hold -inf by design) does not hold at the same places; with
+    no reference, NaN only. Such weights come from a diverged run or a corrupt file."""
+    bad = []
+    for k, v in state.items():
+        if not (isinstance(v, Tensor) and v.is_floating_point()):
+            continue
+        if bool(torch.isnan(v).any()):
+            bad.append(k)
+        elif reference is not None and k in reference and not bool(torch.isfinite(v).all()):
+            ref = reference[k]
+            inf = torch.isinf(v)
+            if ref.shape != v.shape or not bool((v[inf] == ref[inf]).all()):
+                bad.append(k)
+    return bad
 
 
 def _read(path: Path, map_location: Any) -> Any:
@@ -74,6 +93,10 @@ def _check_state(path: Path, model: HiVT, state: Mapping[str, Tensor]) -> dict[s
         problems.append(f"mis-shaped key(s): {', '.join(shapes)}")
     if problems:
         raise CheckpointError(f"{path}: does not fit HiVT({model.config}): " + "; ".join(problems))
+    bad = nonfinite_keys({k: state[k] for k in want}, want)
+    if bad:
+        raise CheckpointError(f"{path}: NaN or inf in {len(bad)} weight tensor(s) ({', '.join(bad[:5])}); "
+                              "the model diverged or the file is corrupt: use an earlier checkpoint")
     return {k: state[k] for k in want}
 
 
@@ -116,8 +139,7 @@ def save(model: HiVT, path: str | os.PathLike[str]) -> None:
         "config": model.config.to_dict(),
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
     }
-    with atomic_path(path) as tmp:
-        torch.save(record, tmp)
+    atomic_torch_save(path, record)
 
 
 def load(path: str | os.PathLike[str], map_location: Any = "cpu") -> HiVT:

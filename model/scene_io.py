@@ -8,9 +8,11 @@ a crash leaves either the old file or the new one, never half of one.
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import tempfile
+import zipfile
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterator, Sequence
@@ -21,15 +23,36 @@ import torch
 from .scene import Scene, SceneBatch, SceneError, collate
 
 SHARD_FORMAT = "fltp-scenes-v1"
+#: temporary files of :func:`atomic_path` are ``.NAME.XXXXXXXX.tmp`` beside the target
+TEMP_SUFFIX = ".tmp"
+
+
+def current_umask() -> int:
+    """The process's umask, read without changing it where Linux tells it (``/proc``)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 @contextmanager
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; on success it replaces ``path`` atomically."""
+    """Yield a temporary path beside ``path``; on success it replaces ``path`` atomically.
+
+    The temporary file gets the mode a plain ``open()`` would give (0666 minus the umask),
+    not ``mkstemp``'s 0600, so shared caches and run folders stay readable to others."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=TEMP_SUFFIX, dir=path.parent)
+    try:
+        os.fchmod(fd, 0o666 & ~current_umask())
+    finally:
+        os.close(fd)
     tmp_path = Path(tmp)
     try:
         yield tmp_path
@@ -43,6 +66,29 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
     with atomic_path(path) as tmp:
         tmp.write_text(text)
+
+
+def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(data)
+
+
+def atomic_torch_save(path: str | os.PathLike[str], obj: object) -> None:
+    """``torch.save`` to memory, then an atomic plain write: a full disk or a read-only folder
+    then raises ``OSError`` with its errno and the file name, not torch's C++ writer error."""
+    buf = io.BytesIO()
+    torch.save(obj, buf)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def remove_stale_temp_files(folder: str | os.PathLike[str]) -> list[Path]:
+    """Delete the temporary files that writers killed mid-write left under ``folder``.
+
+    Only safe while no other process writes there (hold the folder's lock)."""
+    stale = [p for p in Path(folder).rglob(f".*{TEMP_SUFFIX}") if p.is_file()]
+    for p in stale:
+        p.unlink(missing_ok=True)
+    return stale
 
 
 def save_scenes(path: str | os.PathLike[str], scenes: Sequence[Scene]) -> None:
@@ -68,8 +114,8 @@ def load_batch(path: str | os.PathLike[str]) -> SceneBatch:
         with np.load(path, allow_pickle=False) as data:
             header = json.loads(str(data["header"]))
             arrays = {k: torch.from_numpy(data[k]) for k in data.files if k != "header"}
-    except (OSError, ValueError, KeyError, json.JSONDecodeError) as exc:
-        raise SceneError(f"{path}: not a readable scene shard ({exc}); re-create it") from exc
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, json.JSONDecodeError) as exc:
+        raise SceneError(f"{path}: not a readable scene shard ({type(exc).__name__}: {exc}); it may be truncated: re-create it") from exc
     if header.get("format") != SHARD_FORMAT:
         raise SceneError(f"{path}: field 'format' is {header.get('format')!r}, expected {SHARD_FORMAT!r}")
     counts = arrays["agent_ptr"][1:] - arrays["agent_ptr"][:-1]
