@@ -57,6 +57,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
     from fltp.cosim.schema import FleetConfig
 
     from .experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
+    from .run_dir import is_run_dir
     from .report import write_report
 
     out = Path(out)
@@ -78,7 +79,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
             "fl": {**DEMO_FL, **fl_table, "rounds": rounds, "seed": seed, "device": device, "progress": progress},
         }
         config = config_from_dict(doc, where="demo")
-        done = (run_dir / "rounds.csv").exists()
+        done = is_run_dir(run_dir)
         run_experiment(config, run_dir, resume=done, clients=clients, validation=validation)
         run_dirs.append(run_dir)
     extra = _scene_section(out, run_dirs[0], recording, validation, device)

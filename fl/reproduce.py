@@ -92,6 +92,7 @@ def compute_estimate(config: Any, clients: list, measure_steps: int = 3) -> dict
 def run_paper(keys: list[str], out: Path, partition: str, cache: str, validation_cache: str, device: str,
               overrides: list[str], seed: int = 0, estimate_only: bool = False) -> list[Path]:
     from .experiment import apply_overrides, build_data, config_from_dict, run_experiment
+    from .run_dir import is_run_dir
 
     run_dirs = []
     loaded: dict = {}  # data config -> (clients, validation): the experiments share their data
@@ -108,7 +109,7 @@ def run_paper(keys: list[str], out: Path, partition: str, cache: str, validation
         run_dirs.append(run_dir)
         if estimate_only:
             continue
-        run_experiment(config, run_dir, resume=(run_dir / "rounds.csv").exists(), clients=clients, validation=validation)
+        run_experiment(config, run_dir, resume=is_run_dir(run_dir), clients=clients, validation=validation)
     return run_dirs
 
 

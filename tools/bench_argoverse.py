@@ -104,8 +104,9 @@ def main(argv: list[str] | None = None) -> int:
         shard_size = max(1, min(2000, -(-len(files) // (4 * args.workers))))
         for old in work.glob("cache-*"):
             shutil.rmtree(old)  # time whole runs, not resumed ones
-        serial = prepare(root, "train", work / "cache-1", workers=1, shard_size=shard_size, progress=False)
-        parallel = prepare(root, "train", work / f"cache-{args.workers}", workers=args.workers,
+        # separate folders even for --workers 1: a shared one would be reused, not timed
+        serial = prepare(root, "train", work / "cache-serial", workers=1, shard_size=shard_size, progress=False)
+        parallel = prepare(root, "train", work / f"cache-parallel-{args.workers}", workers=args.workers,
                            shard_size=shard_size, progress=False)
         result = {
             "benchmark": "argoverse_prepare",
@@ -123,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
             "hivt_serial_scenes_per_s": 20,
             "target_scenes_per_s_per_core": 100,
             "stages": stages,
-            "cache_mb": round(sum(p.stat().st_size for p in (work / "cache-1").glob("*.npz")) / 2**20, 2),
+            "cache_mb": round(sum(p.stat().st_size for p in (work / "cache-serial").glob("*.npz")) / 2**20, 2),
         }
     finally:
         if not args.dir:

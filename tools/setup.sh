@@ -8,9 +8,9 @@ extras="${1:-}"
 python3 -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q "torch==2.13.0"
-if [ -n "$extras" ]; then
-  .venv/bin/python -m pip install -q -e ".[$extras]"
-else
-  .venv/bin/python -m pip install -q -e .
-fi
+# setuptools notes every editable install of a mapped layout ("Editable installation ...
+# folders with the same name"), which is informational: keep it from looking like a failure.
+target="."
+[ -n "$extras" ] && target=".[$extras]"
+PYTHONWARNINGS="ignore::UserWarning" .venv/bin/python -m pip install -q -e "$target"
 echo "fltp is set up in .venv ($(.venv/bin/fltp --version))"

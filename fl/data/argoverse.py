@@ -269,25 +269,31 @@ def load_maps_present(map_dir: str | Path) -> dict[str, CityMap]:
 def _make_shard(
     task: tuple[str, list[str], str, str, float], maps: Mapping[str, CityMap], tick: Callable[[], None]
 ) -> dict[str, Any]:
-    """Build one shard's scenes and write it; returns its manifest entry."""
+    """Build one shard's scenes and write it; returns its manifest entry.
+
+    A bad file never costs the shard's good ones: they are written either way, and the bad
+    file is listed under ``skipped`` (skip mode) or ``failed`` (raise mode: :func:`prepare`
+    then stops naming it, and redoes only this shard once it is fixed)."""
     shard_path, files, split, on_error, radius = task
-    scenes, skipped = [], {}
+    scenes, bad = [], {}
     for f in files:
         try:
             scenes.append(scene_from_csv(f, maps, split, radius))
         except (ArgoverseDataError, FileNotFoundError) as exc:
-            if on_error == "raise":
-                raise
-            skipped[Path(f).name] = str(exc)
-            log.warning("skipped %s", exc)
+            bad[Path(f).name] = str(exc)
+            if on_error == "skip":
+                log.warning("skipped %s", exc)
         tick()
     if scenes:
         save_scenes(shard_path, scenes)
-    return {
+    entry: dict[str, Any] = {
         "file": Path(shard_path).name if scenes else None,
         "scenes": [[s.scene_id, s.source] for s in scenes],
-        "skipped": skipped,
+        "skipped": bad if on_error == "skip" else {},
     }
+    if on_error == "raise" and bad:
+        entry["failed"] = bad
+    return entry
 
 
 # per-process state of the pool's workers: the maps, and the shared count of files done
@@ -394,7 +400,9 @@ def prepare(
                 f"{cache_dir / MANIFEST_NAME}: this cache was prepared from other files or settings "
                 f"(split {old.get('split')!r}, {old.get('files')} files); use a new --out folder or delete this one"
             )
-        manifest["shards"] = {k: v for k, v in old["shards"].items() if v["file"] is None or (cache_dir / v["file"]).is_file()}
+        manifest["shards"] = {k: _reusable(v, on_error) for k, v in old["shards"].items()
+                              if (v["file"] is None or (cache_dir / v["file"]).is_file())
+                              and not (v.get("failed") and on_error == "raise")}
     todo = [(str(cache_dir / n), [str(f) for f in fs], split, on_error, radius)
             for n, fs in zip(names, shards) if n not in manifest["shards"]]
     report = PrepareReport(cache_dir, split, shards_total=len(shards), shards_reused=len(shards) - len(todo))
@@ -419,12 +427,14 @@ def prepare(
         if workers == 1:
             for task in todo:
                 finish(Path(task[0]).name, _make_shard(task, maps, lambda: bar.update(1)))
+                if manifest["shards"][Path(task[0]).name].get("failed"):
+                    break
         else:
             counter = mp.Value("q", 0)
             with mp.get_context().Pool(workers, _init_worker, (maps, counter)) as pool:
                 pending = {Path(t[0]).name: pool.apply_async(_worker_shard, (t,)) for t in todo}
                 seen = 0
-                while pending:
+                while pending and not any(e.get("failed") for e in manifest["shards"].values()):
                     for name in [n for n, r in pending.items() if r.ready()]:
                         finish(name, pending.pop(name).get())
                     done = counter.value
@@ -435,6 +445,14 @@ def prepare(
     finally:
         bar.close()
 
+    failed = {n: e for n, e in manifest["shards"].items() if e.get("failed")}
+    if failed:
+        name, entry = sorted(failed.items())[0]
+        first = next(iter(entry["failed"].values()))
+        raise ArgoverseDataError(
+            f"{first} (the shard's other {len(entry['scenes'])} scenes are kept in {cache_dir / name}; fix or remove "
+            "the file and rerun to redo only that shard, or pass --on-error skip to leave it out)"
+        )
     for entry in manifest["shards"].values():
         report.scenes += len(entry["scenes"])
         report.skipped.update(entry["skipped"])
@@ -443,6 +461,15 @@ def prepare(
     if report.skipped:
         log.warning("%s: %d file(s) skipped (listed in %s)", split, len(report.skipped), cache_dir / MANIFEST_NAME)
     return report
+
+
+def _reusable(entry: dict[str, Any], on_error: str) -> dict[str, Any]:
+    """A finished shard's entry for this prepare: in skip mode, files that failed an earlier
+    raise-mode prepare count as skipped."""
+    if not entry.get("failed"):
+        return entry
+    kept = {k: v for k, v in entry.items() if k != "failed"}
+    return {**kept, "skipped": {**entry["skipped"], **entry["failed"]}}
 
 
 def _progress(total: int, initial: int, split: str, enabled: bool) -> Any:
