@@ -82,7 +82,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _sumo_errors() -> tuple[type[BaseException], ...]:
     """libsumo's and traci's exception types, where they are installed."""
     found: list[type[BaseException]] = []
-    for module, names in (("libsumo", ("TraCIException",)), ("traci.exceptions", ("TraCIException", "FatalTraCIError"))):
+    for module, names in (("libsumo", ("TraCIException", "FatalTraCIError")), ("traci.exceptions", ("TraCIException", "FatalTraCIError"))):
         try:
             mod = importlib.import_module(module)
         except ImportError:
