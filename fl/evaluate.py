@@ -9,8 +9,8 @@ from typing import Sequence
 from fltp.model import Scene, collate, load_scenes, synthetic_scenes
 from fltp.model.hivt import HiVT
 
-from .local_update import evaluate
 from .aggregation import check_update
+from .local_update import evaluate
 from .run_dir import RunDirError, checkpoint_path, load_checkpoint
 
 
@@ -68,7 +68,6 @@ def evaluate_target(
     metrics["scenes"] = len(scenes)
     if plots:
         import torch
-
         from fltp.model.plots import plot_scene
 
         out = Path(plot_dir or (Path(target) if Path(target).is_dir() else Path(target).parent)) / "plots"

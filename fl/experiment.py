@@ -247,6 +247,10 @@ def sumo_recording(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
     from fltp.cosim.dataset import open_recording
 
     datasets = open_recording(cfg.dir)
+    unread = sorted(p.name for p in Path(cfg.dir).iterdir() if p.is_dir() and not (p / "dataset.json").is_file())
+    if unread:
+        log.warning("%s: %d folder(s) without dataset.json are not egos and are left out: %s", cfg.dir, len(unread),
+                    ", ".join(unread[:5]))
     clients: list[ClientData] = []
     validation: list[Scene] = []
     for ego, ds in datasets.items():

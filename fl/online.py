@@ -19,7 +19,13 @@ from typing import Any, Sequence
 from fltp.model import Scene, atomic_write_text
 
 from .clients import ClientData, LazyClient
-from .experiment import ExperimentConfig, _held_out, check_resume_config, run_experiment, write_config
+from .experiment import (
+    ExperimentConfig,
+    _held_out,
+    check_resume_config,
+    run_experiment,
+    write_config,
+)
 from .run_dir import clean_stale_files, open_run_dir
 from .server import RunResult
 

@@ -419,8 +419,10 @@ def run_federated(
                     "validation_scenes": len(server.validation_ids),
                 }
                 write_manifest(run_dir, manifest)
-            write_rounds(run_dir, server.history)
+            # checkpoint first: a kill between the two leaves rounds.csv a round behind (resume
+            # rewrites it from the checkpoint's log), never rounds without a checkpoint
             save_checkpoint(ckpt_file, server.state())
+            write_rounds(run_dir, server.history)
             post = {"loss": row["train_loss"]}
             if "val_nll" in row:
                 post["val_nll"] = row["val_nll"]

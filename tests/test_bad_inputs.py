@@ -345,7 +345,7 @@ def test_a_full_disk_is_one_line_not_a_torch_error(tmp_path):
         from fltp.fl.cli import main
         sys.exit(main(["--quiet", "train", "--out", {str(tmp_path / "run")!r}, *{TINY!r}, "--set", "model.embed_dim=32"]))
     """)
-    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, check=False)
     assert proc.returncode == 2, proc.stderr[-2000:]
     assert "enforce fail" not in proc.stderr and "Traceback" not in proc.stderr
     assert proc.stderr.startswith(f"fltp: error: {tmp_path / 'run'}") and "size limit" in proc.stderr, proc.stderr

@@ -447,7 +447,7 @@ def prepare(
 
     failed = {n: e for n, e in manifest["shards"].items() if e.get("failed")}
     if failed:
-        name, entry = sorted(failed.items())[0]
+        name, entry = min(failed.items())
         first = next(iter(entry["failed"].values()))
         raise ArgoverseDataError(
             f"{first} (the shard's other {len(entry['scenes'])} scenes are kept in {cache_dir / name}; fix or remove "
