@@ -75,7 +75,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         # Expected failures carry the file, the field and the fix; the traceback only on request.
         if args.log_level == "DEBUG":
             traceback.print_exc()
-        print(f"fltp: error: {describe_error(exc, getattr(args, 'out', None))}", file=sys.stderr)
+        out = getattr(args, "out", None) or getattr(args, "resume", None)
+        print(f"fltp: error: {describe_error(exc, out, resumable=args.command == 'run')}", file=sys.stderr)
         return 2
 
 
@@ -110,8 +111,9 @@ _OS_HINTS = {
 }
 
 
-def describe_error(exc: BaseException, out: str | None = None) -> str:
-    """One line: what failed, which file, what to do."""
+def describe_error(exc: BaseException, out: str | None = None, resumable: bool = False) -> str:
+    """One line: what failed, which file, what to do (``out``: the command's output folder;
+    ``resumable``: whether ``--resume`` continues it)."""
     if isinstance(exc, OSError) and exc.errno is not None:
         where = exc.filename if exc.filename is not None else "a file"
         hint = _OS_HINTS.get(exc.errno, "check the file and the folder")
@@ -119,7 +121,7 @@ def describe_error(exc: BaseException, out: str | None = None) -> str:
         return f"{where}{target}: {exc.strerror or exc}; {hint}"
     if isinstance(exc, _sumo_errors()):
         kept = f"; the files written so far under {out} stay readable" if out else ""
-        resume = f" and continue with --resume {out}" if out else ""
+        resume = f" and continue with --resume {out}" if out and resumable else ""
         return f"SUMO failed: {exc}{kept}; fix the scenario (routes, network){resume}"
     if isinstance(exc, (zipfile.BadZipFile, EOFError, pickle.UnpicklingError)):
         return f"a file is truncated or not in fltp's format ({type(exc).__name__}: {exc}); re-create it"

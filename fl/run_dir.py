@@ -22,11 +22,13 @@ import os
 import pickle
 import platform
 import sys
+from collections import OrderedDict
 from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 from fltp.model import FltpError, atomic_torch_save, atomic_write_text
 from fltp.model.checkpoint import nonfinite_keys
@@ -150,7 +152,22 @@ def is_run_dir(folder: str | os.PathLike[str]) -> bool:
 
 
 def save_checkpoint(path: str | os.PathLike[str], state: Mapping[str, Any]) -> None:
-    atomic_torch_save(path, {"format": CHECKPOINT_FORMAT, **state})
+    atomic_torch_save(path, {"format": CHECKPOINT_FORMAT, **_loadable(state)})
+
+
+def _loadable(value: Any) -> Any:
+    """``value`` with numpy scalars and arrays as Python numbers and tensors, which
+    ``weights_only`` loading reads (a numpy float in a log row would make the file unloadable)."""
+    if isinstance(value, Mapping):
+        items = ((k, _loadable(v)) for k, v in value.items())
+        return OrderedDict(items) if isinstance(value, OrderedDict) else dict(items)
+    if isinstance(value, (list, tuple)):
+        return type(value)(_loadable(v) for v in value)
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return torch.from_numpy(value.copy())
+    return value
 
 
 def load_checkpoint(path: str | os.PathLike[str]) -> dict[str, Any]:

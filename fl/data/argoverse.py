@@ -43,6 +43,7 @@ from fltp.model import (
     HISTORY_STEPS,
     LOCAL_RADIUS,
     TOTAL_STEPS,
+    FltpError,
     Scene,
     SceneError,
     atomic_write_text,
@@ -70,7 +71,7 @@ _COLUMN_TYPES: Final = {
 _FIX_FILE: Final = "re-extract the file from the v1.1 archive or remove it"
 
 
-class ArgoverseDataError(ValueError):
+class ArgoverseDataError(FltpError, ValueError):
     """A forecasting file cannot become a scene; the message names the file, the field and the fix."""
 
 

@@ -29,7 +29,7 @@ from typing import Final
 
 import numpy as np
 import shapely
-from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, Lane
+from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, FltpError, Lane
 
 log = logging.getLogger(__name__)
 
@@ -40,7 +40,7 @@ TURN_CODES: Final[Mapping[str, int]] = {"NONE": TURN_NONE, "LEFT": TURN_LEFT, "R
 _REQUIRED_TAGS: Final = ("has_traffic_control", "turn_direction", "is_intersection")
 
 
-class MapError(ValueError):
+class MapError(FltpError, ValueError):
     """A map file is missing a field or holds a bad value; the message names the file and the fix."""
 
 
