@@ -112,6 +112,7 @@ def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False, 
     writes its recording into ``out/fleet``; ``kwargs`` go to
     :func:`~fltp.fl.server.run_federated` (e.g. a ``runtime``)."""
     from fltp.cosim.fleet import Fleet
+    from fltp.scenarios.registry import load_scenario
 
     if config.data.source != "sumo-online":
         raise ValueError(f"'fltp run' trains on the live fleet of [cosim]: set [data] source = \"sumo-online\" (got {config.data.source!r})")
@@ -119,6 +120,7 @@ def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False, 
     warmup = float(table.get("warmup", 120.0))
     advance = float(table.get("advance", 30.0))
     fleet_cfg = fleet_config(table)
+    load_scenario(fleet_cfg.scenario)  # an unknown or broken scenario is refused before anything is written
     out = Path(out)
     with open_run_dir(out, resume):
         if resume:

@@ -160,6 +160,8 @@ def test_online_bad_cosim_keys(tmp_path, capsys):
     base = ["run", "--out", str(tmp_path / "o"), *SMALL_MODEL, "--set", 'data.source="sumo-online"']
     refused(tmp_path, capsys, [*base, "--set", 'cosim.scenaro="grid"'], "'scenario'")
     refused(tmp_path, capsys, [*base, "--set", "cosim.egos=3"], "[cosim] needs scenario")
+    refused(tmp_path, capsys, [*base, "--set", 'cosim.scenario="atlantis"'], "unknown scenario 'atlantis'")
+    refused(tmp_path, capsys, [*base, "--set", f'cosim.scenario="{tmp_path / "no.sumocfg"}"'], "no.sumocfg")
     assert not (tmp_path / "o").exists()
 
 
