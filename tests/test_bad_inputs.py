@@ -223,6 +223,20 @@ def test_stale_temp_files_are_removed_on_resume(run):
     assert not stale.exists()
 
 
+ONLINE = ["--set", 'data.source="sumo-online"', "--set", "data.validation_fraction=0.25", "--set", 'cosim.scenario="grid"',
+          "--set", "cosim.egos=5", "--set", "cosim.stride=2.0", "--set", "cosim.warmup=30.0", *SMALL_MODEL,
+          "--set", "fl.rounds=1", "--set", "fl.epochs=1", "--set", "fl.batch_size=8", "--set", "fl.progress=false"]
+
+
+def test_online_resume_with_another_cosim_leaves_the_recording(tmp_path, capsys):
+    out = tmp_path / "online"
+    assert main(["--quiet", "run", "--out", str(out), *ONLINE]) == 0
+    assert list((out / "fleet").glob("*/dataset.json"))
+    refused(tmp_path, capsys, ["run", "--resume", str(out), "--set", "cosim.seed=3"], "cosim.seed")
+    refused(tmp_path, capsys, ["run", "--resume", str(out), "--set", "cosim.egos=6"], "cosim.egos")
+    refused(tmp_path, capsys, ["run", "--out", str(out), *ONLINE], "already holds a run")
+
+
 # ---------------------------------------------------------------- checkpoints
 
 
