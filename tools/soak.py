@@ -38,9 +38,9 @@ def overrides(rounds: int) -> list[str]:
     """A small online run: the grid scenario, 6 egos replaced as they leave, a tiny HiVT."""
     return [
         'data.source="sumo-online"', "data.validation_fraction=0.25",
-        'cosim.scenario="grid"', "cosim.egos=6", "cosim.stride=2.0", "cosim.warmup=30.0", "cosim.advance=6.0",
+        'cosim.scenario="grid"', "cosim.egos=6", "cosim.stride=4.0", "cosim.warmup=30.0", "cosim.advance=6.0",
         "model.embed_dim=16", "model.num_heads=2", "model.num_temporal_layers=1", "model.num_global_layers=1",
-        f"fl.rounds={rounds}", "fl.f1=0.5", "fl.epochs=1", "fl.batch_size=8", "fl.eval_every=5",
+        f"fl.rounds={rounds}", "fl.f1=0.5", "fl.epochs=1", "fl.batch_size=8", "fl.eval_every=10",
         "fl.progress=false", "fl.seed=7",
     ]
 
