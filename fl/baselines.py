@@ -15,7 +15,7 @@ schedule, run directory and resume).
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -58,12 +58,17 @@ def run_centralised(
     return run_federated(cfg, [pooled], validation, run_dir, model_factory, resume, **kwargs)
 
 
-def run_constant_velocity(config: FederatedConfig, validation: Sequence[Any], run_dir: str | Path) -> RunResult:
-    """Score the constant-velocity baseline on ``validation`` into ``run_dir`` (round 0 only)."""
+def run_constant_velocity(
+    config: FederatedConfig, validation: Sequence[Any], run_dir: str | Path, on_start: Callable[[], None] | None = None
+) -> RunResult:
+    """Score the constant-velocity baseline on ``validation`` into ``run_dir`` (round 0 only);
+    ``on_start`` runs once the checks have passed, before anything is written."""
     if not validation:
         raise ValueError("baseline = \"constant_velocity\" needs a validation set to score; the data gave none")
     run_dir = Path(run_dir)
     scored = evaluate(ConstantVelocity(), None, list(validation), config.eval_batch_size, config.device)
+    if on_start is not None:
+        on_start()
     metrics = {k: scored[k] for k in REFERENCE_METRICS}  # it has no uncertainty to score
     row = {"round": 0, "strategy": "constant_velocity", **{f"val_{k}": v for k, v in metrics.items()},
            **{f"cv_{k}": v for k, v in metrics.items()}}

@@ -55,6 +55,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
     """Record, train every strategy, report; returns the report's path. Resumable: a
     finished recording or run is kept and skipped when run again."""
     from .experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
+    from .run_dir import is_run_dir
     from .report import write_report
 
     out = Path(out)
@@ -71,7 +72,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
             "fl": {**DEMO_FL, **fl_table, "rounds": rounds, "seed": seed, "device": device, "progress": progress},
         }
         config = config_from_dict(doc, where="demo")
-        done = (run_dir / "rounds.csv").exists()
+        done = is_run_dir(run_dir)
         run_dirs.append(run_dir)
         if done and baseline == "constant_velocity":
             continue  # nothing trained: its one row is final

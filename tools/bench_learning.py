@@ -54,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--epochs", type=int, default=2, help="FLTP and local-only local epochs E")
     p.add_argument("--f1", type=float, default=0.2)
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--runs", default="cv,centralised,fltp,local_only",
+                   help="comma-separated subset of cv,centralised,fltp,local_only (cv is always scored)")
     args = p.parse_args(argv)
     torch.set_num_threads(args.threads)
 
@@ -76,8 +78,14 @@ def main(argv: list[str] | None = None) -> int:
             "fltp": ("", {"strategy": "fltp", "rounds": args.rounds, "epochs": args.epochs, "f1": args.f1}),
             "local_only": ("local_only", {"rounds": args.rounds, "epochs": args.epochs}),
         }
+        wanted = {"cv", *args.runs.split(",")}
+        unknown = wanted - set(runs)
+        if unknown:
+            p.error(f"--runs: unknown {', '.join(sorted(unknown))} (choose from {', '.join(runs)})")
         results: dict[str, object] = {}
         for key, (baseline, fl) in runs.items():
+            if key not in wanted:
+                continue
             config = config_from_dict({"name": key, "baseline": baseline, "data": data, "model": dict(SMALL_MODEL),
                                        "fl": {**fl_common, **fl, "eval_every": fl["rounds"]}}, where="bench_learning")
             t = time.perf_counter()
@@ -89,9 +97,8 @@ def main(argv: list[str] | None = None) -> int:
     cv = results["cv_min_fde"]
     summary = {
         **results,
-        "centralised_over_cv_min_fde": results["centralised_min_fde"] / cv,
-        "fltp_over_cv_min_fde": results["fltp_min_fde"] / cv,
-        "local_only_over_cv_min_fde": results["local_only_min_fde"] / cv,
+        **{f"{k}_over_cv_min_fde": results[f"{k}_min_fde"] / cv for k in ("centralised", "fltp", "local_only")
+           if f"{k}_min_fde" in results},
         "target_centralised_over_cv": 0.6,
         "target_fltp_over_cv": 0.75,
         "record_seconds": record_seconds,
@@ -108,8 +115,9 @@ def main(argv: list[str] | None = None) -> int:
         "torch_threads": torch.get_num_threads(),
         "torch": torch.__version__,
     }
-    summary["centralised_target_met"] = summary["centralised_over_cv_min_fde"] <= 0.6
-    summary["fltp_target_met"] = summary["fltp_over_cv_min_fde"] <= 0.75
+    for key, target in (("centralised", 0.6), ("fltp", 0.75)):
+        if f"{key}_over_cv_min_fde" in summary:
+            summary[f"{key}_target_met"] = summary[f"{key}_over_cv_min_fde"] <= target
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(summary, indent=2) + "\n")
     print(json.dumps(summary, indent=2))
