@@ -113,7 +113,8 @@ def test_train_resume_report_evaluate(tmp_path, capsys):
     text = (report_dir / "report.md").read_text()
     assert "tiny FLTP" in text and "plots/curves.png" in text
     summary = pd.read_csv(report_dir / "summary.csv")
-    assert summary["model"].tolist() == ["tiny FLTP"] and summary["round"].tolist() == [3]
+    assert summary["model"].tolist() == ["tiny FLTP", "Constant velocity (round-0 reference)"]
+    assert summary["round"].tolist() == [3, 0] and "### Against constant velocity" in text
     assert (report_dir / "plots" / "val_min_fde.png").stat().st_size > 0
 
     capsys.readouterr()
