@@ -27,8 +27,10 @@ from ..model.scene import Scene, SceneBatch, collate
 from ..model.scene_io import atomic_path, atomic_write_text, load_batch, load_scenes, save_scenes
 from .schema import OBJECT_TYPES, CosimError
 
-DATASET_FORMAT: Final = "fltp-cosim-dataset-v1"
-FLEET_FORMAT: Final = "fltp-cosim-fleet-v1"
+#: v2: positions are SUMO's own (front bumper), headings SUMO's angle, tracks split at jumps
+DATASET_FORMAT: Final = "fltp-cosim-dataset-v2"
+FLEET_FORMAT: Final = "fltp-cosim-fleet-v2"
+_OLD_FORMATS: Final = ("fltp-cosim-dataset-v1", "fltp-cosim-fleet-v1")
 MANIFEST: Final = "dataset.json"
 FLEET_MANIFEST: Final = "fleet.json"
 
@@ -179,8 +181,7 @@ class LocalDataset:
             raise CosimError(f"{root}: not a recorded dataset (no {MANIFEST})") from None
         except (OSError, json.JSONDecodeError) as exc:
             raise CosimError(f"{path}: unreadable manifest ({exc})") from exc
-        if data.get("format") != DATASET_FORMAT:
-            raise CosimError(f"{path}: field 'format' is {data.get('format')!r}, expected {DATASET_FORMAT!r}")
+        _check_format(path, data, DATASET_FORMAT)
         ds = cls(data["ego"], data["source"], root, joined_at=data.get("joined_at", 0.0), scenario=data.get("scenario", ""))
         ds.left_at = data.get("left_at")
         ds.available = bool(data.get("available", False))
@@ -189,6 +190,17 @@ class LocalDataset:
         ds._track_parts = list(data["tracks"])
         ds._num_flushed = int(sum(s["count"] for s in ds._shards))
         return ds
+
+
+def _check_format(path: Path, data: Mapping[str, Any], expected: str) -> None:
+    found = data.get("format")
+    if found in _OLD_FORMATS:
+        raise CosimError(
+            f"{path}: recorded by an older fltp (format {found!r}: scene frames from displacements, "
+            f"unfiltered jumps); re-simulate with `fltp simulate`"
+        )
+    if found != expected:
+        raise CosimError(f"{path}: field 'format' is {found!r}, expected {expected!r}")
 
 
 def _write_parquet(path: Path, parts: list[dict[str, np.ndarray]]) -> None:
@@ -236,8 +248,7 @@ def open_recording(root: str | Path) -> dict[str, LocalDataset]:
             data = json.loads(fleet.read_text())
         except (OSError, json.JSONDecodeError) as exc:
             raise CosimError(f"{fleet}: unreadable fleet manifest ({exc})") from exc
-        if data.get("format") != FLEET_FORMAT:
-            raise CosimError(f"{fleet}: field 'format' is {data.get('format')!r}, expected {FLEET_FORMAT!r}")
+        _check_format(fleet, data, FLEET_FORMAT)
         folders = [root / name for name in data.get("egos", {}).values() if name]
         folders = [f for f in folders if (f / MANIFEST).is_file()]
         # egos that joined after the last fleet manifest

@@ -17,6 +17,7 @@ from collections.abc import Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor
 from contextlib import contextmanager
 from dataclasses import dataclass, fields
+from typing import Final
 
 import numpy as np
 import torch
@@ -36,8 +37,11 @@ class Window:
     t0: float  # SUMO time of window step 0 (s): the scene's timestamp
     agent_ids: tuple[str, ...]  # [N] track ids (a teleport starts a new one: "veh3#1")
     types: np.ndarray  # [N] int8 ObjectType codes
-    tracks: np.ndarray  # [N, 50, 2] float64 vehicle centres, zeros where unseen
+    tracks: np.ndarray  # [N, 50, 2] float64 positions (SUMO's: front bumper), zeros where unseen
     observed: np.ndarray  # [N, 50] bool
+    #: [N, 50] float64 math angle (rad) the simulator reports, NaN where unseen or unknown;
+    #: None: headings from displacements only
+    headings: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         n = len(self.agent_ids)
@@ -46,10 +50,46 @@ class Window:
                 f"window of ego {self.ego!r} at step {self.start_step}: tracks {self.tracks.shape} and observed "
                 f"{self.observed.shape} must be [{n}, {TOTAL_STEPS}, 2] and [{n}, {TOTAL_STEPS}]"
             )
+        if self.headings is not None and self.headings.shape != (n, TOTAL_STEPS):
+            raise CosimError(
+                f"window of ego {self.ego!r} at step {self.start_step}: headings {self.headings.shape} must be "
+                f"[{n}, {TOTAL_STEPS}]"
+            )
 
     @property
     def scene_id(self) -> str:
         return f"{self.ego}@{self.start_step:07d}"
+
+
+#: a displacement shorter than this (m) says nothing about a heading (a stopped vehicle's jitter)
+MIN_HEADING_DISPLACEMENT: Final = 0.5
+
+
+def frame_headings(window: Window) -> np.ndarray:
+    """[N] world heading (rad) of each agent at its last observed history step: the
+    simulator's angle there, else the direction of its last displacement of at least
+    :data:`MIN_HEADING_DISPLACEMENT` within the history, else NaN (the scene then falls back to
+    Argoverse's last-two-steps rule).
+
+    Argoverse has no headings and takes the last step's displacement; a vehicle waiting at a
+    red light then faces east. SUMO knows each vehicle's heading, so its scenes use it."""
+    obs = window.observed[:, :HISTORY_STEPS]  # [N, 20]
+    n = obs.shape[0]
+    steps = np.arange(HISTORY_STEPS)
+    last = np.where(obs, steps, -1).max(axis=1)  # [N]
+    rows = np.arange(n)
+    out = np.full(n, np.nan)
+    if window.headings is not None:
+        out = np.where(last >= 0, window.headings[rows, np.maximum(last, 0)], np.nan)
+    missing = np.flatnonzero(~np.isfinite(out) & (last >= 0))
+    for i in missing.tolist():  # rare: persons without an angle, hand-made windows
+        seen = np.flatnonzero(obs[i])
+        d = window.tracks[i, seen[-1]] - window.tracks[i, seen[:-1]]  # [S-1, 2] to each earlier step
+        far = np.flatnonzero(np.hypot(d[:, 0], d[:, 1]) >= MIN_HEADING_DISPLACEMENT)
+        if far.size:
+            dx, dy = d[far[-1]]
+            out[i] = np.arctan2(dy, dx)
+    return out
 
 
 def target_scores(tracks: np.ndarray, cfg: TargetConfig) -> np.ndarray:
@@ -123,6 +163,7 @@ def window_to_scene(
             types=window.types[rows],
             tracks=window.tracks[rows],
             observed=window.observed[rows],
+            headings=None if window.headings is None else window.headings[rows],
         )
     agent = choose_target(window, target)
     if agent is None:
@@ -140,6 +181,7 @@ def window_to_scene(
         radius=radius,
         timestamp=window.t0,
         meta={"ego": window.ego, "target": window.agent_ids[agent]},
+        headings=frame_headings(window),
     )
 
 

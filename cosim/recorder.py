@@ -1,18 +1,24 @@
 """Recording what each ego senses: context subscriptions read into numpy, windows cut from them.
 
 Each ego holds a context subscription of radius ``radius`` for position and angle, for
-vehicles and (if asked, from the first pedestrian on) persons; each track's type and length
-are read once. Every step :meth:`FleetRecorder.record` reads all egos'
-results in one pass into flat arrays (one row per ego and sensed agent), converts SUMO's
-front-bumper positions and compass angles to vehicle centres and math headings, applies the
-optional missed detections and position noise, and writes the rows into a
-:class:`~fltp.cosim.windowing.PairRing` of the last 50 steps. Every ``stride`` steps it cuts
-one 5 s :class:`~fltp.cosim.extract.Window` per ego that was recorded throughout it. There
-is no Python object per vehicle: per step the work is a few ``map`` passes (C loops) over
-libsumo's subscription results, then numpy on the arrays.
+vehicles and (if asked, from the first pedestrian on) persons; each track's type is read
+once. Every step :meth:`FleetRecorder.record` reads all egos' results in one pass into flat
+arrays (one row per ego and sensed agent). In batches of steps they become rows: SUMO's
+compass angles become math headings, rows farther than ``radius`` from their ego are
+dropped, jumps split tracks, then the optional missed detections and position noise, and
+the rows go into a :class:`~fltp.cosim.windowing.PairRing` of the last 50 steps. Every
+``stride`` steps it cuts one 5 s :class:`~fltp.cosim.extract.Window` per ego that was
+recorded throughout it. There is no Python object per vehicle: per step the work is a few
+``map`` passes (C loops) over libsumo's subscription results, then numpy on the arrays.
 
-A vehicle that teleports starts a new track id (``veh3#1``), so its jump never joins one
-track; an ego that teleports gets no window that spans the jump.
+Every position is SUMO's own: the centre of the front bumper. It moves continuously along
+the lanes, while a centre derived from it through the vehicle's angle jumps when the angle
+does (a bus whose angle turns 59° in one step moves its derived centre 6 m); the sensing
+radius, the recorded distance and the scene frame all refer to this one point.
+
+A vehicle that teleports, or jumps farther than its class can move in 0.1 s
+(:mod:`~fltp.cosim.sanity`), starts a new track id (``veh3#1``), so the jump never joins
+one track; an ego that does so gets no window that spans it.
 """
 
 from __future__ import annotations
@@ -27,6 +33,7 @@ import numpy as np
 
 from ..model.scene import TOTAL_STEPS
 from .extract import Window
+from .sanity import find_jumps, speed_bound
 from .schema import STEP_LENGTH, ObjectType
 from .windowing import PairRing
 
@@ -49,7 +56,7 @@ class EgoRecorder:
     joined_at: float
     left_step: int | None = None
     left_at: float | None = None
-    break_step: int = -1  # last step its own track was cut (teleport)
+    break_step: int = -1  # last step its own track was cut (teleport or jump)
 
     @property
     def active(self) -> bool:
@@ -63,8 +70,8 @@ class Rows:
     step: np.ndarray  # [K] int64 simulation step
     slot: np.ndarray  # [K] int32 ego slot
     agent: np.ndarray  # [K] int64 track id
-    xy: np.ndarray  # [K, 2] float64 centres (noise applied)
-    heading: np.ndarray  # [K] float64 math angle (rad)
+    xy: np.ndarray  # [K, 2] float64 front-bumper positions (noise applied)
+    heading: np.ndarray  # [K] float64 math angle (rad), NaN where SUMO gives none
     otype: np.ndarray  # [K] int8 ObjectType code
     is_self: np.ndarray  # [K] bool: the row is the ego itself
 
@@ -105,15 +112,20 @@ class FleetRecorder:
         self._ring = PairRing()
         self._track_of: dict[str, int] = {}  # SUMO id -> current track id
         self._names: list[str] = []  # track id -> name
+        self._sumo_ids: list[str] = []  # track id -> SUMO id
         self._epochs: dict[str, int] = {}
-        self._type_info: dict[str, tuple[int, float]] = {}  # type id -> (object type code, length)
+        self._type_info: dict[str, tuple[int, float]] = {}  # type id -> (object type code, speed bound)
+        self.jumps = 0  # tracks split at a jump
+        self.teleports = 0  # teleports begun (each starts a new track)
         self._self_track = np.zeros(0, dtype=np.int64)  # slot -> the ego's own current track id
         self._pending: list[Rows] = []
         self._raw: list[tuple[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []  # read, not yet drained
         # persons are subscribed once the first one walks (none in most road scenarios)
         self._persons_on = False
         self._track_code = np.zeros(0, dtype=np.int8)  # track id -> ObjectType code
-        self._track_length = np.zeros(0)  # track id -> length (m)
+        self._track_bound = np.zeros(0)  # track id -> speed bound (m/s)
+        self._last_step = np.zeros(0, dtype=np.int64)  # track id -> step of its last row, -1: none
+        self._last_xy = np.zeros((0, 2))  # track id -> its last true position
         self._slots_cache: tuple[list[EgoRecorder] | None, np.ndarray] = (None, np.zeros(0, np.int32))
 
     # ------------------------------------------------------------------ egos
@@ -139,6 +151,7 @@ class FleetRecorder:
 
     def teleported(self, ids: Sequence[str], step: int) -> None:
         """Start new track ids for vehicles that began a teleport this step."""
+        self.teleports += len(ids)
         for vid in ids:
             self._epochs[vid] = self._epochs.get(vid, 0) + 1
             self._track_of.pop(vid, None)
@@ -156,6 +169,11 @@ class FleetRecorder:
     def track_name(self, track: int) -> str:
         return self._names[track]
 
+    @property
+    def num_tracked(self) -> int:
+        """Road users (SUMO ids) recorded so far."""
+        return len(set(self._sumo_ids))
+
     # ------------------------------------------------------------------ per step
 
     def _track(self, vid: str) -> int:
@@ -164,11 +182,22 @@ class FleetRecorder:
             t = len(self._names)
             epoch = self._epochs.get(vid, 0)
             self._names.append(vid if epoch == 0 else f"{vid}#{epoch}")
+            self._sumo_ids.append(vid)
             self._track_of[vid] = t
+            self._grow(t)
         return t
 
+    def _grow(self, track: int) -> None:
+        if track < self._track_code.size:
+            return
+        grow = max(1024, self._track_code.size)
+        self._track_code = np.concatenate([self._track_code, np.zeros(grow, np.int8)])
+        self._track_bound = np.concatenate([self._track_bound, np.zeros(grow)])
+        self._last_step = np.concatenate([self._last_step, np.full(grow, -1, np.int64)])
+        self._last_xy = np.concatenate([self._last_xy, np.zeros((grow, 2))])
+
     def _new_tracks(self, keys: list[str]) -> None:
-        """Give unseen SUMO ids a track id, reading their type once (class and length)."""
+        """Give unseen SUMO ids a track id, reading their type once (class and speed bound)."""
         sumo, info = self.sumo, self._type_info
         for key in keys:
             if key in self._track_of:
@@ -179,17 +208,9 @@ class FleetRecorder:
             except Exception:  # noqa: BLE001 - not a vehicle: a person (a rare case, so no id list per step)
                 type_id = sumo.person.getTypeID(key)
             if type_id not in info:
-                info[type_id] = (
-                    ObjectType.from_vclass(sumo.vehicletype.getVehicleClass(type_id)).code,
-                    float(sumo.vehicletype.getLength(type_id)),
-                )
-            code, length = info[type_id]
-            if track >= self._track_code.size:
-                grow = max(1024, self._track_code.size)
-                self._track_code = np.concatenate([self._track_code, np.zeros(grow, np.int8)])
-                self._track_length = np.concatenate([self._track_length, np.zeros(grow)])
-            self._track_code[track] = code
-            self._track_length[track] = length
+                vclass = sumo.vehicletype.getVehicleClass(type_id)
+                info[type_id] = (ObjectType.from_vclass(vclass).code, speed_bound(vclass))
+            self._track_code[track], self._track_bound[track] = info[type_id]
 
     def record(self, step: int) -> None:
         """Read every active ego's subscription results for the step just simulated.
@@ -226,37 +247,78 @@ class FleetRecorder:
             self._drain()
 
     def _drain(self) -> None:
-        """Turn the steps read since the last drain into rows: centres, headings, types,
-        missed detections and noise; write them into the ring (and keep them with ``keep_rows``)."""
+        """Turn the steps read since the last drain into rows: headings, the radius at the
+        recorded point, jumps, types, missed detections and noise; write them into the ring
+        (and keep them with ``keep_rows``)."""
         raw, self._raw = self._raw, []
         if not raw:
             return
         steps, slot, agent, pos, angle = zip(*raw)
-        slot, agent, compass = np.concatenate(slot), np.concatenate(agent), np.radians(np.concatenate(angle))
+        slot, agent, compass = np.concatenate(slot), np.concatenate(agent), np.concatenate(angle)
         k = agent.size
         step = np.repeat(np.array(steps, dtype=np.int64), [a.size for a in angle])
         xy = np.concatenate(pos).reshape(k, 2)
-        half = 0.5 * self._track_length[agent]
-        # compass heading (0 = north, clockwise) -> unit vector (sin, cos); front bumper -> centre
-        xy[:, 0] -= half * np.sin(compass)
-        xy[:, 1] -= half * np.cos(compass)
-        heading = np.pi / 2 - compass
-        otype = self._track_code[agent]
+        # compass degrees (0 = north, clockwise) -> math radians; SUMO's invalid value -> NaN
+        heading = np.where(np.abs(compass) <= 360.0, (np.pi / 2 - np.radians(compass) + np.pi) % (2 * np.pi) - np.pi, np.nan)
         is_self = agent == self._self_track[slot]
+        inside = _within_radius(step, slot, xy, is_self, self.radius)
+        if not inside.all():
+            step, slot, agent, xy, heading, is_self = (a[inside] for a in (step, slot, agent, xy, heading, is_self))
+        jump_tracks, jump_steps = find_jumps(agent, step, xy, self._track_bound, self._last_step, self._last_xy)
+        if jump_tracks.size:
+            agent = self._split(agent, step, jump_tracks, jump_steps)
+        self._remember(agent, step, xy)
+        otype = self._track_code[agent]
         if self.miss_rate > 0 or self.position_noise > 0:
-            keep = np.ones(k, dtype=bool)
+            keep = np.ones(agent.size, dtype=bool)
             if self.miss_rate > 0:
-                keep = is_self | (self.rng.random(k) >= self.miss_rate)
+                keep = is_self | (self.rng.random(agent.size) >= self.miss_rate)
             if self.position_noise > 0:
-                noise = self.rng.normal(0.0, self.position_noise, size=(k, 2))
+                noise = self.rng.normal(0.0, self.position_noise, size=(agent.size, 2))
                 xy = xy + np.where(is_self[:, None], 0.0, noise)
             if not keep.all():
                 step, slot, agent, xy, heading, otype, is_self = (
                     a[keep] for a in (step, slot, agent, xy, heading, otype, is_self)
                 )
-        self._ring.put(range(steps[0], steps[-1] + 1), step, slot, agent, xy)
+        self._ring.put(range(steps[0], steps[-1] + 1), step, slot, agent, xy, heading)
         if self.keep_rows:
             self._pending.append(Rows(step, slot, agent, xy, heading, otype, is_self))
+
+    def _split(self, agent: np.ndarray, step: np.ndarray, tracks: np.ndarray, at: np.ndarray) -> np.ndarray:
+        """New track ids for the rows of ``tracks`` from the jump steps ``at`` on (in step order)."""
+        out = agent.copy()
+        current = {}  # original track -> the id its SUMO id has now
+        for t, s in zip(tracks.tolist(), at.tolist()):
+            vid = self._sumo_ids[t]
+            was = current.get(t, t)
+            self._epochs[vid] = self._epochs.get(vid, 0) + 1
+            new = len(self._names)
+            self._names.append(f"{vid}#{self._epochs[vid]}")
+            self._sumo_ids.append(vid)
+            self._grow(new)
+            if self._track_of.get(vid) == was:  # later reads of the SUMO id join the new track
+                self._track_of[vid] = new
+            self._track_code[new], self._track_bound[new] = self._track_code[t], self._track_bound[t]
+            out[(agent == t) & (step >= s)] = new
+            current[t] = new
+            rec = self.egos.get(vid)
+            if rec is not None and int(self._self_track[rec.slot]) == was:
+                rec.break_step = max(rec.break_step, s)
+                self._self_track[rec.slot] = new
+            self.jumps += 1
+        return out
+
+    def _remember(self, agent: np.ndarray, step: np.ndarray, xy: np.ndarray) -> None:
+        """Each track's last true position, for the jump test of the next batch."""
+        if agent.size == 0:
+            return
+        order = np.lexsort((step, agent))
+        a = agent[order]
+        last = np.ones(a.size, dtype=bool)
+        last[:-1] = a[1:] != a[:-1]
+        rows = order[last]
+        self._last_step[agent[rows]] = step[rows]
+        self._last_xy[agent[rows]] = xy[rows]
 
     def _slots_of(self, active: list[EgoRecorder]) -> np.ndarray:
         if self._slots_cache[0] is not active or len(self._slots_cache[1]) != len(active):
@@ -292,6 +354,19 @@ class FleetRecorder:
                 types=self._track_code[c.tracks],
                 tracks=c.xy,
                 observed=c.observed,
+                headings=c.heading,
             )
             for c in cuts
         ]
+
+
+def _within_radius(step: np.ndarray, slot: np.ndarray, xy: np.ndarray, is_self: np.ndarray, radius: float) -> np.ndarray:
+    """[K] rows within ``radius`` of their ego's own row of the same step (rows come grouped
+    by step and ego); a group without the ego's row (it is teleporting) is dropped."""
+    change = np.ones(step.size, dtype=bool)
+    change[1:] = (step[1:] != step[:-1]) | (slot[1:] != slot[:-1])
+    group = np.cumsum(change) - 1
+    ego_xy = np.full((int(group[-1]) + 1 if group.size else 0, 2), np.inf)
+    ego_xy[group[is_self]] = xy[is_self]
+    d = xy - ego_xy[group]
+    return d[:, 0] ** 2 + d[:, 1] ** 2 <= radius * radius

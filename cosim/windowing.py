@@ -25,22 +25,27 @@ class EgoCut:
     slot: int
     tracks: np.ndarray  # [N] int64 track ids
     xy: np.ndarray  # [N, 50, 2] float64, zeros where unseen
+    heading: np.ndarray  # [N, 50] float64 math angle (rad), NaN where unseen or unknown
     observed: np.ndarray  # [N, 50] bool
 
 
 class PairRing:
-    """Ring buffers of positions per (ego slot, track) pair, with the pairs' keys kept sorted."""
+    """Ring buffers of positions and headings per (ego slot, track) pair, with the pairs'
+    keys kept sorted."""
 
     def __init__(self, capacity: int = 1024) -> None:
         self._keys = np.zeros(0, dtype=np.int64)  # sorted keys of the live pairs
         self._rows = np.zeros(0, dtype=np.int64)  # their rows in the rings
         self._free = np.arange(capacity, dtype=np.int64)[::-1].copy()
         self._xy = np.zeros((capacity, TOTAL_STEPS, 2))
+        self._heading = np.zeros((capacity, TOTAL_STEPS))
         self._seen = np.zeros((capacity, TOTAL_STEPS), dtype=bool)
         self._first: int | None = None  # first step of the current unbroken run of puts
         self._last: int | None = None
 
-    def put(self, steps: range, step: np.ndarray, slot: np.ndarray, track: np.ndarray, xy: np.ndarray) -> None:
+    def put(
+        self, steps: range, step: np.ndarray, slot: np.ndarray, track: np.ndarray, xy: np.ndarray, heading: np.ndarray
+    ) -> None:
         """Write the rows (one per step, ego slot and sensed track) of consecutive ``steps``
         (at most 50), some of which may have no rows."""
         if len(steps) == 0:
@@ -64,6 +69,7 @@ class PairRing:
             pos = np.searchsorted(self._keys, key)
         row, col = self._rows[pos], step % TOTAL_STEPS
         self._xy[row, col] = xy
+        self._heading[row, col] = heading
         self._seen[row, col] = True
 
     def cut(self, step: int, egos: list[tuple[int, int]]) -> list[EgoCut]:
@@ -93,10 +99,12 @@ class PairRing:
         rows, seen, pos, ego = rows[live], seen[live], pos[live], ego[live]
         xy = _in_time_order(self._xy[rows], start)
         xy[~seen] = 0.0
+        heading = _in_time_order(self._heading[rows], start)
+        heading[~seen] = np.nan
         tracks = self._keys[pos] & ((1 << _TRACK_BITS) - 1)
         ends = np.cumsum(np.bincount(ego, minlength=slots.size)).tolist()
         return [
-            EgoCut(slot, tracks[a:b], xy[a:b], seen[a:b])
+            EgoCut(slot, tracks[a:b], xy[a:b], heading[a:b], seen[a:b])
             for slot, a, b in zip(slots.tolist(), [0] + ends[:-1], ends)
         ]
 
@@ -113,6 +121,7 @@ class PairRing:
         old = self._xy.shape[0]
         new = max(2 * old, old + need)
         self._xy = np.concatenate([self._xy, np.zeros((new - old, TOTAL_STEPS, 2))])
+        self._heading = np.concatenate([self._heading, np.zeros((new - old, TOTAL_STEPS))])
         self._seen = np.concatenate([self._seen, np.zeros((new - old, TOTAL_STEPS), dtype=bool)])
         self._free = np.concatenate([np.arange(new - 1, old - 1, -1, dtype=np.int64), self._free])
 

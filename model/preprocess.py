@@ -41,6 +41,7 @@ def scene_from_world(
     radius: float = LOCAL_RADIUS,
     timestamp: float = 0.0,
     meta: Mapping[str, str] | None = None,
+    headings: np.ndarray | None = None,
 ) -> Scene:
     """Build a scene from world-frame tracks.
 
@@ -51,6 +52,10 @@ def scene_from_world(
     observed : [N, 50] bool, True where the agent was seen. Every agent must be seen at some
         observed step (producers drop the others, as HiVT does); the AV at steps 18 and 19.
     lanes : the lanes selected around the agents (the producer's lane query).
+    headings : [N] world heading (rad) of each agent at its last observed history step, NaN
+        where unknown, from a producer that knows them (a simulator). Where given, it sets the
+        AV's frame and the agent's ``rotate_angles`` instead of the last-two-steps
+        displacement, which gives a stopped AV heading 0.
     """
     tracks = np.asarray(tracks)
     observed = np.asarray(observed, dtype=bool)
@@ -70,9 +75,15 @@ def scene_from_world(
     if not bool(torch.isfinite(xy).all()):
         raise SceneError(f"scene {scene_id!r}: field 'tracks' holds NaN or infinite values at observed steps")
 
+    known = torch.zeros(n, dtype=torch.bool)
+    if headings is not None:
+        given = torch.from_numpy(np.asarray(headings, dtype=np.float32).reshape(-1))
+        if given.shape != (n,):
+            raise SceneError(f"scene {scene_id!r}: field 'headings' must have shape [{n}], got {tuple(given.shape)}")
+        known = torch.isfinite(given)
     origin = xy[av_index, HISTORY_STEPS - 1].clone()
     heading = origin - xy[av_index, HISTORY_STEPS - 2]
-    theta = torch.atan2(heading[1], heading[0])
+    theta = given[av_index] if known[av_index] else torch.atan2(heading[1], heading[0])
     rotate_mat = torch.stack(
         [torch.stack([torch.cos(theta), -torch.sin(theta)]), torch.stack([torch.sin(theta), torch.cos(theta)])]
     )
@@ -89,6 +100,9 @@ def scene_from_world(
     rows = torch.arange(n)
     heading_vec = positions[rows, last2[:, 0].clamp(min=0)] - positions[rows, last2[:, 1].clamp(min=0)]
     rotate_angles = torch.where(enough, torch.atan2(heading_vec[:, 1], heading_vec[:, 0]), torch.zeros(()))
+    if bool(known.any()):
+        rel = torch.where(known, given, theta) - theta
+        rotate_angles = torch.where(known, torch.atan2(torch.sin(rel), torch.cos(rel)), rotate_angles)
     no_prediction = padding_mask[:, HISTORY_STEPS - 1] | ~enough
     padding_mask[no_prediction, HISTORY_STEPS:] = True
 

@@ -175,6 +175,7 @@ def test_bad_network_named(tmp_path):
 
 
 def test_recorded_positions_equal_libsumo(cross):
+    """Rows are SUMO's own positions and headings, and the radius holds at the recorded point."""
     scenario = load_scenario(cross / "cross.sumocfg")
     with SumoDriver(scenario, seed=1) as drv:
         sumo = drv.sumo
@@ -197,15 +198,16 @@ def test_recorded_positions_equal_libsumo(cross):
             for domain in (sumo.vehicle, sumo.person):
                 for vid in domain.getIDList():
                     x, y = domain.getPosition(vid)
-                    a = math.radians(domain.getAngle(vid))
-                    half = domain.getLength(vid) / 2
+                    a = math.pi / 2 - math.radians(domain.getAngle(vid))
                     if math.hypot(x - ex, y - ey) <= 60.0:
-                        truth[vid] = (x - half * math.sin(a), y - half * math.cos(a), math.pi / 2 - a)
+                        truth[vid] = (x, y, math.atan2(math.sin(a), math.cos(a)))
             got = {rec.track_name(int(t)): (p[0], p[1], h) for t, p, h in zip(rows.agent, rows.xy, rows.heading)}
             assert set(got) == set(truth)
             for vid, v in truth.items():
                 np.testing.assert_allclose(got[vid], v, atol=1e-9)
             assert rows.is_self.sum() == 1 and rec.track_name(int(rows.agent[rows.is_self][0])) == ego
+            np.testing.assert_array_equal(rows.xy[rows.is_self][0], (ex, ey))
+            assert (np.hypot(*(rows.xy - rows.xy[rows.is_self]).T) <= 60.0).all()
             checked += len(truth)
         assert checked > 60
         assert any(c == 1 for c in rec._track_code[: len(rec._names)])  # a pedestrian was seen
