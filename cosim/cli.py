@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+from pathlib import Path
 
 from .schema import TARGET_POLICIES, FleetConfig, TargetConfig
 
@@ -15,14 +16,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "simulate",
         help="run a SUMO scenario with an ego fleet and write one dataset per ego",
         description="Run a SUMO scenario; every equipped vehicle records the agents around it into "
-        "its own dataset (scene shards + raw tracks) under --out.",
+        "its own dataset (scene shards + raw tracks) under --out. --egos N keeps N equipped vehicles "
+        "driving at once: when one leaves the network another takes its place, so a run records many "
+        "more than N egos (the summary counts those without a scene). SUMO's messages go to "
+        "OUT/sumo.log, and the outputs the scenario's .sumocfg asks for are written into OUT.",
         epilog="examples:\n  fltp simulate grid --egos 20 --duration 300 --out runs/grid\n"
         "  fltp simulate my.sumocfg --penetration 0.1 --duration 600 --out runs/mine",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("scenario", help="shipped scenario name (see 'fltp scenarios list'), folder, scenario.toml or .sumocfg")
     size = p.add_mutually_exclusive_group(required=True)
-    size.add_argument("--egos", type=int, help="number of equipped vehicles driving at any time")
+    size.add_argument("--egos", type=int, help="equipped vehicles driving at once, replaced as they leave")
     size.add_argument("--penetration", type=float, help="share of departing vehicles that are equipped (0-1]")
     p.add_argument("--duration", type=float, required=True, help="simulated seconds")
     p.add_argument("--out", required=True, help="recording folder (one sub-folder per ego)")
@@ -43,6 +47,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _simulate(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
+    from .driver import SUMO_LOG
     from .fleet import Fleet
     from .schema import STEP_LENGTH, CosimError
 
@@ -68,11 +73,13 @@ def _simulate(args: argparse.Namespace) -> int:
     with Fleet(config, out=args.out) as fleet:
         total = int(round(args.duration / STEP_LENGTH))
         with tqdm(total=total, unit="step", disable=quiet, desc=f"simulate {fleet.scenario.name}") as bar:
-            update = fleet.run(args.duration, chunk=args.flush_every, progress=bar.update)
-            clients = fleet.clients()
-    scenes = sum(ds.num_scenes for ds in clients.values())
+            fleet.run(args.duration, chunk=args.flush_every, progress=bar.update)
+        s = fleet.summary()
     print(
-        f"{fleet.scenario.name}: {update.time:g} s simulated, {len(clients)} egos, {scenes} scenes "
-        f"written to {args.out}"
+        f"{fleet.scenario.name}: {s['simulated_s']:g} s simulated (from {s['begin_s']:g} s), "
+        f"{s['vehicles_drove']} vehicles drove, {s['road_users_recorded']} road users recorded; "
+        f"{s['egos']} egos, {s['egos_with_scenes']} with scenes ({s['egos_without_scenes']} without), "
+        f"{s['scenes']} scenes; {s['track_splits']} tracks split at jumps, {s['teleports']} teleports; "
+        f"{s['sumo_warnings']} SUMO warnings in {Path(args.out) / SUMO_LOG}; written to {args.out}"
     )
     return 0

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import re
+import warnings
 import zlib
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -33,6 +34,10 @@ FLEET_FORMAT: Final = "fltp-cosim-fleet-v2"
 _OLD_FORMATS: Final = ("fltp-cosim-dataset-v1", "fltp-cosim-fleet-v1")
 MANIFEST: Final = "dataset.json"
 FLEET_MANIFEST: Final = "fleet.json"
+
+
+class RecordingWarning(UserWarning):
+    """Part of a recording cannot be read; the message names the folder."""
 
 
 def ego_folder_name(ego: str) -> str:
@@ -236,7 +241,8 @@ def open_recording(root: str | Path) -> dict[str, LocalDataset]:
     """A recorded folder (``fltp simulate --out DIR``) as clients: ego id -> dataset.
 
     Ego folders are found through ``fleet.json``, or by their manifests when it is missing
-    (a crash before the first fleet manifest).
+    (a crash before the first fleet manifest). A folder without ``dataset.json`` (an ego
+    whose first write did not finish) is skipped with a :class:`RecordingWarning` naming it.
     """
     root = Path(root)
     if not root.is_dir():
@@ -250,12 +256,21 @@ def open_recording(root: str | Path) -> dict[str, LocalDataset]:
             raise CosimError(f"{fleet}: unreadable fleet manifest ({exc})") from exc
         _check_format(fleet, data, FLEET_FORMAT)
         folders = [root / name for name in data.get("egos", {}).values() if name]
-        folders = [f for f in folders if (f / MANIFEST).is_file()]
         # egos that joined after the last fleet manifest
         known = set(folders)
         folders += [p.parent for p in sorted(root.glob(f"*/{MANIFEST}")) if p.parent not in known]
     else:
         folders = [p.parent for p in sorted(root.glob(f"*/{MANIFEST}"))]
+    listed = set(folders)
+    for folder in [*folders, *sorted(p for p in root.iterdir() if p.is_dir() and p not in listed)]:
+        if not (folder / MANIFEST).is_file():
+            warnings.warn(
+                f"{folder}: no {MANIFEST}, so this ego folder is skipped (its first write did not finish; "
+                f"re-simulate to include it)",
+                RecordingWarning,
+                stacklevel=2,
+            )
+    folders = [f for f in folders if (f / MANIFEST).is_file()]
     if not folders:
         raise CosimError(f"{root}: holds no recorded datasets (no */{MANIFEST})")
     out = {}

@@ -10,10 +10,12 @@ from __future__ import annotations
 import contextlib
 import io
 import logging
+import re
+import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Final
 
 from ..scenarios.registry import Scenario
 from ..scenarios.sumo_tools import binary
@@ -22,6 +24,12 @@ from .schema import STEP_LENGTH, CosimError
 log = logging.getLogger(__name__)
 
 _ACTIVE: list[SumoDriver] = []
+
+#: SUMO's messages (warnings, errors) of a run, in its output folder
+SUMO_LOG: Final = "sumo.log"
+# .sumocfg options that name an output file but do not end like one
+_OUTPUT_FILES: Final = frozenset({"log", "message-log", "error-log", "netstate-dump", "save-configuration"})
+_NUMBER_OR_BOOL: Final = re.compile(r"(true|false|on|off|yes|no|[-+]?[0-9.eE+-]+)", re.IGNORECASE)
 
 
 def _libsumo() -> Any:
@@ -39,6 +47,11 @@ class SumoDriver:
     The scenario's ``.sumocfg`` is used unchanged; the command line adds the seed, the 0.1 s
     step, ``--time-to-teleport`` and (unless the config already sets it or uses the sublane
     model) ``--lanechange.duration``, so lane changes are continuous rather than 3 m jumps.
+
+    With ``out`` SUMO's messages go to ``out/sumo.log`` (warnings included) and every output
+    file the config asks for (tripinfo, summary, fcd, logs, ...) is written into ``out``
+    under its own file name, never beside the scenario; without it those outputs go to a
+    temporary folder removed at :meth:`close`.
     """
 
     def __init__(
@@ -49,6 +62,7 @@ class SumoDriver:
         time_to_teleport: float = 300.0,
         extra_args: Sequence[str] = (),
         warnings: bool = False,
+        out: str | Path | None = None,
     ) -> None:
         self.scenario = scenario
         self.seed = int(seed)
@@ -56,6 +70,8 @@ class SumoDriver:
         self.time_to_teleport = time_to_teleport
         self.extra_args = tuple(extra_args)
         self.warnings = warnings
+        self.out = Path(out) if out is not None else None
+        self._scratch: tempfile.TemporaryDirectory | None = None
         self.sumo: Any = None
         self.step_count = 0
         self.begin = 0.0
@@ -68,12 +84,43 @@ class SumoDriver:
         cmd = [
             str(binary("sumo")), "-c", str(cfg), "--seed", str(self.seed), "--step-length", str(STEP_LENGTH),
             "--time-to-teleport", str(self.time_to_teleport), "--no-step-log", "true",
-            "--duration-log.disable", "true", "--no-warnings", "false" if self.warnings else "true",
+            "--duration-log.disable", "true",
+            "--no-warnings", "false" if self.warnings or self.out is not None else "true",
         ]
+        outputs = output_options(cfg)
+        if outputs or self.out is not None:
+            folder = self._output_folder()
+            for key, value in outputs.items():
+                if not (key == "log" and self.out is not None):  # that one is sumo.log
+                    cmd += [f"--{key}", str(folder / Path(value).name)]
+            if "/" in set_in_cfg.get("output-prefix", ""):
+                cmd += ["--output-prefix", ""]
+        if self.out is not None:
+            cmd += ["--log", str(self.out / SUMO_LOG)]
         sublane = "lateral-resolution" in set_in_cfg
         if self.lanechange_duration > 0 and not sublane and "lanechange.duration" not in set_in_cfg:
             cmd += ["--lanechange.duration", str(self.lanechange_duration)]
         return cmd + list(self.extra_args)
+
+    def _output_folder(self) -> Path:
+        if self.out is not None:
+            self.out.mkdir(parents=True, exist_ok=True)
+            return self.out.resolve()
+        if self._scratch is None:
+            self._scratch = tempfile.TemporaryDirectory(prefix="fltp-sumo-outputs-")
+        return Path(self._scratch.name)
+
+    @property
+    def log_path(self) -> Path | None:
+        return self.out / SUMO_LOG if self.out is not None else None
+
+    def warning_count(self) -> int:
+        """Warnings SUMO wrote to ``out/sumo.log`` so far (0 without ``out``)."""
+        path = self.log_path
+        if path is None or not path.is_file():
+            return 0
+        with path.open(errors="replace") as f:
+            return sum(line.startswith("Warning:") for line in f)
 
     @property
     def running(self) -> bool:
@@ -91,7 +138,8 @@ class SumoDriver:
         try:
             sumo.start(self.command)
         except Exception as exc:  # libsumo raises TraCIException or FatalTraCIError
-            raise CosimError(f"{self.scenario.sumocfg}: SUMO could not load this scenario ({exc})") from exc
+            where = f"; see {self.log_path}" if self.log_path is not None else ""
+            raise CosimError(f"{self.scenario.sumocfg}: SUMO could not load this scenario ({exc}){where}") from exc
         self.sumo = sumo
         _ACTIVE.append(self)
         self.begin = float(sumo.simulation.getTime())
@@ -103,6 +151,11 @@ class SumoDriver:
     def time(self) -> float:
         """SUMO time (s) after the last step."""
         return self.begin + self.step_count * STEP_LENGTH
+
+    @property
+    def simulated(self) -> float:
+        """Seconds simulated since the config's begin time."""
+        return self.step_count * STEP_LENGTH
 
     def step(self) -> None:
         self.sumo.simulationStep()
@@ -116,13 +169,18 @@ class SumoDriver:
         return self.sumo.simulation.getMinExpectedNumber() <= 0
 
     def close(self) -> None:
-        if self.sumo is not None:
-            try:
-                self.sumo.close()
-            finally:
-                self.sumo = None
-                if self in _ACTIVE:
-                    _ACTIVE.remove(self)
+        try:
+            if self.sumo is not None:
+                try:
+                    self.sumo.close()
+                finally:
+                    self.sumo = None
+                    if self in _ACTIVE:
+                        _ACTIVE.remove(self)
+        finally:
+            if self._scratch is not None:
+                self._scratch.cleanup()
+                self._scratch = None
 
     def __enter__(self) -> SumoDriver:
         self.start()
@@ -139,3 +197,21 @@ def _config_keys(cfg: Path) -> dict[str, str]:
     except (OSError, ET.ParseError) as exc:
         raise CosimError(f"{cfg}: not a readable SUMO config ({exc})") from exc
     return {el.tag: el.get("value", "") for el in root.iter() if el.get("value") is not None}
+
+
+def output_options(cfg: Path) -> dict[str, str]:
+    """Option -> file of every output a ``.sumocfg`` asks for: the file options of its
+    ``<output>`` and ``<report>`` sections and any ``*-output``/``*-log`` option elsewhere."""
+    try:
+        root = ET.parse(cfg).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise CosimError(f"{cfg}: not a readable SUMO config ({exc})") from exc
+    out = {}
+    for section in root:
+        for el in section:
+            key, value = el.tag, el.get("value", "")
+            named = key in _OUTPUT_FILES or key.endswith(("-output", "-log"))
+            in_output = section.tag in ("output", "report") and "." not in key and not key.startswith(("output-", "write-"))
+            if value and (named or in_output) and not _NUMBER_OR_BOOL.fullmatch(value):
+                out[key] = value
+    return out

@@ -10,7 +10,13 @@ Usage (the FL loop drives this between rounds)::
     fleet.close()
 
 An ego that leaves the network becomes unavailable (``available`` False, its data stays);
-vehicles equipped later join as new clients (``update.joined``).
+vehicles equipped later join as new clients (``update.joined``). With ``egos = N`` the
+fleet keeps N egos driving (see :class:`FleetConfig`). An ego that leaves before it saw a
+whole 5 s window with a target has no scene; :meth:`Fleet.summary` counts those apart.
+
+A SUMO error during a run (a route naming an unknown edge, loaded after the start) ends it
+with :class:`SumoRunError` once everything recorded until then is written, so the partial
+recording stays readable.
 """
 
 from __future__ import annotations
@@ -34,7 +40,7 @@ from .extract import SceneExtractor, Window
 from .lanes import LaneMap
 from .recorder import FleetRecorder
 from .schedule import DriftSchedule
-from .schema import STEP_LENGTH, CosimError, EgoStatus, FleetConfig, FleetUpdate
+from .schema import STEP_LENGTH, CosimError, EgoStatus, FleetConfig, FleetUpdate, SumoRunError
 
 log = logging.getLogger(__name__)
 
@@ -72,6 +78,7 @@ class Fleet:
             time_to_teleport=config.time_to_teleport,
             extra_args=config.sumo_args,
             warnings=config.sumo_warnings,
+            out=self.out,
         )
         self._datasets: dict[str, LocalDataset] = {}
         self._equip_rng = np.random.default_rng([config.seed, 0xE9])
@@ -82,6 +89,8 @@ class Fleet:
         self._finished = False
         self._closed = False
         self._last_new: dict[str, int] = {}
+        self._departed: dict[str, int] = {}  # vehicles driving -> their departure step
+        self._drove = 0  # vehicles that drove so far
 
     # ------------------------------------------------------------------ lifecycle
 
@@ -103,6 +112,8 @@ class Fleet:
                 sumo, cfg.radius, persons=cfg.persons, position_noise=cfg.position_noise,
                 miss_rate=cfg.miss_rate, seed=cfg.seed, keep_rows=self.out is not None,
             )
+            self._departed = {vid: -1 for vid in sumo.vehicle.getIDList()}  # a loaded state's vehicles
+            self._drove = len(self._departed)
             self._extractor = SceneExtractor(self.lane_map, self.label, cfg.target, workers=cfg.workers)
         except BaseException:
             self.driver.close()
@@ -176,7 +187,7 @@ class Fleet:
         windows: list[Window] = []
         # every step makes some 1,000 short-lived dicts that form no cycles; the collections
         # they trigger (each walks every object in the process) cost a tenth of the overhead
-        with _cyclic_gc_paused():
+        with _cyclic_gc_paused(), self._sumo_errors():
             for _ in range(steps):
                 if self.driver.finished:
                     self._finished = True
@@ -185,7 +196,9 @@ class Fleet:
                 step, now = self.driver.step_count, self.driver.time
                 departed = sumo.simulation.getDepartedIDList()
                 sched.apply(sumo, now, departed)
-                for vid in sumo.simulation.getArrivedIDList():
+                arrived = sumo.simulation.getArrivedIDList()
+                for vid in arrived:
+                    self._departed.pop(vid, None)
                     if vid in rec.egos and rec.egos[vid].active:
                         rec.remove_ego(vid, step, now)
                         self._datasets[vid].mark_left(now)
@@ -200,7 +213,11 @@ class Fleet:
                         self._pending.append(self._extractor.submit(windows))
                         windows = []
                 if departed:
+                    self._drove += len(departed)
+                    self._departed.update(dict.fromkeys(departed, step))
                     joined.extend(self._equip(departed, step, now))
+                if arrived and self.config.egos is not None and len(rec.active) < self.config.egos:
+                    joined.extend(self._replace(step, now))
                 done += 1
                 if progress is not None and done - reported >= 100:
                     progress(done - reported)
@@ -223,6 +240,7 @@ class Fleet:
             new_scenes={k: n for k, n in new.items() if n},
             vehicles=self.num_vehicles,
             finished=self._finished,
+            track_splits=rec.jumps,
         )
 
     def run(self, duration: float, chunk: float = 60.0, progress: Callable[[int], Any] | None = None) -> FleetUpdate:
@@ -246,7 +264,49 @@ class Fleet:
             raise CosimError(f"equip: vehicle(s) {', '.join(missing[:5])} are not in the network")
         return self._equip(list(vehicle_ids), self.driver.step_count, self.time, draw=False)
 
+    def summary(self) -> dict[str, Any]:
+        """What the run did so far, as ``fltp simulate`` prints it and ``fleet.json`` keeps it."""
+        rec = self._recorder
+        with_data = sum(ds.num_scenes > 0 for ds in self._datasets.values())
+        return {
+            "simulated_s": round(self.driver.simulated, 6),
+            "begin_s": self.driver.begin,
+            "vehicles_drove": self._drove,
+            "road_users_recorded": rec.num_tracked if rec else 0,
+            "egos": len(self._datasets),
+            "egos_with_scenes": with_data,
+            "egos_without_scenes": len(self._datasets) - with_data,
+            "scenes": sum(ds.num_scenes for ds in self._datasets.values()),
+            "track_splits": rec.jumps if rec else 0,
+            "teleports": rec.teleports if rec else 0,
+            "sumo_warnings": self.driver.warning_count(),
+        }
+
     # ------------------------------------------------------------------ internals
+
+    @contextlib.contextmanager
+    def _sumo_errors(self) -> Iterator[None]:
+        """Turn a SUMO error mid-run into :class:`SumoRunError` after writing what was recorded."""
+        sumo = self.driver.sumo
+        try:
+            yield
+        except (sumo.TraCIException, sumo.FatalTraCIError) as exc:
+            self._finished = True
+            where = self.out if self.out is not None else "memory"
+            try:
+                self._collect()
+                self._flush()
+            finally:
+                self._closed = True
+                with contextlib.suppress(Exception):  # SUMO may be past closing cleanly
+                    self.driver.close()
+                if self._extractor is not None:
+                    self._extractor.close()
+            log_hint = f"; SUMO's messages are in {self.driver.log_path}" if self.driver.log_path else ""
+            raise SumoRunError(
+                f"scenario {self.scenario.name!r} ({self.scenario.sumocfg.name}): SUMO stopped at {self.time:g} s "
+                f"with an error ({str(exc).strip()}); the partial recording in {where} is readable{log_hint}"
+            ) from exc
 
     def _equip(self, departed: Sequence[str], step: int, now: float, draw: bool = True) -> list[str]:
         assert self._recorder is not None
@@ -266,6 +326,13 @@ class Fleet:
             self._datasets[vid] = LocalDataset(vid, self.label, root, joined_at=now, scenario=self.scenario.name)
             joined.append(vid)
         return joined
+
+    def _replace(self, step: int, now: float) -> list[str]:
+        """Egos that left are replaced by the eligible vehicles that departed last."""
+        rec = self._recorder
+        assert rec is not None
+        latest = sorted((v for v in self._departed if v not in rec.egos), key=self._departed.__getitem__, reverse=True)
+        return self._equip(latest, step, now)
 
     def _collect(self) -> None:
         pending, self._pending = self._pending, []
@@ -312,6 +379,7 @@ class Fleet:
                 "sumocfg": self.scenario.sumocfg.name,
                 "time": self.time,
                 "finished": self._finished,
+                "summary": self.summary(),
                 "config": self.config.to_dict(),
             },
             list(self._datasets.values()),

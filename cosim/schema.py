@@ -23,6 +23,10 @@ class CosimError(ValueError):
     """Bad co-simulation input; the message names the file or option and the fix."""
 
 
+class SumoRunError(CosimError, RuntimeError):
+    """SUMO stopped with an error during a run; what was recorded until then is written."""
+
+
 @unique
 class ObjectType(str, Enum):
     """What a recorded track is, from its SUMO vehicle class."""
@@ -81,9 +85,11 @@ class TargetConfig:
 class FleetConfig:
     """One fleet of equipped ("ego") vehicles in one scenario.
 
-    Exactly one of ``egos`` (keep that many equipped vehicles driving; when one leaves, the
-    next vehicle to depart is equipped in its place) and ``penetration`` (each departing
-    vehicle is equipped with this probability) is set.
+    Exactly one of ``egos`` and ``penetration`` is set. ``egos = N``: N equipped vehicles
+    drive at every step (fewer only while fewer eligible vehicles drive); when one leaves, a
+    vehicle departing at that step takes its place, else the eligible vehicle that departed
+    last, so over a run many more than N egos record. ``penetration``: each departing
+    vehicle is equipped with this probability.
     """
 
     #: a shipped scenario name, a scenario folder, a ``scenario.toml`` or any ``.sumocfg``
@@ -198,6 +204,7 @@ class FleetUpdate:
     new_scenes: Mapping[str, int]  # ego -> scenes added
     vehicles: int  # vehicles in the network at the end
     finished: bool  # the simulation has no more vehicles to run or reached its end time
+    track_splits: int = 0  # tracks split at a jump so far (teleports not counted)
 
     @property
     def total_new_scenes(self) -> int:

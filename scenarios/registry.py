@@ -15,7 +15,8 @@ A scenario is a folder holding ordinary SUMO files (``*.net.xml``, ``*.rou.xml``
     sigma = 0.8
 
 :func:`load_scenario` accepts a shipped scenario's name, a folder, a ``scenario.toml``, or
-any user ``.sumocfg`` (then the label is the file's stem and there is no schedule).
+any user ``.sumocfg`` (then the label is the file's stem, or its folder's name when the stem
+is generic such as ``run.sumocfg``, and there is no schedule).
 Everything here is parsing and checking; nothing starts SUMO.
 """
 
@@ -99,6 +100,20 @@ def list_scenarios() -> list[Scenario]:
     return [load_scenario(name) for name in shipped_names()]
 
 
+#: .sumocfg file names that say nothing about the scenario: its folder names it instead
+GENERIC_CONFIG_NAMES: Final = frozenset({
+    "run", "osm", "sim", "simulation", "scenario", "config", "sumo", "main", "test", "default", "map", "net",
+})
+
+
+def _name_of(cfg: Path) -> str:
+    """A scenario's name from its config: the file's stem, or its folder's name when the stem
+    is generic (Bologna's ``acosta/run.sumocfg`` is "acosta")."""
+    stem = cfg.name[: -len(".sumocfg")]
+    folder = cfg.resolve().parent.name
+    return folder if stem.lower() in GENERIC_CONFIG_NAMES and folder else stem
+
+
 def load_scenario(spec: str | Path) -> Scenario:
     """Resolve a scenario name, folder, ``scenario.toml`` or ``.sumocfg``."""
     text = str(spec)
@@ -106,7 +121,7 @@ def load_scenario(spec: str | Path) -> Scenario:
     if path.suffix == ".sumocfg" or text.endswith(".sumocfg"):
         if not path.is_file():
             raise ScenarioError(f"{path}: no such SUMO config file")
-        return _from_sumocfg(path, name=path.name[: -len(".sumocfg")], label=None, description="", schedule=())
+        return _from_sumocfg(path, name=_name_of(path), label=None, description="", schedule=())
     if path.is_dir():
         path = path / SCENARIO_FILE
         if not path.is_file():
