@@ -74,7 +74,7 @@ def _simulate(args: argparse.Namespace) -> int:
         total = int(round(args.duration / STEP_LENGTH))
         with tqdm(total=total, unit="step", disable=quiet, desc=f"simulate {fleet.scenario.name}") as bar:
             fleet.run(args.duration, chunk=args.flush_every, progress=bar.update)
-        s = fleet.summary()
+    s = fleet.summary()
     print(
         f"{fleet.scenario.name}: {s['simulated_s']:g} s simulated (from {s['begin_s']:g} s), "
         f"{s['vehicles_drove']} vehicles drove, {s['road_users_recorded']} road users recorded; "

@@ -10,7 +10,9 @@ from __future__ import annotations
 import contextlib
 import io
 import logging
+import os
 import re
+import sys
 import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
@@ -48,7 +50,9 @@ class SumoDriver:
     step, ``--time-to-teleport`` and (unless the config already sets it or uses the sublane
     model) ``--lanechange.duration``, so lane changes are continuous rather than 3 m jumps.
 
-    With ``out`` SUMO's messages go to ``out/sumo.log`` (warnings included) and every output
+    With ``out`` SUMO's messages go to ``out/sumo.log`` (warnings included; SUMO also writes
+    each one to stderr, which is pointed at the null device while SUMO starts, steps and
+    closes, two ``dup2`` calls a step, so they do not flood the console) and every output
     file the config asks for (tripinfo, summary, fcd, logs, ...) is written into ``out``
     under its own file name, never beside the scenario; without it those outputs go to a
     temporary folder removed at :meth:`close`.
@@ -72,6 +76,7 @@ class SumoDriver:
         self.warnings = warnings
         self.out = Path(out) if out is not None else None
         self._scratch: tempfile.TemporaryDirectory | None = None
+        self._muted: tuple[int, int] | None = None  # (null device, saved stderr) while SUMO runs with out
         self.sumo: Any = None
         self.step_count = 0
         self.begin = 0.0
@@ -135,9 +140,13 @@ class SumoDriver:
                 f"({_ACTIVE[0].scenario.name!r}); close that fleet first, or run scenarios in separate processes"
             )
         sumo = _libsumo()
+        if self.out is not None and not self.warnings:
+            self._muted = (os.open(os.devnull, os.O_WRONLY), os.dup(2))
         try:
-            sumo.start(self.command)
+            with self.quiet():
+                sumo.start(self.command)
         except Exception as exc:  # libsumo raises TraCIException or FatalTraCIError
+            self._unmute()
             where = f"; see {self.log_path}" if self.log_path is not None else ""
             raise CosimError(f"{self.scenario.sumocfg}: SUMO could not load this scenario ({exc}){where}") from exc
         self.sumo = sumo
@@ -158,8 +167,32 @@ class SumoDriver:
         return self.step_count * STEP_LENGTH
 
     def step(self) -> None:
-        self.sumo.simulationStep()
+        if self._muted is None:
+            self.sumo.simulationStep()
+        else:
+            with self.quiet():
+                self.sumo.simulationStep()
         self.step_count += 1
+
+    @contextlib.contextmanager
+    def quiet(self) -> Any:
+        """Send SUMO's console copy of its messages to the null device (they are in sumo.log);
+        for calls that may warn (stepping, rerouting)."""
+        if self._muted is None:
+            yield
+            return
+        sys.stderr.flush()
+        os.dup2(self._muted[0], 2)
+        try:
+            yield
+        finally:
+            os.dup2(self._muted[1], 2)
+
+    def _unmute(self) -> None:
+        if self._muted is not None:
+            for fd in self._muted:
+                os.close(fd)
+            self._muted = None
 
     @property
     def finished(self) -> bool:
@@ -172,8 +205,10 @@ class SumoDriver:
         try:
             if self.sumo is not None:
                 try:
-                    self.sumo.close()
+                    with self.quiet():
+                        self.sumo.close()
                 finally:
+                    self._unmute()
                     self.sumo = None
                     if self in _ACTIVE:
                         _ACTIVE.remove(self)

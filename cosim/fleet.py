@@ -132,6 +132,8 @@ class Fleet:
             self.driver.close()
             if self._extractor is not None:
                 self._extractor.close()
+        if self.out is not None and self._recorder is not None:
+            self._write_fleet_manifest()  # SUMO writes its log out at closing: the final warning count
 
     def __enter__(self) -> Fleet:
         self.start()
@@ -195,7 +197,8 @@ class Fleet:
                 self.driver.step()
                 step, now = self.driver.step_count, self.driver.time
                 departed = sumo.simulation.getDepartedIDList()
-                sched.apply(sumo, now, departed)
+                with self.driver.quiet():  # rerouting warns where no route exists
+                    sched.apply(sumo, now, departed)
                 arrived = sumo.simulation.getArrivedIDList()
                 for vid in arrived:
                     self._departed.pop(vid, None)
@@ -265,7 +268,8 @@ class Fleet:
         return self._equip(list(vehicle_ids), self.driver.step_count, self.time, draw=False)
 
     def summary(self) -> dict[str, Any]:
-        """What the run did so far, as ``fltp simulate`` prints it and ``fleet.json`` keeps it."""
+        """What the run did so far, as ``fltp simulate`` prints it and ``fleet.json`` keeps it
+        (SUMO writes its log out when it closes: the warning count is final after :meth:`close`)."""
         rec = self._recorder
         with_data = sum(ds.num_scenes > 0 for ds in self._datasets.values())
         return {
@@ -369,6 +373,10 @@ class Fleet:
                 })
         for ds in self._datasets.values():
             ds.flush()
+        self._write_fleet_manifest()
+
+    def _write_fleet_manifest(self) -> None:
+        assert self.out is not None
         self.out.mkdir(parents=True, exist_ok=True)
         write_fleet_manifest(
             self.out,
