@@ -407,13 +407,20 @@ def test_one_simulation_per_process(cross):
             Fleet(FleetConfig(str(cross), egos=1)).advance(0.5)
 
 
-def test_simulate_cli(cross, tmp_path):
+def test_simulate_cli(cross, tmp_path, capsys):
     from fltp.fl.cli import main
 
     out = tmp_path / "sim"
     assert main(["simulate", str(cross), "--egos", "2", "--duration", "20", "--out", str(out), "--quiet"]) == 0
     clients = open_recording(out)
     assert clients and sum(c.num_scenes for c in clients.values()) > 0
+    printed = capsys.readouterr().out
+    summary = json.loads((out / "fleet.json").read_text())["summary"]
+    assert summary["simulated_s"] == 20.0 and summary["egos"] == len(clients)
+    with_data = sum(c.num_scenes > 0 for c in clients.values())
+    assert f"cross: 20 s simulated (from 0 s), {summary['vehicles_drove']} vehicles drove" in printed
+    assert f"{len(clients)} egos, {with_data} with scenes ({len(clients) - with_data} without)" in printed
+    assert f"{summary['sumo_warnings']} SUMO warnings in {out / 'sumo.log'}" in printed
     assert main(["simulate", "no-such-scenario", "--egos", "2", "--duration", "5", "--out", str(out), "--quiet"]) == 2
     assert main(["simulate", str(cross), "--egos", "2", "--duration", "5", "--out", str(out), "--radius", "-3"]) == 2
 

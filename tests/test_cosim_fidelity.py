@@ -35,10 +35,10 @@ NS_ROUTES = """<routes>
 </routes>"""
 
 
-def _config(routes: str = "ns.rou.xml", extra: str = "", end: float = 120.0) -> str:
+def _config(routes: str = "ns.rou.xml", extra: str = "", end: float = 120.0, begin: float = 0.0) -> str:
     return f"""<configuration>
   <input><net-file value="ns.net.xml"/><route-files value="{routes}"/></input>
-  <time><begin value="0"/><end value="{end}"/></time>{extra}
+  <time><begin value="{begin}"/><end value="{end}"/></time>{extra}
 </configuration>"""
 
 
@@ -220,3 +220,15 @@ def test_ego_folder_without_manifest_is_named(cross, tmp_path):  # noqa: F811
     with pytest.warns(RecordingWarning, match=r"ghost-ego: no dataset\.json"):
         clients = open_recording(out)
     assert clients
+
+
+def test_summary_counts_from_the_configs_begin(ns, tmp_path):
+    """A config that begins at 16:00 (57,600 s) simulates 12 s, not 57,612 s."""
+    routes = NS_ROUTES.replace('begin="0" end="8"', 'begin="57600" end="57608"')
+    cfg = _copy_scenario(ns, tmp_path / "scen", _config(routes="late.rou.xml", begin=57600.0, end=58000.0))
+    (cfg.parent / "late.rou.xml").write_text(routes)
+    with Fleet(FleetConfig(str(cfg), egos=2, seed=0, persons=False)) as fleet:
+        fleet.advance(12.0)
+    summary = fleet.summary()
+    assert summary["simulated_s"] == 12.0 and summary["begin_s"] == 57600.0
+    assert summary["vehicles_drove"] == 4 and summary["egos"] == 2

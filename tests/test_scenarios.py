@@ -95,6 +95,24 @@ def test_user_sumocfg_runs_unchanged(tmp_path):
     assert cfg.read_text() == before
 
 
+def test_generic_config_name_takes_the_folder_name(tmp_path):
+    """Bologna's acosta/run.sumocfg and pasubio/run.sumocfg are "acosta" and "pasubio", not "run"."""
+    src = SHIPPED_DIR / "highway"
+    labels = []
+    for city in ("acosta", "pasubio"):
+        d = tmp_path / city
+        d.mkdir()
+        for f in ("highway.net.xml", "highway.rou.xml"):
+            shutil.copy(src / f, d / f)
+        (d / "run.sumocfg").write_text("""<configuration>
+    <input><net-file value="highway.net.xml"/><route-files value="highway.rou.xml"/></input>
+</configuration>""")
+        by_file, by_folder = load_scenario(d / "run.sumocfg"), load_scenario(d)
+        assert by_file.name == by_folder.name == city
+        labels.append(by_file.label)
+    assert labels == ["acosta", "pasubio"]
+
+
 def test_bad_scenarios_named(tmp_path):
     with pytest.raises(ScenarioError, match="unknown scenario 'atlantis'"):
         load_scenario("atlantis")
