@@ -5,8 +5,9 @@ and every agent inside its sensing radius. :func:`window_to_scene` picks the tar
 as Argoverse picked its "AGENT" (seen through the whole window, preferring non-trivial
 motion), drops agents not seen in the first 20 steps, selects the lanes around the agents
 present at the current step, and builds the scene with :func:`fltp.model.scene_from_world`,
-the one preprocessing every producer uses. :class:`SceneExtractor` does this for many
-windows, in this process or in worker processes.
+the one preprocessing every producer uses, handing it SUMO's headings
+(:func:`frame_headings`) so the frame and ``rotate_angles`` do not depend on displacements.
+:class:`SceneExtractor` does this for many windows, in this process or in worker processes.
 """
 
 from __future__ import annotations

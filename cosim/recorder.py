@@ -310,15 +310,9 @@ class FleetRecorder:
 
     def _remember(self, agent: np.ndarray, step: np.ndarray, xy: np.ndarray) -> None:
         """Each track's last true position, for the jump test of the next batch."""
-        if agent.size == 0:
-            return
-        order = np.lexsort((step, agent))
-        a = agent[order]
-        last = np.ones(a.size, dtype=bool)
-        last[:-1] = a[1:] != a[:-1]
-        rows = order[last]
-        self._last_step[agent[rows]] = step[rows]
-        self._last_xy[agent[rows]] = xy[rows]
+        np.maximum.at(self._last_step, agent, step)
+        last = step == self._last_step[agent]  # the repeats of one (track, step) hold one position
+        self._last_xy[agent[last]] = xy[last]
 
     def _slots_of(self, active: list[EgoRecorder]) -> np.ndarray:
         if self._slots_cache[0] is not active or len(self._slots_cache[1]) != len(active):

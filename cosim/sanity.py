@@ -62,7 +62,7 @@ def find_jumps(
     Parameters
     ----------
     track, step : [K] int64 rows (any order; the same (track, step) may repeat, one per ego
-        that saw it, with the same position)
+        that saw it, with the same position), steps >= 0
     xy : [K, 2] true positions (m)
     bound : [T] speed bound (m/s) per track id
     last_step, last_xy : [T], [T, 2] each track's last observation before the batch
@@ -71,17 +71,18 @@ def find_jumps(
     """
     if track.size == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    order = np.lexsort((step, track))
+    # by track, then step; the repeats of one (track, step) are equal, 0 m apart, never a jump
+    order = np.argsort(track * (int(step.max()) + 1) + step)
     t, s, p = track[order], step[order], xy[order]
-    first = np.ones(t.size, dtype=bool)
-    first[1:] = (t[1:] != t[:-1]) | (s[1:] != s[:-1])
-    t, s, p = t[first], s[first], p[first]
     same = np.zeros(t.size, dtype=bool)
     same[1:] = t[1:] == t[:-1]
     prev_s = np.where(same, np.roll(s, 1), last_step[t])
     prev_p = np.where(same[:, None], np.roll(p, 1, axis=0), last_xy[t])
     gap = (s - prev_s) * STEP_LENGTH
-    dist = np.hypot(*(p - prev_p).T)
-    jump = (prev_s >= 0) & (dist > bound[t] * gap + JUMP_TOLERANCE)
-    by_step = np.argsort(s[jump], kind="stable")
-    return t[jump][by_step], s[jump][by_step]
+    d = p - prev_p
+    jump = (prev_s >= 0) & (d[:, 0] ** 2 + d[:, 1] ** 2 > (bound[t] * gap + JUMP_TOLERANCE) ** 2)
+    if not jump.any():
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    t, s = t[jump], s[jump]
+    by_step = np.argsort(s, kind="stable")
+    return t[by_step], s[by_step]

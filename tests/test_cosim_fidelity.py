@@ -232,3 +232,20 @@ def test_summary_counts_from_the_configs_begin(ns, tmp_path):
     summary = fleet.summary()
     assert summary["simulated_s"] == 12.0 and summary["begin_s"] == 57600.0
     assert summary["vehicles_drove"] == 4 and summary["egos"] == 2
+
+
+def test_frame_headings_fall_back_to_the_last_real_displacement():
+    from fltp.cosim.extract import Window, frame_headings
+    from fltp.model.scene import TOTAL_STEPS
+
+    t = np.arange(TOTAL_STEPS)
+    north_then_stop = np.stack([0.01 * (t % 2), np.minimum(t, 10) * 1.0], axis=1)  # jitter once stopped
+    parked = np.zeros((TOTAL_STEPS, 2))
+    west = np.stack([-1.0 * t, np.zeros(TOTAL_STEPS)], axis=1)
+    tracks = np.stack([north_then_stop, parked, west])
+    headings = np.full((3, TOTAL_STEPS), np.nan)
+    headings[2] = 0.25  # SUMO's angle wins over the displacement (west)
+    w = Window(ego="e", start_step=0, t0=0.0, agent_ids=("e", "p", "w"), types=np.zeros(3, np.int8),
+               tracks=tracks, observed=np.ones((3, TOTAL_STEPS), bool), headings=headings)
+    got = frame_headings(w)
+    assert got[0] == pytest.approx(math.pi / 2, abs=0.02) and math.isnan(got[1]) and got[2] == 0.25

@@ -7,9 +7,13 @@ both see the same machine load), it loads that state and simulates the same ``--
 
 * bare: ``simulationStep`` only;
 * recording: a fleet of ``--egos`` egos (context subscriptions for vehicles and persons,
-  numpy recording, window cutting), with the windows set aside.
+  numpy recording, window cutting), with the windows set aside;
+* the sensing alone, in two designs: ``context`` (what the fleet does: one context
+  subscription per ego and domain, their results read each step) and ``all_positions``
+  (every vehicle and person subscribed alone, all results read in one call per domain each
+  step, the egos' neighbours found in a numpy grid of cells as wide as the radius).
 
-The ratio of the medians is the recording overhead. The windows set aside are then turned
+The ratio of the medians to bare is each one's overhead. The windows set aside are then turned
 into scenes in this one process (scenes per second per core), and one more run shows the
 fleet as the FL loop uses it, extracting in ``--workers`` processes. Usage::
 
@@ -28,6 +32,7 @@ import time
 from concurrent.futures import Future
 from pathlib import Path
 
+import numpy as np
 import torch
 
 PREROLL_STEPS = 60  # after loading the state, so egos have full windows when timing starts
@@ -55,6 +60,80 @@ def bench_bare(scenario, seed: int, state: str, steps: int) -> dict:
     wall, cpu = _timed(run)
     drv.close()
     return {"wall_s": wall, "cpu_s": cpu, "vehicles": vehicles}
+
+
+def grid_neighbours(points: np.ndarray, centres: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """(centre row, point row) of every point within ``radius`` of a centre, through a grid
+    of ``radius``-wide cells (a centre's neighbours lie in its cell and the 8 around it)."""
+    wide = 1 << 32
+
+    def key(cells: np.ndarray) -> np.ndarray:
+        return cells[..., 0] * wide + cells[..., 1]
+
+    cell = np.floor(points / radius).astype(np.int64)
+    order = np.argsort(key(cell))
+    sorted_keys = key(cell)[order]
+    around = np.array([(dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)], dtype=np.int64)
+    probe = key(np.floor(centres / radius).astype(np.int64)[:, None, :] + around).ravel()  # [C * 9]
+    lo = np.searchsorted(sorted_keys, probe)
+    count = np.searchsorted(sorted_keys, probe, side="right") - lo
+    owner = np.repeat(np.repeat(np.arange(len(centres)), 9), count)
+    start = np.repeat(lo, count) + np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+    rows = order[start]
+    d = points[rows] - centres[owner]
+    inside = d[:, 0] ** 2 + d[:, 1] ** 2 <= radius * radius
+    return owner[inside], rows[inside]
+
+
+def bench_sensing(scenario, seed: int, state: str, egos: int, steps: int, radius: float, design: str) -> dict:
+    """The sensing alone (no recorder): ``context`` or ``all_positions`` (see the module doc)."""
+    import itertools
+    import operator
+
+    from fltp.cosim.driver import SumoDriver
+
+    drv = SumoDriver(scenario, seed=seed, extra_args=("--load-state", state))
+    drv.start()
+    sumo, tc = drv.sumo, drv.sumo.constants
+    for _ in range(PREROLL_STEPS):
+        drv.step()
+    variables = [tc.VAR_POSITION, tc.VAR_ANGLE]
+    cars = [v for v in sumo.vehicle.getIDList() if sumo.vehicle.getVehicleClass(v) == "passenger"][:egos]
+    if design == "context":
+        for ego in cars:
+            sumo.vehicle.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, radius, variables)
+            sumo.vehicle.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, radius, variables)
+    else:
+        for vid in sumo.vehicle.getIDList():
+            sumo.vehicle.subscribe(vid, variables)
+        for pid in sumo.person.getIDList():
+            sumo.person.subscribe(pid, variables)
+    get_pos, get_angle = operator.itemgetter(tc.VAR_POSITION), operator.itemgetter(tc.VAR_ANGLE)
+    seen = [0]
+
+    def run() -> None:
+        for _ in range(steps):
+            drv.step()
+            if design == "context":
+                results = [sumo.vehicle.getContextSubscriptionResults(e) for e in cars]
+                seen[0] += sum(map(len, results))
+                continue
+            for vid in sumo.simulation.getDepartedIDList():
+                sumo.vehicle.subscribe(vid, variables)
+            for pid in sumo.simulation.getDepartedPersonIDList():
+                sumo.person.subscribe(pid, variables)
+            vehicles, persons = sumo.vehicle.getAllSubscriptionResults(), sumo.person.getAllSubscriptionResults()
+            values = list(itertools.chain(vehicles.values(), persons.values()))
+            xy = np.fromiter(itertools.chain.from_iterable(map(get_pos, values)), np.float64, 2 * len(values))
+            np.fromiter(map(get_angle, values), np.float64, len(values))
+            xy = xy.reshape(-1, 2)
+            row = {vid: i for i, vid in enumerate(vehicles)}
+            centres = xy[[row[e] for e in cars if e in row]]
+            seen[0] += grid_neighbours(xy, centres, radius)[0].size
+
+    wall, cpu = _timed(run)
+    drv.close()
+    return {"wall_s": wall, "cpu_s": cpu, "rows_per_step": seen[0] / steps}
 
 
 def bench_fleet(
@@ -114,6 +193,16 @@ def bench_fleet(
             "parts_ms": {k: 1000 * v / steps for k, v in parts.items()}}
 
 
+def _cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--json", required=True, help="write the results here")
@@ -142,10 +231,12 @@ def main(argv: list[str] | None = None) -> int:
             for _ in range(args.warmup):
                 drv.step()
             drv.sumo.simulation.saveState(state)
-        bare, rec = [], []
+        bare, rec, context, all_positions = [], [], [], []
         for _ in range(args.rounds):
             bare.append(bench_bare(scenario, args.seed, state, args.steps))
             rec.append(bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, workers=0, collect=True, radius=args.radius))
+            context.append(bench_sensing(scenario, args.seed, state, args.egos, args.steps, args.radius, "context"))
+            all_positions.append(bench_sensing(scenario, args.seed, state, args.egos, args.steps, args.radius, "all_positions"))
         parts = bench_fleet(scen_dir, args.seed, state, args.egos, args.steps, 0, True, breakdown=True, radius=args.radius)["parts_ms"]
         full = None
         if args.workers > 0:
@@ -172,6 +263,16 @@ def main(argv: list[str] | None = None) -> int:
         "recording_overhead_ratio": med(rec, "wall_s") / med(bare, "wall_s"),
         "recording_overhead_ratio_cpu": med(rec, "cpu_s") / med(bare, "cpu_s"),
         "recording_overhead_ratios_per_round": [r["wall_s"] / b["wall_s"] for b, r in zip(bare, rec)],
+        "recording_overhead_ratio_of_minima": min(r["wall_s"] for r in rec) / min(b["wall_s"] for b in bare),
+        "sensing_overhead_ratio": {
+            "context": med(context, "wall_s") / med(bare, "wall_s"),
+            "all_positions": med(all_positions, "wall_s") / med(bare, "wall_s"),
+        },
+        "sensing_overhead_ratio_cpu": {
+            "context": med(context, "cpu_s") / med(bare, "cpu_s"),
+            "all_positions": med(all_positions, "cpu_s") / med(bare, "cpu_s"),
+        },
+        "sensing_rows_per_step": {"context": context[-1]["rows_per_step"], "all_positions": all_positions[-1]["rows_per_step"]},
         "recording_breakdown_cpu_ms_per_step": {
             "bare_sumo_step": 1000 * med(bare, "cpu_s") / n,
             "sumo_step_with_subscriptions": parts["sumo_step"],
@@ -190,6 +291,7 @@ def main(argv: list[str] | None = None) -> int:
         "mean_agents": sum(s.num_agents for s in scenes) / max(len(scenes), 1),
         "mean_lane_vectors": sum(s.num_lanes for s in scenes) / max(len(scenes), 1),
         "cpu_count": os.cpu_count(),
+        "cpu_model": _cpu_model(),
         "load_average_1min": os.getloadavg()[0],
         "note": (
             "bare and recording alternate from one saved SUMO state; ratios are of the medians (wall "
