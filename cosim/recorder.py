@@ -267,7 +267,6 @@ class FleetRecorder:
         jump_tracks, jump_steps = find_jumps(agent, step, xy, self._track_bound, self._last_step, self._last_xy)
         if jump_tracks.size:
             agent = self._split(agent, step, jump_tracks, jump_steps)
-        self._remember(agent, step, xy)
         otype = self._track_code[agent]
         if self.miss_rate > 0 or self.position_noise > 0:
             keep = np.ones(agent.size, dtype=bool)
@@ -299,6 +298,7 @@ class FleetRecorder:
             if self._track_of.get(vid) == was:  # later reads of the SUMO id join the new track
                 self._track_of[vid] = new
             self._track_code[new], self._track_bound[new] = self._track_code[t], self._track_bound[t]
+            self._last_step[new], self._last_xy[new] = self._last_step[t], self._last_xy[t]
             out[(agent == t) & (step >= s)] = new
             current[t] = new
             rec = self.egos.get(vid)
@@ -307,12 +307,6 @@ class FleetRecorder:
                 self._self_track[rec.slot] = new
             self.jumps += 1
         return out
-
-    def _remember(self, agent: np.ndarray, step: np.ndarray, xy: np.ndarray) -> None:
-        """Each track's last true position, for the jump test of the next batch."""
-        np.maximum.at(self._last_step, agent, step)
-        last = step == self._last_step[agent]  # the repeats of one (track, step) hold one position
-        self._last_xy[agent[last]] = xy[last]
 
     def _slots_of(self, active: list[EgoRecorder]) -> np.ndarray:
         if self._slots_cache[0] is not active or len(self._slots_cache[1]) != len(active):

@@ -57,32 +57,37 @@ def find_jumps(
 ) -> tuple[np.ndarray, np.ndarray]:
     """The jumps in a batch of rows: ``(track, step)`` of every observation that lies farther
     from the same track's previous observation than its speed bound allows over the steps
-    between them.
+    between them. Updates ``last_step`` and ``last_xy`` to each track's last row, for the
+    next batch.
 
     Parameters
     ----------
-    track, step : [K] int64 rows (any order; the same (track, step) may repeat, one per ego
-        that saw it, with the same position), steps >= 0
+    track, step : [K] int64 rows in step order; the same (track, step) may repeat (one per
+        ego that saw it) with the same position
     xy : [K, 2] true positions (m)
     bound : [T] speed bound (m/s) per track id
     last_step, last_xy : [T], [T, 2] each track's last observation before the batch
         (``last_step`` -1: none)
     Returns [J] track ids and [J] steps, ordered by step.
     """
-    if track.size == 0:
+    found_t: list[np.ndarray] = []
+    found_s: list[np.ndarray] = []
+    if step.size == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    # by track, then step; the repeats of one (track, step) are equal, 0 m apart, never a jump
-    order = np.argsort(track * (int(step.max()) + 1) + step)
-    t, s, p = track[order], step[order], xy[order]
-    same = np.zeros(t.size, dtype=bool)
-    same[1:] = t[1:] == t[:-1]
-    prev_s = np.where(same, np.roll(s, 1), last_step[t])
-    prev_p = np.where(same[:, None], np.roll(p, 1, axis=0), last_xy[t])
-    gap = (s - prev_s) * STEP_LENGTH
-    d = p - prev_p
-    jump = (prev_s >= 0) & (d[:, 0] ** 2 + d[:, 1] ** 2 > (bound[t] * gap + JUMP_TOLERANCE) ** 2)
-    if not jump.any():
+    # one step at a time: within a step a track's repeats agree, so no sort is needed
+    cuts = np.flatnonzero(np.diff(step)) + 1
+    for a, b in zip([0, *cuts.tolist()], [*cuts.tolist(), step.size]):
+        t, p, s = track[a:b], xy[a:b], int(step[a])
+        prev = last_step[t]
+        d = p - last_xy[t]
+        limit = bound[t] * ((s - prev) * STEP_LENGTH) + JUMP_TOLERANCE
+        jump = (prev >= 0) & (d[:, 0] ** 2 + d[:, 1] ** 2 > limit * limit)
+        if jump.any():
+            jumped = np.unique(t[jump])
+            found_t.append(jumped)
+            found_s.append(np.full(jumped.size, s, np.int64))
+        last_step[t] = s
+        last_xy[t] = p
+    if not found_t:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
-    t, s = t[jump], s[jump]
-    by_step = np.argsort(s, kind="stable")
-    return t[by_step], s[by_step]
+    return np.concatenate(found_t), np.concatenate(found_s)

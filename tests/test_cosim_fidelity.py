@@ -91,26 +91,30 @@ def test_stopped_ego_keeps_its_heading_in_the_scene_frame(ns):
 
 def test_find_jumps_on_synthetic_rows():
     # track 0: a car at 10 m/s that jumps 20 m at step 5; track 1: a pedestrian at 1.2 m/s;
-    # every row twice (two egos saw it), shuffled
+    # every row twice (two egos saw it), in step order
     steps = np.arange(10)
     car = np.stack([steps * 1.0 + np.where(steps >= 5, 20.0, 0.0), np.zeros(10)], axis=1)
     walker = np.stack([np.zeros(10), steps * 0.12], axis=1)
-    track = np.concatenate([np.zeros(10, np.int64), np.ones(10, np.int64)] * 2)
-    step = np.concatenate([steps, steps] * 2)
-    xy = np.concatenate([car, walker] * 2)
-    order = np.random.default_rng(0).permutation(track.size)
+    rows = sorted((s, t, e) for s in range(10) for t in (0, 1) for e in (0, 1))
+    step = np.array([r[0] for r in rows])
+    track = np.array([r[1] for r in rows])
+    xy = np.where(track[:, None] == 0, car[step], walker[step])
     bound = np.array([70.0, 10.0])
-    none_before = np.full(2, -1, np.int64), np.zeros((2, 2))
-    t, s = find_jumps(track[order], step[order], xy[order], bound, *none_before)
+
+    def fresh():
+        return np.full(2, -1, np.int64), np.zeros((2, 2))
+
+    last_step, last_xy = fresh()
+    t, s = find_jumps(track, step, xy, bound, last_step, last_xy)
     assert t.tolist() == [0] and s.tolist() == [5]
+    assert last_step.tolist() == [9, 9] and last_xy.tolist() == [[29.0, 0.0], [0.0, 9 * 0.12]]
+    # the previous batch's last position counts: 11 m in 0.1 s
+    t, s = find_jumps(np.array([0]), np.array([10]), np.array([[40.0, 0]]), bound, last_step, last_xy)
+    assert t.tolist() == [0] and s.tolist() == [10]
     # a pedestrian stepping 1.5 m in 0.1 s jumped; 15 m over 3 steps unseen is a car driving
-    t, s = find_jumps(np.array([1, 1, 0, 0]), np.array([0, 1, 0, 3]),
-                      np.array([[0, 0], [1.5, 0], [0, 0], [15, 0]], float), bound, *none_before)
+    t, s = find_jumps(np.array([0, 1, 1, 0]), np.array([0, 0, 1, 3]),
+                      np.array([[0, 0], [0, 0], [1.5, 0], [15, 0]], float), bound, *fresh())
     assert t.tolist() == [1] and s.tolist() == [1]
-    # the previous batch's last position counts
-    t, s = find_jumps(np.array([0]), np.array([11]), np.array([[40.0, 0]]), bound,
-                      np.array([10, -1]), np.array([[29.0, 0], [0, 0]]))
-    assert t.tolist() == [0] and s.tolist() == [11]
 
 
 def test_a_jump_splits_the_track_and_is_counted(cross, tmp_path):  # noqa: F811
