@@ -15,11 +15,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "simulate",
         help="run a SUMO scenario with an ego fleet and write one dataset per ego",
-        description="Run a SUMO scenario; every equipped vehicle records the agents around it into "
-        "its own dataset (scene shards + raw tracks) under --out. --egos N keeps N equipped vehicles "
-        "driving at once: when one leaves the network another takes its place, so a run records many "
-        "more than N egos (the summary counts those without a scene). SUMO's messages go to "
-        "OUT/sumo.log, and the outputs the scenario's .sumocfg asks for are written into OUT.",
+        description="Run a SUMO scenario; every equipped vehicle records the agents around it into\n"
+        "its own dataset (scene shards + raw tracks) under --out.\n\n"
+        "--egos N keeps N equipped vehicles driving at once: when one leaves the network\n"
+        "another takes its place, so a run records many more than N egos (the summary\n"
+        "counts those that saw no scene). SUMO's messages go to OUT/sumo.log, and the\n"
+        "outputs the scenario's .sumocfg asks for are written into OUT.",
         epilog="examples:\n  fltp simulate grid --egos 20 --duration 300 --out runs/grid\n"
         "  fltp simulate my.sumocfg --penetration 0.1 --duration 600 --out runs/mine",
         formatter_class=argparse.RawDescriptionHelpFormatter,
