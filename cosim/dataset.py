@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import re
+import warnings
 import zlib
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -27,10 +28,16 @@ from ..model.scene import Scene, SceneBatch, collate
 from ..model.scene_io import atomic_path, atomic_write_text, load_batch, load_scenes, save_scenes
 from .schema import OBJECT_TYPES, CosimError
 
-DATASET_FORMAT: Final = "fltp-cosim-dataset-v1"
-FLEET_FORMAT: Final = "fltp-cosim-fleet-v1"
+#: v2: positions are SUMO's own (front bumper), headings SUMO's angle, tracks split at jumps
+DATASET_FORMAT: Final = "fltp-cosim-dataset-v2"
+FLEET_FORMAT: Final = "fltp-cosim-fleet-v2"
+_OLD_FORMATS: Final = ("fltp-cosim-dataset-v1", "fltp-cosim-fleet-v1")
 MANIFEST: Final = "dataset.json"
 FLEET_MANIFEST: Final = "fleet.json"
+
+
+class RecordingWarning(UserWarning):
+    """Part of a recording cannot be read; the message names the folder."""
 
 
 def ego_folder_name(ego: str) -> str:
@@ -179,8 +186,7 @@ class LocalDataset:
             raise CosimError(f"{root}: not a recorded dataset (no {MANIFEST})") from None
         except (OSError, json.JSONDecodeError) as exc:
             raise CosimError(f"{path}: unreadable manifest ({exc})") from exc
-        if data.get("format") != DATASET_FORMAT:
-            raise CosimError(f"{path}: field 'format' is {data.get('format')!r}, expected {DATASET_FORMAT!r}")
+        _check_format(path, data, DATASET_FORMAT)
         ds = cls(data["ego"], data["source"], root, joined_at=data.get("joined_at", 0.0), scenario=data.get("scenario", ""))
         ds.left_at = data.get("left_at")
         ds.available = bool(data.get("available", False))
@@ -189,6 +195,17 @@ class LocalDataset:
         ds._track_parts = list(data["tracks"])
         ds._num_flushed = int(sum(s["count"] for s in ds._shards))
         return ds
+
+
+def _check_format(path: Path, data: Mapping[str, Any], expected: str) -> None:
+    found = data.get("format")
+    if found in _OLD_FORMATS:
+        raise CosimError(
+            f"{path}: recorded by an older fltp (format {found!r}: scene frames from displacements, "
+            f"unfiltered jumps); re-simulate with `fltp simulate`"
+        )
+    if found != expected:
+        raise CosimError(f"{path}: field 'format' is {found!r}, expected {expected!r}")
 
 
 def _write_parquet(path: Path, parts: list[dict[str, np.ndarray]]) -> None:
@@ -224,7 +241,8 @@ def open_recording(root: str | Path) -> dict[str, LocalDataset]:
     """A recorded folder (``fltp simulate --out DIR``) as clients: ego id -> dataset.
 
     Ego folders are found through ``fleet.json``, or by their manifests when it is missing
-    (a crash before the first fleet manifest).
+    (a crash before the first fleet manifest). A folder without ``dataset.json`` (an ego
+    whose first write did not finish) is skipped with a :class:`RecordingWarning` naming it.
     """
     root = Path(root)
     if not root.is_dir():
@@ -236,15 +254,23 @@ def open_recording(root: str | Path) -> dict[str, LocalDataset]:
             data = json.loads(fleet.read_text())
         except (OSError, json.JSONDecodeError) as exc:
             raise CosimError(f"{fleet}: unreadable fleet manifest ({exc})") from exc
-        if data.get("format") != FLEET_FORMAT:
-            raise CosimError(f"{fleet}: field 'format' is {data.get('format')!r}, expected {FLEET_FORMAT!r}")
+        _check_format(fleet, data, FLEET_FORMAT)
         folders = [root / name for name in data.get("egos", {}).values() if name]
-        folders = [f for f in folders if (f / MANIFEST).is_file()]
         # egos that joined after the last fleet manifest
         known = set(folders)
         folders += [p.parent for p in sorted(root.glob(f"*/{MANIFEST}")) if p.parent not in known]
     else:
         folders = [p.parent for p in sorted(root.glob(f"*/{MANIFEST}"))]
+    listed = set(folders)
+    for folder in [*folders, *sorted(p for p in root.iterdir() if p.is_dir() and p not in listed)]:
+        if not (folder / MANIFEST).is_file():
+            warnings.warn(
+                f"{folder}: no {MANIFEST}, so this ego folder is skipped (its first write did not finish; "
+                f"re-simulate to include it)",
+                RecordingWarning,
+                stacklevel=2,
+            )
+    folders = [f for f in folders if (f / MANIFEST).is_file()]
     if not folders:
         raise CosimError(f"{root}: holds no recorded datasets (no */{MANIFEST})")
     out = {}
