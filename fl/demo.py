@@ -19,13 +19,16 @@ from .recipe import FAST_TRAINING, SMALL_MODEL
 
 log = logging.getLogger(__name__)
 
-#: the small defaults: a few minutes on 2 CPU cores
+#: sized to finish in about 7 minutes on 2 CPU cores after set-up (docs/benchmarks.md)
 DEMO_DEFAULTS: dict[str, Any] = {
-    "scenario": "grid", "egos": 10, "duration": 150.0, "stride": 2.0, "rounds": 20, "seed": 0,
+    "scenario": "grid", "egos": 20, "duration": 300.0, "stride": 1.0, "rounds": 15, "seed": 0,
 }
-DEMO_FL = {**FAST_TRAINING, "f1": 0.2, "f2": 0.3, "epochs": 2, "eval_every": 2}
+#: two egos train per round for E = 4 epochs: with a budget of minutes, FedAvg progresses by
+#: the local steps of a round, so few clients over many rounds learn more than many over few
+DEMO_FL = {**FAST_TRAINING, "f1": 0.06, "f2": 0.15, "epochs": 4, "eval_every": 3}
 DEMO_RUNS = (
     ("Constant velocity", {}, "constant_velocity"),
+    ("Centralised", {"rounds": 3, "epochs": 1, "eval_every": 1}, "centralised"),
     ("FLTP", {"strategy": "fltp"}, ""),
     ("ALFLTP-AU", {"strategy": "alfltp", "strategy_params": {"metric": "au"}}, ""),
     ("ALFLTP-NLL", {"strategy": "alfltp", "strategy_params": {"metric": "nll"}}, ""),
@@ -42,16 +45,16 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--out", required=True, help="folder for the recording, the runs and the report")
     p.add_argument("--scenario", default=DEMO_DEFAULTS["scenario"], help="shipped scenario (default grid)")
-    p.add_argument("--egos", type=int, default=DEMO_DEFAULTS["egos"], help="equipped vehicles (default 10)")
-    p.add_argument("--duration", type=float, default=DEMO_DEFAULTS["duration"], help="simulated seconds (default 150)")
-    p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 20)")
+    p.add_argument("--egos", type=int, default=DEMO_DEFAULTS["egos"], help="egos driving at any time (default 20)")
+    p.add_argument("--duration", type=float, default=DEMO_DEFAULTS["duration"], help="simulated seconds (default 300)")
+    p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 15)")
     p.add_argument("--seed", type=int, default=DEMO_DEFAULTS["seed"])
     p.add_argument("--device", default="cpu")
     p.set_defaults(func=_demo)
 
 
-def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: float = 150.0, rounds: int = 20,
-             seed: int = 0, device: str = "cpu", stride: float = 2.0, progress: bool = True) -> Path:
+def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: float = 300.0, rounds: int = 15,
+             seed: int = 0, device: str = "cpu", stride: float = 1.0, progress: bool = True) -> Path:
     """Record, train every strategy, report; returns the report's path. Resumable: a
     finished recording or run is kept and skipped when run again."""
     from .experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
@@ -69,7 +72,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 10, duration: 
             "name": label, "baseline": baseline,
             "data": data,
             "model": dict(SMALL_MODEL),
-            "fl": {**DEMO_FL, **fl_table, "rounds": rounds, "seed": seed, "device": device, "progress": progress},
+            "fl": {**DEMO_FL, "rounds": rounds, **fl_table, "seed": seed, "device": device, "progress": progress},
         }
         config = config_from_dict(doc, where="demo")
         done = is_run_dir(run_dir)

@@ -94,10 +94,21 @@ def read_rounds(run_dir: str | os.PathLike[str]):
     return df
 
 
+def cpu_model() -> str:
+    """The CPU's model name (speeds differ by CPU kind, so results record it)."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
 def package_versions() -> dict[str, str]:
     from importlib.metadata import PackageNotFoundError, version
 
-    out = {"python": sys.version.split()[0], "platform": platform.platform()}
+    out = {"python": sys.version.split()[0], "platform": platform.platform(), "cpu": cpu_model()}
     for name in ("fltp", "torch", "numpy", "pandas", "libsumo", "flwr"):
         try:
             out[name] = version(name)

@@ -193,16 +193,6 @@ def bench_fleet(
             "parts_ms": {k: 1000 * v / steps for k, v in parts.items()}}
 
 
-def _cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return "unknown"
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--json", required=True, help="write the results here")
@@ -221,6 +211,7 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.cosim.driver import SumoDriver
     from fltp.cosim.extract import windows_to_scenes
     from fltp.cosim.fleet import lane_map_for
+    from fltp.fl.run_dir import cpu_model
     from fltp.scenarios.generate import generate
 
     with tempfile.TemporaryDirectory(prefix="fltp-bench-") as tmp:
@@ -291,7 +282,7 @@ def main(argv: list[str] | None = None) -> int:
         "mean_agents": sum(s.num_agents for s in scenes) / max(len(scenes), 1),
         "mean_lane_vectors": sum(s.num_lanes for s in scenes) / max(len(scenes), 1),
         "cpu_count": os.cpu_count(),
-        "cpu_model": _cpu_model(),
+        "cpu_model": cpu_model(),
         "load_average_1min": os.getloadavg()[0],
         "note": (
             "bare and recording alternate from one saved SUMO state; ratios are of the medians (wall "

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import sys
 import tempfile
 import time
@@ -27,16 +26,6 @@ from pathlib import Path
 import torch
 
 METRICS = ("min_ade", "min_fde", "mr", "brier_min_fde")
-
-
-def _cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -62,6 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl.demo import record_fleet
     from fltp.fl.experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
     from fltp.fl.recipe import FAST_TRAINING, SMALL_MODEL
+    from fltp.fl.run_dir import cpu_model
 
     with tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
@@ -111,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
         "fl": {"rounds": args.rounds, "epochs": args.epochs, "f1": args.f1, "central_rounds": args.central_rounds,
                "central_epochs": args.central_epochs, **FAST_TRAINING},
         "model": SMALL_MODEL,
-        "cpu": _cpu_model(),
+        "cpu": cpu_model(),
         "torch_threads": torch.get_num_threads(),
         "torch": torch.__version__,
     }
