@@ -71,6 +71,10 @@ def _simulate(args: argparse.Namespace) -> int:
         schedule=not args.no_schedule,
     )
     quiet = bool(getattr(args, "quiet", False) or args.simulate_quiet)
+    out = Path(args.out)
+    if out.exists() and (not out.is_dir() or any(out.iterdir())):
+        raise CosimError(f"{out}: exists and is not an empty folder; a recording needs a new or empty "
+                         "--out (choose another, or delete this one to record it again)")
     with Fleet(config, out=args.out) as fleet:
         total = int(round(args.duration / STEP_LENGTH))
         with tqdm(total=total, unit="step", disable=quiet, desc=f"simulate {fleet.scenario.name}") as bar:

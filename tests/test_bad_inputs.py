@@ -128,6 +128,15 @@ def test_a_broken_fleet_manifest(tmp_path, capsys):
 # ---------------------------------------------------------------- output folders
 
 
+def test_simulate_into_an_existing_recording_touches_nothing(tmp_path, capsys):
+    rec = tmp_path / "rec"
+    (rec / "veh1").mkdir(parents=True)
+    (rec / "fleet.json").write_text("{}")
+    (rec / "veh1" / "dataset.json").write_text("{}")
+    refused(tmp_path, capsys, ["simulate", "grid", "--egos", "2", "--duration", "5", "--out", str(rec)],
+            str(rec), "not an empty folder")
+
+
 def test_out_on_a_users_folder_touches_nothing(tmp_path, capsys):
     mine = tmp_path / "mine"
     mine.mkdir()

@@ -11,9 +11,9 @@ def test_demo_finishes_with_every_strategy_in_the_report(tmp_path):
     summary = pd.read_csv(tmp_path / "demo" / "summary.csv")
     labels = [label for label, _, _ in DEMO_RUNS]
     assert sorted(summary["model"]) == sorted(labels)
-    trained = summary[summary["model"] != "Constant velocity"]
-    assert (trained["round"] == 2).all() and summary["min_fde"].notna().all()
-    assert summary.set_index("model").loc["Constant velocity", "round"] == 0
+    rounds = summary.set_index("model")["round"]
+    assert rounds.drop(["Constant velocity", "Centralised"]).eq(2).all() and summary["min_fde"].notna().all()
+    assert rounds["Constant velocity"] == 0 and rounds["Centralised"] == 3  # its own 3 epochs
     assert "### Against constant velocity" in text
     for label in labels:
         assert f"**{label}**" in text
@@ -21,7 +21,8 @@ def test_demo_finishes_with_every_strategy_in_the_report(tmp_path):
         assert (tmp_path / "demo" / "plots" / name).stat().st_size > 2_000, name
     # every run directory is complete and holds its own report
     for run in (tmp_path / "demo" / "runs").iterdir():
-        for name in ("config.toml", "manifest.json", "rounds.csv", "report.md", "checkpoints/last.pt"):
+        trained = run.name != "constant-velocity"  # it trains nothing, so it has no checkpoint
+        for name in ("config.toml", "manifest.json", "rounds.csv", "report.md", *(["checkpoints/last.pt"] * trained)):
             assert (run / name).exists(), f"{run.name}/{name}"
     # running it again reuses the recording and the finished runs
     again = run_demo(tmp_path / "demo", egos=6, duration=70.0, rounds=2, progress=False)
