@@ -99,9 +99,11 @@ def record_fleet(recording: Path, scenario: str, egos: int, duration: float, str
 
     fleet_file = recording / "fleet.json"
     if fleet_file.exists():
-        if not json.loads(fleet_file.read_text()).get("finished"):
-            raise ValueError(f"{recording}: an unfinished recording (its simulation was interrupted); "
-                             "delete the folder to record it again")
+        fleet = json.loads(fleet_file.read_text())
+        simulated = float(fleet.get("summary", {}).get("simulated_s", 0.0))
+        if not (fleet.get("finished") or simulated >= duration - 1e-6):
+            raise ValueError(f"{recording}: a recording of {simulated:g} s, not {duration:g} s (its simulation was "
+                             "interrupted, or it was made with another --duration); delete the folder to record it again")
     else:
         cfg = FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride)
         with Fleet(cfg, out=recording) as fleet:
