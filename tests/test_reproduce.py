@@ -44,13 +44,13 @@ def test_argoverse_whole_path(tmp_path, capsys):
     assert rounds["round"].tolist() == [0, 1, 2]
     assert rounds.loc[1, "num_available"] == 4
     summary = pd.read_csv(out / "summary.csv")
-    assert summary["model"].tolist() == ["FLTP"]
+    assert summary["model"].tolist() == ["FLTP", "Constant velocity (round-0 reference)"]
     assert "FLTP" in (out / "report.md").read_text()
     # a second experiment adds to the same report, with the paper's FLTP-vs-client-0 figure
     client0 = [a if a != "fltp" else "client0" for a in args]
     assert main(client0 + SMALL) == 0
     summary = pd.read_csv(out / "summary.csv")
-    assert summary["model"].tolist() == ["FLTP", "Client 0 w/o FL"]
+    assert summary["model"].tolist() == ["FLTP", "Client 0 w/o FL", "Constant velocity (round-0 reference)"]
     assert summary["paper_min_fde"].isna().all()  # the paper has no round-2 numbers to set beside these
     assert (out / "plots" / "figure_1.png").stat().st_size > 2_000
     assert "figure_1.png" in (out / "report.md").read_text()

@@ -112,7 +112,7 @@ def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
                 "epochs": int(u.epochs),
                 "batch-size": int(u.batch_size),
                 "lr": float(u.lr),
-                "epoch-lrs": [u.epoch_lr(e) for e in range(u.epochs)],
+                "epoch-lrs": [float(r) for r in u.epoch_lrs],
                 "output-lr-scale": float(u.output_lr_scale),
                 "weight-decay": float(u.weight_decay),
                 "betas": [float(b) for b in u.betas],
