@@ -19,16 +19,16 @@ from .recipe import FAST_TRAINING, SMALL_MODEL
 
 log = logging.getLogger(__name__)
 
-#: sized to finish in about 7 minutes on 2 CPU cores after set-up (docs/benchmarks.md)
+#: sized to finish in about 8 minutes on 2 CPU cores after set-up (docs/benchmarks.md)
 DEMO_DEFAULTS: dict[str, Any] = {
-    "scenario": "grid", "egos": 20, "duration": 300.0, "stride": 1.0, "rounds": 12, "seed": 0,
+    "scenario": "grid", "egos": 20, "duration": 300.0, "stride": 1.0, "rounds": 6, "seed": 0,
 }
 #: two egos train per round for E = 4 epochs: with a budget of minutes, FedAvg progresses by
 #: the local steps of a round, so few clients over many rounds learn more than many over few
-DEMO_FL = {**FAST_TRAINING, "f1": 0.06, "f2": 0.15, "epochs": 4, "eval_every": 3}
+DEMO_FL = {**FAST_TRAINING, "f1": 0.06, "f2": 0.15, "epochs": 4, "eval_every": 2}
 DEMO_RUNS = (
     ("Constant velocity", {}, "constant_velocity"),
-    ("Centralised", {"rounds": 4, "epochs": 1, "eval_every": 1}, "centralised"),
+    ("Centralised", {"rounds": 6, "epochs": 1, "eval_every": 1}, "centralised"),
     ("FLTP", {"strategy": "fltp"}, ""),
     ("ALFLTP-AU", {"strategy": "alfltp", "strategy_params": {"metric": "au"}}, ""),
     ("ALFLTP-NLL", {"strategy": "alfltp", "strategy_params": {"metric": "nll"}}, ""),
@@ -47,13 +47,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--scenario", default=DEMO_DEFAULTS["scenario"], help="shipped scenario (default grid)")
     p.add_argument("--egos", type=int, default=DEMO_DEFAULTS["egos"], help="egos driving at any time (default 20)")
     p.add_argument("--duration", type=float, default=DEMO_DEFAULTS["duration"], help="simulated seconds (default 300)")
-    p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 12)")
+    p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 6)")
     p.add_argument("--seed", type=int, default=DEMO_DEFAULTS["seed"])
     p.add_argument("--device", default="cpu")
     p.set_defaults(func=_demo)
 
 
-def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: float = 300.0, rounds: int = 12,
+def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: float = 300.0, rounds: int = 6,
              seed: int = 0, device: str = "cpu", stride: float = 1.0, progress: bool = True) -> Path:
     """Record, train every strategy, report; returns the report's path. Resumable: a
     finished recording or run is kept and skipped when run again."""

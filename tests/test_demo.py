@@ -13,7 +13,7 @@ def test_demo_finishes_with_every_strategy_in_the_report(tmp_path):
     assert sorted(summary["model"]) == sorted(labels)
     rounds = summary.set_index("model")["round"]
     assert rounds.drop(["Constant velocity", "Centralised"]).eq(2).all() and summary["min_fde"].notna().all()
-    assert rounds["Constant velocity"] == 0 and rounds["Centralised"] == 4  # its own 4 epochs
+    assert rounds["Constant velocity"] == 0 and rounds["Centralised"] == 6  # its own 6 epochs
     assert "### Against constant velocity" in text
     for label in labels:
         assert f"**{label}**" in text
