@@ -25,7 +25,7 @@ from fltp.model import ConstantVelocity
 from .clients import ClientData, PooledClient
 from .config import FederatedConfig
 from .local_update import evaluate
-from .run_dir import package_versions, write_manifest, write_rounds
+from .run_dir import RUN_FORMAT, package_versions, write_manifest, write_rounds
 from .server import REFERENCE_METRICS, ModelFactory, RunResult, Validation, run_federated
 
 POOLED_ID = "centralised"
@@ -73,7 +73,7 @@ def run_constant_velocity(
     row = {"round": 0, "strategy": "constant_velocity", **{f"val_{k}": v for k, v in metrics.items()},
            **{f"cv_{k}": v for k, v in metrics.items()}}
     write_manifest(run_dir, {
-        "format": "fltp-fl-run-v1",
+        "format": RUN_FORMAT,
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
         "config": config.to_dict(),
         "strategy": {"name": "constant_velocity", "class": ConstantVelocity.__name__, "params": {}},

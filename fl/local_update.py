@@ -144,10 +144,10 @@ def make_optimizer(model: nn.Module, config: LocalUpdateConfig) -> torch.optim.A
     prefix = getattr(model, "REGRESSION_OUTPUT", None)
     groups = []
     for g in parameter_groups(model, config.weight_decay):
+        by_name = dict(zip(g["names"], g["params"]))
         fast = {n for n in g["names"] if prefix and config.output_lr_scale != 1.0 and n.startswith(prefix + ".")}
         for names, scale in (([n for n in g["names"] if n not in fast], 1.0), (sorted(fast), config.output_lr_scale)):
             if names:
-                by_name = dict(zip(g["names"], g["params"]))
                 groups.append({"params": [by_name[n] for n in names], "weight_decay": g["weight_decay"],
                                "lr": config.lr * scale, "lr_scale": scale})
     return torch.optim.AdamW(groups, lr=config.lr, betas=config.betas, eps=config.eps, weight_decay=config.weight_decay)

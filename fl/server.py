@@ -41,6 +41,7 @@ from .local_update import batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
 from .rng import client_seed, derive_seed, global_rng_state, round_rng, set_global_rng_state
 from .run_dir import (
+    RUN_FORMAT,
     RunDirError,
     checkpoint_path,
     load_checkpoint,
@@ -392,7 +393,7 @@ def run_federated(
             log.info("resuming %s after round %d", run_dir, resumed_from)
         else:
             manifest = {
-                "format": "fltp-fl-run-v1",
+                "format": RUN_FORMAT,
                 "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
                 "config": config.to_dict(),
                 "strategy": {"name": server.strategy.name, "class": type(server.strategy).__name__, "params": server.strategy.params()},
