@@ -39,6 +39,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--target", choices=TARGET_POLICIES, default="interesting", help="target agent policy")
     p.add_argument("--no-persons", action="store_true", help="do not record pedestrians")
     p.add_argument("--no-schedule", action="store_true", help="ignore the scenario's drift schedule")
+    p.add_argument("--schedule-strength", type=float, default=1.0, metavar="S",
+                   help="scale the schedule's changes: 1 as written (default), 0.5 halfway, 0 none")
     p.add_argument("--workers", type=int, default=0, help="scene extraction processes (default 0: in process)")
     p.add_argument("--flush-every", type=float, default=60.0, help="simulated seconds between writes (default 60)")
     p.add_argument("--quiet", dest="simulate_quiet", action="store_true", help="no progress bar")
@@ -69,6 +71,7 @@ def _simulate(args: argparse.Namespace) -> int:
         target=TargetConfig(policy=args.target),
         workers=args.workers,
         schedule=not args.no_schedule,
+        schedule_strength=args.schedule_strength,
     )
     quiet = bool(getattr(args, "quiet", False) or args.simulate_quiet)
     out = Path(args.out)

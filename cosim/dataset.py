@@ -278,3 +278,16 @@ def open_recording(root: str | Path) -> dict[str, LocalDataset]:
         ds = LocalDataset.open(folder)
         out[ds.id] = ds
     return out
+
+
+def recording_fingerprint(root: str | Path) -> str:
+    """A short hash of a recording's ego manifests (ids, sizes, shards): two folders with
+    the same fingerprint hold the same datasets."""
+    import hashlib
+
+    root = Path(root)
+    h = hashlib.sha256()
+    for path in sorted(root.glob(f"*/{MANIFEST}")):
+        h.update(f"{path.parent.name}\x1f".encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()[:16]

@@ -105,7 +105,8 @@ class Fleet:
             sumo = self.driver.sumo
             cfg = self.config
             self._schedule = DriftSchedule(
-                self.scenario.schedule if cfg.schedule else (), seed=cfg.seed, where=str(self.scenario.folder or self.scenario.sumocfg)
+                self.scenario.schedule if cfg.schedule and cfg.schedule_strength > 0 else (), seed=cfg.seed,
+                strength=cfg.schedule_strength, where=str(self.scenario.folder or self.scenario.sumocfg)
             )
             self._schedule.check(sumo, self.scenario.route_files)
             self._recorder = FleetRecorder(
@@ -404,3 +405,27 @@ def _cyclic_gc_paused() -> Iterator[None]:
     finally:
         if was_enabled:
             gc.enable()
+
+
+def record_fleet(out: str | Path, config: FleetConfig, duration: float, progress: bool = True) -> Path:
+    """Simulate ``duration`` seconds of ``config`` into the recording folder ``out``, or keep
+    ``out`` when it already holds that recording (a finished one, or one of that length).
+    A recording cut short, or of another length, is refused with the fix."""
+    import json
+
+    from tqdm.auto import tqdm
+
+    out = Path(out)
+    fleet_file = out / "fleet.json"
+    if fleet_file.exists():
+        fleet = json.loads(fleet_file.read_text())
+        simulated = float(fleet.get("summary", {}).get("simulated_s", 0.0))
+        if not (fleet.get("finished") or simulated >= duration - 1e-6):
+            raise CosimError(f"{out}: a recording of {simulated:g} s, not {duration:g} s (its simulation was "
+                             "interrupted, or it was made for another duration); delete the folder to record it again")
+        return out
+    bar = tqdm(total=round(duration / STEP_LENGTH), unit="step", desc=f"simulate {Path(config.scenario).name}",
+               disable=not progress, leave=False)
+    with Fleet(config, out=out) as fleet, bar:
+        fleet.run(duration, progress=bar.update)
+    return out

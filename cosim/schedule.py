@@ -4,6 +4,12 @@ Demand level (``scale``), driver parameters of a vehicle type (``vtype``: sigma,
 speedFactor, ...), the type mix and car-following model of new departures (``retype``), the
 route mix (``reroute``) and incidents (``close_lane``/``open_lane``, ``slow_lane``) change at
 the given SUMO times, so each client's data drifts. Draws use their own seeded generator.
+
+``strength`` scales every event between "no change" (0) and the scenario's own (1): a
+demand scale ``v`` becomes ``1 + s (v - 1)``, a driver parameter or a lane's slowed speed
+moves the share ``s`` of the way from the value it had before the schedule touched it, and
+retype and reroute shares are multiplied by ``s`` (at most 1). A lane closure cannot be
+scaled: it happens for any ``s > 0``.
 """
 
 from __future__ import annotations
@@ -48,9 +54,11 @@ class DriftSchedule:
     """Applies events as simulated time passes; call :meth:`check` once after start and
     :meth:`apply` after every step."""
 
-    def __init__(self, events: Sequence[ScheduleEvent], seed: int, where: str = "schedule") -> None:
+    def __init__(self, events: Sequence[ScheduleEvent], seed: int, where: str = "schedule", strength: float = 1.0) -> None:
         self.events = sorted(events, key=lambda e: e.at)
         self.where = where
+        self.strength = float(strength)
+        self._vtype_base: dict[tuple[str, str], float] = {}  # (type, key) -> value before the schedule
         self.rng = np.random.default_rng([int(seed), 0x5EED])
         self._next = 0
         self._rules: list[_Rule] = []
@@ -107,18 +115,27 @@ class DriftSchedule:
                         except Exception:  # noqa: BLE001 - unreachable targets keep the old route
                             pass
 
+    def _toward(self, base: float, value: float) -> float:
+        """``value`` at strength 1 exactly (recordings stay bit-identical), else scaled from ``base``."""
+        return value if self.strength == 1.0 else base + self.strength * (value - base)
+
     def _fire(self, sumo: Any, ev: ScheduleEvent, time: float) -> None:
         p = ev.params
+        share = min(1.0, self.strength * float(p.get("share", 0.0)))
         if ev.action == "scale":
-            sumo.simulation.setScale(float(p["value"]))
+            sumo.simulation.setScale(max(0.0, self._toward(1.0, float(p["value"]))))
         elif ev.action == "vtype":
             for key, value in p.items():
                 if key != "type":
-                    getattr(sumo.vehicletype, _VTYPE_SETTERS[key])(p["type"], float(value))
+                    setter = _VTYPE_SETTERS[key]
+                    base = self._vtype_base.setdefault(
+                        (p["type"], key), float(getattr(sumo.vehicletype, "g" + setter[1:])(p["type"]))
+                    )
+                    getattr(sumo.vehicletype, setter)(p["type"], self._toward(base, float(value)))
         elif ev.action == "retype":
-            self._rules.append(_Rule("retype", float(p["share"]), p.get("until"), to=p["to"], source=p.get("from")))
+            self._rules.append(_Rule("retype", share, p.get("until"), to=p["to"], source=p.get("from")))
         elif ev.action == "reroute":
-            self._rules.append(_Rule("reroute", float(p["share"]), p.get("until"), edges=tuple(p["edges"])))
+            self._rules.append(_Rule("reroute", share, p.get("until"), edges=tuple(p["edges"])))
         elif ev.action == "close_lane":
             lane = p["lane"]
             if lane not in self._closed:
@@ -129,8 +146,8 @@ class DriftSchedule:
                 self._reopen.sort()
         elif ev.action == "slow_lane":
             lane = p["lane"]
-            self._slowed.setdefault(lane, float(sumo.lane.getMaxSpeed(lane)))
-            sumo.lane.setMaxSpeed(lane, float(p["speed"]))
+            base = self._slowed.setdefault(lane, float(sumo.lane.getMaxSpeed(lane)))
+            sumo.lane.setMaxSpeed(lane, self._toward(base, float(p["speed"])))
             if "until" in p:
                 self._reopen.append((float(p["until"]), lane))
                 self._reopen.sort()

@@ -123,6 +123,9 @@ class FleetConfig:
     time_to_teleport: float = 300.0
     #: run the scenario's drift schedule
     schedule: bool = True
+    #: how strongly the schedule's events act: 1 = as the scenario states them, 0.5 = each
+    #: change halfway from the value before it, 0 = no drift (see DriftSchedule)
+    schedule_strength: float = 1.0
     #: show SUMO's warnings (off: they are many and slow a big run down)
     sumo_warnings: bool = False
 
@@ -145,6 +148,10 @@ class FleetConfig:
             raise CosimError(f"option 'position_noise' = {self.position_noise!r}: must be >= 0 m")
         if not 0.0 <= self.miss_rate < 1.0:
             raise CosimError(f"option 'miss_rate' = {self.miss_rate!r}: must be in [0, 1)")
+        if isinstance(self.schedule_strength, bool) or not isinstance(self.schedule_strength, (int, float)) \
+                or not math.isfinite(self.schedule_strength) or self.schedule_strength < 0:
+            raise CosimError(f"option 'schedule_strength' = {self.schedule_strength!r}: must be a number >= 0 "
+                             "(0 = no drift, 1 = the scenario's schedule as written)")
         if self.workers < 0:
             raise CosimError(f"option 'workers' = {self.workers!r}: must be >= 0")
         if self.lanechange_duration < 0:

@@ -22,7 +22,7 @@ from typing import Any
 
 from fltp.model import ConstantVelocity
 
-from .clients import ClientData, PooledClient
+from .clients import ClientData, PooledClient, fingerprint
 from .config import FederatedConfig
 from .local_update import evaluate
 from .run_dir import RUN_FORMAT, package_versions, write_manifest, write_rounds
@@ -77,7 +77,8 @@ def run_constant_velocity(
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
         "config": config.to_dict(),
         "strategy": {"name": "constant_velocity", "class": ConstantVelocity.__name__, "params": {}},
-        "data": {"validation_scenes": len(validation)},
+        "data": {"validation_scenes": len(validation),
+                 "validation_fingerprint": fingerprint([], [s.scene_id for s in validation])},
         "versions": package_versions(),
     })
     write_rounds(run_dir, [row])

@@ -28,6 +28,7 @@ _COMMAND_MODULES = (
     "fltp.fl.data.cli",
     "fltp.model.cli",
     "fltp.fl.demo",
+    "fltp.fl.study.cli",
 )
 
 

@@ -54,6 +54,7 @@ FIELD_HELP: dict[str, str] = {
     "device": "torch device: cpu, cuda, cuda:1",
     "workers": "0 = clients run one after another here; N = in N worker processes",
     "timeout": "seconds a client task may take before it is left out of the round; 0 = no limit",
+    "unresponsive": "probability that a selected or queried client does not answer in a round (drawn per client and round from the seed)",
     "progress": "show a progress bar over rounds",
 }
 
@@ -91,6 +92,7 @@ class FederatedConfig:
     device: str = "cpu"
     workers: int = 0
     timeout: float = 0.0
+    unresponsive: float = 0.0
     progress: bool = True
 
     def __post_init__(self) -> None:
@@ -101,7 +103,7 @@ class FederatedConfig:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ValueError(f"[fl] {name} must be an integer, got {value!r}")
-        for name in ("f1", "f2", "lr", "lr_min", "output_lr_scale", "weight_decay", "eps", "timeout"):
+        for name in ("f1", "f2", "lr", "lr_min", "output_lr_scale", "weight_decay", "eps", "timeout", "unresponsive"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"[fl] {name} must be a number, got {value!r}")
@@ -113,6 +115,8 @@ class FederatedConfig:
         for name in ("f1", "f2"):
             if not 0.0 < getattr(self, name) <= 1.0:
                 raise ValueError(f"[fl] {name} must be in (0, 1], got {getattr(self, name)}")
+        if not 0.0 <= self.unresponsive < 1.0:
+            raise ValueError(f"[fl] unresponsive must be in [0, 1), got {self.unresponsive}")
         if self.eval_every < 0 or self.workers < 0 or self.timeout < 0 or self.warmup_rounds < 0:
             raise ValueError("[fl] eval_every, workers, timeout and warmup_rounds must be >= 0")
         if self.lr_schedule not in SCHEDULES:

@@ -62,7 +62,11 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
     from .report import write_report
 
     out = Path(out)
-    recording = record_fleet(out / "recording", scenario, egos, duration, stride=stride, seed=seed, progress=progress)
+    from fltp.cosim.fleet import record_fleet
+    from fltp.cosim.schema import FleetConfig
+
+    recording = record_fleet(out / "recording", FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride),
+                             duration, progress=progress)
     data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
     clients, validation = sumo_recording(DataConfig(**data))  # read once, shared by every run
     run_dirs = []
@@ -84,32 +88,6 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
     extra = _scene_section(out, fltp_run, recording, validation, device)
     return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds",
                         extra_sections=extra)
-
-
-def record_fleet(recording: Path, scenario: str, egos: int, duration: float, stride: float = 1.0, seed: int = 0,
-                 progress: bool = True) -> Path:
-    """Simulate ``scenario`` with ``egos`` equipped vehicles into ``recording`` (kept and
-    reused when it is already complete)."""
-    import json
-
-    from tqdm.auto import tqdm
-
-    from fltp.cosim.fleet import Fleet
-    from fltp.cosim.schema import FleetConfig
-
-    fleet_file = recording / "fleet.json"
-    if fleet_file.exists():
-        fleet = json.loads(fleet_file.read_text())
-        simulated = float(fleet.get("summary", {}).get("simulated_s", 0.0))
-        if not (fleet.get("finished") or simulated >= duration - 1e-6):
-            raise ValueError(f"{recording}: a recording of {simulated:g} s, not {duration:g} s (its simulation was "
-                             "interrupted, or it was made with another --duration); delete the folder to record it again")
-    else:
-        cfg = FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride)
-        with Fleet(cfg, out=recording) as fleet:
-            with tqdm(total=int(duration * 10), unit="step", desc=f"simulate {scenario}", disable=not progress) as bar:
-                fleet.run(duration, progress=bar.update)
-    return recording
 
 
 def _scene_section(out: Path, run_dir: Path, recording: Path, validation: list, device: str) -> list[str]:

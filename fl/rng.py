@@ -41,6 +41,12 @@ def client_seed(seed: int, round_num: int, client_id: str) -> int:
     return derive_seed(seed, round_num, "client", client_id)
 
 
+def client_draw(seed: int, round_num: int, stream: str, client_id: str) -> float:
+    """A uniform number in [0, 1) that depends only on (seed, round, stream, client): a
+    client's fate in a round (e.g. not answering) is the same whichever strategy runs."""
+    return derive_seed(seed, round_num, "draw", stream, client_id) / float(1 << 63)
+
+
 def global_rng_state() -> dict[str, Any]:
     """torch's, numpy's and Python's global RNG states as tensors and plain types, so a
     checkpoint holding them loads with ``torch.load(weights_only=True)`` (nothing pickled)."""

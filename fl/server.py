@@ -39,7 +39,7 @@ from .clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, 
 from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
 from .local_update import batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
-from .rng import client_seed, derive_seed, global_rng_state, round_rng, set_global_rng_state
+from .rng import client_draw, client_seed, derive_seed, global_rng_state, round_rng, set_global_rng_state
 from .run_dir import (
     RUN_FORMAT,
     RunDirError,
@@ -210,7 +210,8 @@ class FederatedServer:
         tq = time.perf_counter()
         if candidates:
             tasks = [
-                QueryTask(round_num, cid, sizes[cid], cfg.eval_batch_size, cfg.device, timeout) for cid in candidates
+                QueryTask(round_num, cid, sizes[cid], cfg.eval_batch_size, cfg.device, timeout)
+                for cid in self._answering(candidates, round_num, failures, "query")
             ]
             bytes_sent += self.model_bytes * len(tasks)
             for reply in self.runtime.query(self.weights, tasks, by_id):
@@ -237,7 +238,7 @@ class FederatedServer:
         self._check_ids(selected, sizes, "select_train")
         tasks_t = [
             TrainTask(round_num, cid, sizes[cid], client_seed(cfg.seed, round_num, cid), cfg.local_update(round_num), timeout)
-            for cid in selected
+            for cid in self._answering(selected, round_num, failures, "train")
         ]
         bytes_sent += self.model_bytes * len(tasks_t)
         mean = WeightedMean()
@@ -299,6 +300,17 @@ class FederatedServer:
         self.round = round_num
         self.history.append(row)
         return row
+
+    def _answering(self, ids: Sequence[str], round_num: int, failures: dict[str, str], phase: str) -> list[str]:
+        """The clients of ``ids`` that answer this round; the others (``[fl] unresponsive``)
+        are logged as failures. The bytes sent to them are not counted: nothing was sent."""
+        p = self.config.unresponsive
+        if p <= 0:
+            return list(ids)
+        lost = {c for c in ids if client_draw(self.config.seed, round_num, "unresponsive", c) < p}
+        for cid in lost:
+            failures[cid] = f"{phase} unresponsive"
+        return [c for c in ids if c not in lost]
 
     @staticmethod
     def _check_ids(ids: Sequence[str], sizes: Mapping[str, int], where: str) -> None:
@@ -399,7 +411,8 @@ def run_federated(
                 "strategy": {"name": server.strategy.name, "class": type(server.strategy).__name__, "params": server.strategy.params()},
                 "seeds": {"seed": config.seed, "init": derive_seed(config.seed, 0, "init")},
                 "model": {"class": type(server.model).__name__, "parameters": sum(p.numel() for p in server.model.parameters()), "bytes": server.model_bytes},
-                "data": {"validation_scenes": len(server.validation_ids)},  # completed after round 1
+                "data": {"validation_scenes": len(server.validation_ids),  # completed after round 1
+                         "validation_fingerprint": fingerprint([], server.validation_ids)},
                 "versions": package_versions(),
             }
         if on_start is not None:
@@ -430,6 +443,7 @@ def run_federated(
                     "clients_round_1": len(infos),
                     "scenes_round_1": sum(i.num_scenes for i in infos),
                     "validation_scenes": len(server.validation_ids),
+                    "validation_fingerprint": fingerprint([], server.validation_ids),
                 }
                 write_manifest(run_dir, manifest)
             # checkpoint first: a kill between the two leaves rounds.csv a round behind (resume

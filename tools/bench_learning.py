@@ -48,7 +48,8 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     torch.set_num_threads(args.threads)
 
-    from fltp.fl.demo import record_fleet
+    from fltp.cosim.fleet import record_fleet
+    from fltp.cosim.schema import FleetConfig
     from fltp.fl.experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
     from fltp.fl.recipe import FAST_TRAINING, SMALL_MODEL
     from fltp.fl.run_dir import cpu_model
@@ -56,8 +57,8 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
         t0 = time.perf_counter()
-        recording = args.recording or record_fleet(out / "recording", "grid", args.egos, args.duration,
-                                                   stride=args.stride, seed=args.seed, progress=True)
+        fleet = FleetConfig(scenario="grid", egos=args.egos, stride=args.stride, seed=args.seed)
+        recording = args.recording or record_fleet(out / "recording", fleet, args.duration, progress=True)
         record_seconds = time.perf_counter() - t0
         data = {"source": "sumo", "dir": str(recording), "seed": args.seed, "validation_fraction": 0.2, "min_scenes": 4}
         clients, validation = sumo_recording(DataConfig(**data))

@@ -1,0 +1,100 @@
+"""``fltp study SPEC --out DIR``: run a study (or resume it) and write its report."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from .spec import StudySpec, StudySpecError, parse_spec
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+#: what --quick keeps of a spec: a smoke test of every label in minutes
+QUICK = {"seeds": 2, "levels": 1, "rounds": 2, "duration": 120.0}
+
+
+def load_spec_text(text: str, where: str) -> StudySpec:
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise StudySpecError(f"{where}: not valid TOML ({exc})") from exc
+    return parse_spec(doc, where)
+
+
+def quick_document(doc: Mapping[str, Any]) -> dict[str, Any]:
+    """The spec cut down by --quick: two seeds, each factor's first level, two rounds,
+    recordings of at most two minutes."""
+    out = {k: dict(v) if isinstance(v, Mapping) else v for k, v in doc.items()}
+    study = out.setdefault("study", {})
+    seeds = study.get("seeds", 5)
+    study["seeds"] = list(seeds)[: QUICK["seeds"]] if isinstance(seeds, list) else min(int(seeds), QUICK["seeds"])
+    study["factors"] = {k: list(v)[: QUICK["levels"]] for k, v in dict(study.get("factors", {})).items()}
+    fl = out.setdefault("fl", {})
+    fl["rounds"] = min(int(fl.get("rounds", 250)), QUICK["rounds"])
+    if "cosim" in out and "duration" in out["cosim"]:
+        out["cosim"]["duration"] = min(float(out["cosim"]["duration"]), QUICK["duration"])
+    return out
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    p = subparsers.add_parser(
+        "study", help="compare strategies over seeds and fleet factors, with intervals and paired tests",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description="Run every (cell, seed, strategy) of a study spec as a run directory under DIR/runs, with one "
+        "recording per (cell, seed) shared by its strategies, then write DIR/study.md (results, paired differences, "
+        "claims), runs.csv, summary.csv, paired.csv and plots. The same command again resumes a killed study.",
+        epilog="examples:\n  fltp study examples/study_quick.toml --out runs/study-quick --workers 2\n"
+        "  fltp study examples/study_selection.toml --out runs/study --executor ray\n"
+        "  fltp study my.toml --out runs/smoke --quick",
+    )
+    p.add_argument("spec", help="study spec (TOML: the base experiment plus [study])")
+    p.add_argument("--out", required=True, help="study folder (new, empty, or this study's to resume)")
+    p.add_argument("--workers", type=int, default=1, help="runs at once (local executor; default 1)")
+    p.add_argument("--threads", type=int, help="torch threads per run (default: cores / workers; ray: 1)")
+    p.add_argument("--executor", choices=("local", "ray"), default="local",
+                   help="local processes, or Ray tasks (RAY_ADDRESS for a cluster; the folder must be shared)")
+    p.add_argument("--quick", action="store_true",
+                   help="a smoke test: 2 seeds, each factor's first level, 2 rounds, recordings of <= 120 s")
+    p.add_argument("--report-only", action="store_true", help="write the report of the finished runs, run nothing")
+    p.set_defaults(func=_study)
+
+
+def _study(args: argparse.Namespace) -> int:
+    import tomli_w
+
+    from .report import write_study_report
+    from .runner import SPEC_FILE, Study, make_executor
+
+    path = Path(args.spec)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no such study spec")
+    if args.workers < 1:
+        raise ValueError(f"--workers {args.workers}: at least 1")
+    try:
+        doc = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise StudySpecError(f"{path}: not valid TOML ({exc})") from exc
+    if args.quick:
+        doc = quick_document(doc)
+    spec = parse_spec(doc, str(path))
+    study = Study(spec, tomli_w.dumps(doc), args.out)
+    if args.report_only:
+        if not (study.out / SPEC_FILE).is_file():
+            raise ValueError(f"{study.out}: no study here to report on (no {SPEC_FILE})")
+    else:
+        study.check_folder()
+        manifest = study.execute(make_executor(args.executor, args.workers, args.threads),
+                                 progress=not getattr(args, "quiet", False))
+        failed = [r for r in manifest["runs"] if r["status"] != "done"]
+        if failed:
+            print(f"fltp study: {len(failed)} run(s) did not finish (see {study.out / 'study.md'}); "
+                  "run the same command again to retry them", file=sys.stderr)
+    report = write_study_report(study)
+    print(f"study report: {report}")
+    return 0

@@ -1,0 +1,351 @@
+"""Running a study: data first (one recording per (cell, seed), one partition per (cell,
+seed)), then every run as an ordinary run directory, on a local pool or a Ray cluster.
+
+The study folder::
+
+    DIR/study.toml              the spec as given (a rerun with another spec is refused)
+    DIR/study.json              the manifest: runs, their status and seconds, the pairing proof
+    DIR/recordings/HASH/        the fleet every strategy of a (cell, seed) trains and validates on,
+                                named by its [cosim] table: cells that differ elsewhere share it
+    DIR/runs/CELL/seedS/LABEL/  one run directory per run, plus study_run.json once finished
+
+Running the same command again resumes: finished runs (``study_run.json``) are skipped, a
+half-finished run resumes from its checkpoint, a missing recording is made.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import time
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+from fltp.model import atomic_write_text
+
+from ..locks import exclusive_lock
+from ..run_dir import config_changes, cpu_model, is_run_dir, package_versions
+from .spec import RunSpec, StudySpec, experiment_config
+
+log = logging.getLogger(__name__)
+
+STUDY_FORMAT = "fltp-study-v1"
+SPEC_FILE = "study.toml"
+MANIFEST_FILE = "study.json"
+RUN_MARKER = "study_run.json"
+RECORDING_MARKER = "study_recording.json"
+EXECUTORS = ("local", "ray")
+
+
+# ----------------------------------------------------------------------------- executors
+
+
+def _set_threads(threads: int) -> None:
+    import torch
+
+    os.environ["OMP_NUM_THREADS"] = str(threads)
+    torch.set_num_threads(threads)
+
+
+class LocalExecutor:
+    """``workers`` runs at once on this machine, each with ``threads`` torch threads; one
+    worker runs here in this process (no start-up cost)."""
+
+    def __init__(self, workers: int = 1, threads: int = 1) -> None:
+        self.workers = max(1, int(workers))
+        self.threads = max(1, int(threads))
+
+    def map(self, fn: Callable[[dict[str, Any]], dict[str, Any]], tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        """Results as they finish (any order)."""
+        if self.workers == 1 or len(tasks) <= 1:
+            _set_threads(self.threads)
+            for task in tasks:
+                yield fn(task)
+            return
+        import multiprocessing as mp
+
+        with ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"), initializer=_set_threads,
+                                 initargs=(self.threads,)) as pool:
+            futures = [pool.submit(fn, task) for task in tasks]
+            for future in as_completed(futures):
+                yield future.result()
+
+
+class RayExecutor:
+    """Runs as Ray tasks of ``threads`` CPUs each, on the cluster at ``RAY_ADDRESS`` or on a
+    local Ray started here. The study folder must be on a file system every node sees."""
+
+    def __init__(self, threads: int = 1, address: str | None = None) -> None:
+        try:
+            import ray
+        except ImportError as exc:
+            raise RuntimeError("--executor ray needs Ray: pip install 'fltp[flower]' (Flower's simulation engine)") from exc
+        self.ray = ray
+        self.threads = max(1, int(threads))
+        if not ray.is_initialized():
+            ray.init(address=address or os.environ.get("RAY_ADDRESS") or None, include_dashboard=False,
+                     log_to_driver=False, logging_level=logging.WARNING)
+
+    def map(self, fn: Callable[[dict[str, Any]], dict[str, Any]], tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+        ray = self.ray
+        remote = ray.remote(num_cpus=self.threads)(_threaded)
+        pending = [remote.remote(fn, self.threads, task) for task in tasks]
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            yield ray.get(done[0])
+
+
+def _threaded(fn: Callable[[dict[str, Any]], dict[str, Any]], threads: int, task: dict[str, Any]) -> dict[str, Any]:
+    _set_threads(threads)
+    return fn(task)
+
+
+def make_executor(kind: str, workers: int, threads: int | None = None) -> LocalExecutor | RayExecutor:
+    if kind not in EXECUTORS:
+        raise ValueError(f"--executor {kind!r}: choose local or ray")
+    if threads is None:
+        threads = max(1, (os.cpu_count() or 1) // max(1, workers)) if kind == "local" else 1
+    return LocalExecutor(workers, threads) if kind == "local" else RayExecutor(threads)
+
+
+# ----------------------------------------------------------------------------- tasks
+
+
+def record_task(task: dict[str, Any]) -> dict[str, Any]:
+    """Make one (cell, seed) recording (a worker's entry point)."""
+    from fltp.cosim.dataset import recording_fingerprint
+    from fltp.cosim.fleet import record_fleet
+
+    from ..online import fleet_config
+
+    out = Path(task["out"])
+    t0 = time.perf_counter()
+    try:
+        record_fleet(out, fleet_config(dict(task["cosim"])), float(task["duration"]), progress=False)
+    except Exception as exc:  # noqa: BLE001 - reported per recording, the study goes on
+        return {"key": task["key"], "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
+    info = {"fingerprint": recording_fingerprint(out), "seconds": time.perf_counter() - t0, "duration": task["duration"]}
+    atomic_write_text(out / RECORDING_MARKER, json.dumps(info, indent=1))
+    return {"key": task["key"], "status": "done", **info}
+
+
+def run_task(task: dict[str, Any]) -> dict[str, Any]:
+    """Run (or resume) one run directory (a worker's entry point); never raises."""
+    from ..experiment import run_experiment
+    from ..online import run_online
+
+    out = Path(task["run_dir"])
+    t0 = time.perf_counter()
+    try:
+        config = experiment_config(task["doc"])
+        resume = is_run_dir(out)
+        runner = run_online if config.data.source == "sumo-online" else run_experiment
+        runner(config, out, resume=resume)
+    except Exception as exc:
+        log.debug("run %s failed", task["run_id"], exc_info=True)
+        return {"run_id": task["run_id"], "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
+    seconds = time.perf_counter() - t0
+    from ..run_dir import read_manifest
+
+    data = read_manifest(out).get("data", {})
+    info = {"run_id": task["run_id"], "status": "done", "seconds": seconds, "resumed": resume,
+            "data_fingerprint": data.get("fingerprint"), "validation_fingerprint": data.get("validation_fingerprint")}
+    atomic_write_text(out / RUN_MARKER, json.dumps(info, indent=1))
+    return info
+
+
+# ----------------------------------------------------------------------------- the study
+
+
+def _read_json(path: Path) -> dict[str, Any] | None:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+class Study:
+    """A study folder: what is done, what to do, the manifest."""
+
+    def __init__(self, spec: StudySpec, spec_text: str, out: str | os.PathLike[str]) -> None:
+        self.spec = spec
+        self.spec_text = spec_text
+        self.out = Path(out).resolve()
+        self.runs: list[RunSpec] = spec.runs(str(self.out / "recordings"))
+        self._prior_wall = 0.0
+
+    def run_dir(self, run: RunSpec) -> Path:
+        return self.out / "runs" / run.run_id
+
+    def finished(self, run: RunSpec) -> dict[str, Any] | None:
+        marker = _read_json(self.run_dir(run) / RUN_MARKER)
+        return marker if marker and marker.get("status") == "done" else None
+
+    def check_folder(self) -> None:
+        """A new or empty folder, or this same study; anything else is refused before a write."""
+        if not self.out.exists():
+            return
+        if not self.out.is_dir():
+            raise ValueError(f"{self.out}: is a file; choose a folder for --out")
+        stored = self.out / SPEC_FILE
+        if stored.is_file():
+            from .cli import load_spec_text
+
+            old = load_spec_text(stored.read_text(), str(stored))
+            changed = config_changes(dict(old.base) | {"study": _study_doc(old)},
+                                     dict(self.spec.base) | {"study": _study_doc(self.spec)})
+            if changed:
+                raise ValueError(f"{self.out}: holds a study with another spec; changed: {'; '.join(changed)}. "
+                                 "Resume it with its own spec, or choose another --out")
+            return
+        if any(self.out.iterdir()):
+            raise ValueError(f"{self.out}: not empty and not a study folder; choose a new or empty folder for --out")
+
+    # --- data ---
+
+    def recording_tasks(self) -> list[dict[str, Any]]:
+        tasks: dict[str, dict[str, Any]] = {}
+        for run in self.runs:
+            if not run.recording or run.recording in tasks:
+                continue
+            if _read_json(Path(run.recording) / RECORDING_MARKER):
+                continue
+            cosim = dict(run.doc.get("cosim", {}))
+            duration = float(cosim.pop("duration", 300.0))
+            for key in ("warmup", "advance", "min_scenes"):
+                cosim.pop(key, None)
+            tasks[run.recording] = {"key": run.recording, "out": run.recording, "cosim": cosim, "duration": duration}
+        return list(tasks.values())
+
+    def make_partitions(self) -> None:
+        """Argoverse cells: one partition manifest per (cell, seed) of the cache's scenes."""
+        from fltp.fl.data import cache_index
+        from fltp.fl.data.partition import make_partition, write_partition
+
+        made: dict[str, str] = {}
+        for i, run in enumerate(self.runs):
+            data = run.doc.get("data", {})
+            scheme = data.get("partition_scheme")
+            if scheme is None:
+                continue
+            path = self.out / "partitions" / run.cell.slug / f"seed{run.seed}.json"
+            if str(path) not in made and not path.is_file():
+                name, _, alpha = str(scheme).partition(":")
+                records = cache_index(data["cache"])
+                clients = int(data.get("clients", 100))
+                partition = make_partition(records, name, seed=run.seed, clients_per_city=max(1, clients // 2),  # type: ignore[arg-type]
+                                           num_clients=clients, alpha=float(alpha or 0.5))
+                path.parent.mkdir(parents=True, exist_ok=True)
+                write_partition(path, partition)
+            made[str(path)] = scheme
+            doc = {**run.doc, "data": {k: v for k, v in data.items() if k != "partition_scheme"} | {"partition": str(path)}}
+            self.runs[i] = RunSpec(run.cell, run.seed, run.entry, doc, run.recording)
+
+    # --- running ---
+
+    def run_tasks(self) -> list[dict[str, Any]]:
+        return [{"run_id": r.run_id, "run_dir": str(self.run_dir(r)), "doc": r.doc} for r in self.runs if not self.finished(r)]
+
+    def execute(self, executor: LocalExecutor | RayExecutor, progress: bool = True) -> dict[str, Any]:
+        """Make what is missing, then run what is not finished; the manifest after each."""
+        from tqdm.auto import tqdm
+
+        self.out.mkdir(parents=True, exist_ok=True)
+        with exclusive_lock(self.out, what="study directory"):
+            if not (self.out / SPEC_FILE).is_file():
+                atomic_write_text(self.out / SPEC_FILE, self.spec_text)
+            t0 = time.perf_counter()
+            self._prior_wall = float((_read_json(self.out / MANIFEST_FILE) or {}).get("wall_seconds", 0.0))
+            failed: dict[str, str] = {}
+            recordings = self.recording_tasks()
+            if recordings:
+                with tqdm(total=len(recordings), desc="recordings", unit="fleet", disable=not progress) as bar:
+                    for result in executor.map(record_task, recordings):
+                        if result["status"] != "done":
+                            failed[result["key"]] = result["error"]
+                            log.error("recording %s failed: %s", result["key"], result["error"])
+                        bar.update()
+            self.make_partitions()
+            tasks = [t for t in self.run_tasks() if not any(t["doc"].get("data", {}).get("dir") == k for k in failed)]
+            done = len(self.runs) - len(self.run_tasks())
+            with tqdm(total=len(self.runs), initial=done, desc="study runs", unit="run", disable=not progress) as bar:
+                for result in executor.map(run_task, tasks):
+                    if result["status"] != "done":
+                        failed[result["run_id"]] = result["error"]
+                        log.error("run %s failed: %s", result["run_id"], result["error"])
+                    bar.update()
+                    bar.set_postfix_str(result["run_id"][-40:])
+                    self.write_manifest(time.perf_counter() - t0, failed)
+            return self.write_manifest(time.perf_counter() - t0, failed)
+
+    # --- the manifest ---
+
+    def pairing(self) -> list[dict[str, Any]]:
+        """Per (cell, seed): the recording and validation fingerprints of its runs, and
+        whether every strategy saw the same data."""
+        rows = []
+        by_pair: dict[tuple[str, int], list[RunSpec]] = {}
+        for run in self.runs:
+            by_pair.setdefault(run.pair_key, []).append(run)
+        for (cell, seed), runs in by_pair.items():
+            markers = {r.entry.label: self.finished(r) for r in runs}
+            rec = _read_json(Path(runs[0].recording) / RECORDING_MARKER) if runs[0].recording else None
+            vals = {m.get("validation_fingerprint") for m in markers.values() if m}
+            trains = {m.get("data_fingerprint") for r in runs if r.entry.trains_federated and (m := markers[r.entry.label])}
+            rows.append({
+                "cell": cell, "seed": seed, "recording": runs[0].recording and os.path.relpath(runs[0].recording, self.out),
+                "recording_fingerprint": rec.get("fingerprint") if rec else None,
+                "validation_fingerprints": sorted(v for v in vals if v), "train_data_fingerprints": sorted(t for t in trains if t),
+                "runs_finished": sum(1 for m in markers.values() if m), "runs": len(runs),
+                "paired": len(vals) <= 1 and len(trains) <= 1,
+            })
+        return rows
+
+    def write_manifest(self, seconds: float, failed: Mapping[str, str]) -> dict[str, Any]:
+        previous = _read_json(self.out / MANIFEST_FILE) or {}
+        runs = []
+        for run in self.runs:
+            marker = self.finished(run)
+            runs.append({"run_id": run.run_id, "cell": run.cell.name, "levels": dict(run.cell.levels), "seed": run.seed,
+                         "label": run.entry.label, "status": "done" if marker else ("failed" if run.run_id in failed else "todo"),
+                         "seconds": marker.get("seconds") if marker else None,
+                         **({"error": failed[run.run_id]} if run.run_id in failed else {})})
+        pairs = self.pairing()
+        seeds_distinct = _seeds_distinct(pairs)
+        manifest = {
+            "format": STUDY_FORMAT,
+            "created": previous.get("created") or datetime.now(timezone.utc).isoformat(timespec="seconds"),
+            "updated": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+            "labels": self.spec.labels, "reference": self.spec.reference, "seeds": list(self.spec.seeds),
+            "factors": {k: list(v) for k, v in self.spec.factors},
+            "cells": [c.name for c in self.spec.cells()],
+            "runs": runs,
+            "pairing": {"paired": all(p["paired"] for p in pairs) and seeds_distinct, "seeds_distinct": seeds_distinct,
+                        "pairs": pairs},
+            "failed_recordings": {k: v for k, v in failed.items() if k not in {r.run_id for r in self.runs}},
+            "wall_seconds": self._prior_wall + seconds,  # over every session that ran this study
+            "session_seconds": seconds,
+            "cpu": cpu_model(), "cpu_count": os.cpu_count(), "versions": package_versions(),
+        }
+        atomic_write_text(self.out / MANIFEST_FILE, json.dumps(manifest, indent=1, default=str))
+        return manifest
+
+
+def _seeds_distinct(pairs: Iterable[Mapping[str, Any]]) -> bool:
+    """Within a cell, different seeds recorded different fleets (or share none)."""
+    by_cell: dict[str, list[str]] = {}
+    for p in pairs:
+        if p["recording_fingerprint"]:
+            by_cell.setdefault(p["cell"], []).append(p["recording_fingerprint"])
+    return all(len(set(fps)) == len(fps) for fps in by_cell.values())
+
+
+def _study_doc(spec: StudySpec) -> dict[str, Any]:
+    return {"labels": spec.labels, "seeds": list(spec.seeds), "factors": {k: list(v) for k, v in spec.factors},
+            "strategies": [{"label": e.label, "fl": dict(e.fl), "baseline": e.baseline, "model": dict(e.model)}
+                           for e in spec.strategies],
+            "reference": spec.reference, "metric": spec.metric, "rounds": list(spec.rounds), "targets": dict(spec.targets)}

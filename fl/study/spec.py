@@ -1,0 +1,388 @@
+"""A study spec: a base experiment, the strategies to compare, the seeds and a grid of fleet
+factors, expanded into runs that share their data wherever the pairing needs it.
+
+```toml
+[data]                      # the base experiment, as for 'fltp train' / 'fltp run'
+source = "sumo"             # with [cosim]: the study records one fleet per (cell, seed)
+[cosim]
+scenario = "grid"
+egos = 8
+duration = 180              # simulated seconds of each recording
+[fl]
+rounds = 10
+
+[study]
+seeds = 5                   # or a list, e.g. [0, 1, 2]
+reference = "FLTP"          # paired differences are taken against this label
+strategies = [
+  "fltp", "alfltp-au", "local_only", "constant_velocity",          # short forms
+  {label = "ALFLTP-AU f2=0.30", fl = {strategy = "alfltp-au", f2 = 0.30}},
+]
+[study.factors]
+egos = [6, 12]
+drift = ["none", "strong"]
+```
+
+A factor is one of :data:`FACTORS` or any ``table.key`` of the base experiment
+(``model.dropout``, ``fl.f1``, ``cosim.stride``). Seed ``s`` seeds the fleet
+(``cosim.seed``), the validation split (``data.seed``) and the run (``fl.seed``), so within
+one (cell, seed) every strategy sees the same recording and the same validation egos.
+"""
+
+from __future__ import annotations
+
+import difflib
+import itertools
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..experiment import BASELINES, TOP_KEYS, ExperimentConfig, config_from_dict
+
+STUDY_KEYS = ("seeds", "strategies", "factors", "reference", "rounds", "targets", "metric")
+STRATEGY_KEYS = ("label", "fl", "baseline", "baseline_client", "model")
+#: the drift factor's named levels: the scale of the scenario's schedule
+DRIFT_LEVELS = {"none": 0.0, "mild": 0.5, "strong": 1.0}
+#: named factors and the key each sets (see :func:`apply_factor` for the special ones)
+FACTORS: dict[str, str] = {
+    "scenario": "cosim.scenario",
+    "egos": "cosim.egos",
+    "penetration": "cosim.penetration",
+    "drift": "cosim.schedule_strength",
+    "radius": "cosim.radius",
+    "position_noise": "cosim.position_noise",
+    "miss_rate": "cosim.miss_rate",
+    "unresponsive": "fl.unresponsive",
+    "online": "data.source",
+    "partition": "data.partition_scheme",
+}
+#: the short strategy forms that are baselines, and their labels
+BASELINE_LABELS = {"local_only": "Local only", "centralised": "Centralised", "constant_velocity": "Constant velocity"}
+#: the short strategy forms and their labels (any other strategy name is its own label)
+STRATEGY_LABELS = {
+    "fltp": "FLTP", "alfltp-au": "ALFLTP-AU", "alfltp-nll": "ALFLTP-NLL", "uniform": "FedAvg-uniform",
+    "power_of_choice": "Power-of-Choice", "loss_softmax": "Loss-softmax", "epistemic": "Epistemic", "oort": "Oort",
+}
+#: the keys a seed sets
+SEED_KEYS = ("fl.seed", "data.seed", "cosim.seed")
+
+
+class StudySpecError(ValueError):
+    """A study spec that cannot run; the message names the key and the fix."""
+
+
+def _nearest(key: str, valid: Sequence[str]) -> str:
+    near = difflib.get_close_matches(key, list(valid), n=1)
+    return f"; did you mean {near[0]!r}?" if near else ""
+
+
+def slug(text: str) -> str:
+    """A file-name-safe form of a label or a level."""
+    out = re.sub(r"[^A-Za-z0-9.=+-]+", "-", str(text)).strip("-")
+    return out or "x"
+
+
+@dataclass(frozen=True)
+class StrategyEntry:
+    """One labelled arm of the study: [fl] overrides, or a baseline."""
+
+    label: str
+    fl: Mapping[str, Any] = field(default_factory=dict)
+    baseline: str = ""
+    baseline_client: str = ""
+    model: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def trains_federated(self) -> bool:
+        return not self.baseline
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One point of the factor grid."""
+
+    levels: tuple[tuple[str, Any], ...]
+
+    @property
+    def name(self) -> str:
+        return ",".join(f"{k}={v}" for k, v in self.levels) or "base"
+
+    @property
+    def slug(self) -> str:
+        return "_".join(f"{slug(k)}-{slug(v)}" for k, v in self.levels) or "base"
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of the study: a cell, a seed, a strategy, and the experiment they make."""
+
+    cell: Cell
+    seed: int
+    entry: StrategyEntry
+    doc: Mapping[str, Any]  # the experiment document (config_from_dict input)
+    recording: str = ""  # the recording folder it shares with its (cell, seed) at least; "" = none
+
+    @property
+    def run_id(self) -> str:
+        return f"{self.cell.slug}/seed{self.seed}/{slug(self.entry.label)}"
+
+    @property
+    def pair_key(self) -> tuple[str, int]:
+        return (self.cell.name, self.seed)
+
+
+@dataclass(frozen=True)
+class StudySpec:
+    """A parsed, validated study."""
+
+    base: Mapping[str, Any]
+    strategies: tuple[StrategyEntry, ...]
+    seeds: tuple[int, ...]
+    factors: tuple[tuple[str, tuple[Any, ...]], ...]
+    reference: str
+    metric: str = "val_min_fde"
+    rounds: tuple[int, ...] = ()
+    targets: Mapping[str, float] = field(default_factory=dict)
+
+    @property
+    def labels(self) -> list[str]:
+        return [e.label for e in self.strategies]
+
+    def cells(self) -> list[Cell]:
+        names = [name for name, _ in self.factors]
+        return [Cell(tuple(zip(names, combo))) for combo in itertools.product(*(levels for _, levels in self.factors))]
+
+    def records_fleets(self, doc: Mapping[str, Any]) -> bool:
+        """Whether this experiment's data is a recording the study makes from [cosim]."""
+        data = doc.get("data", {})
+        return data.get("source") == "sumo" and bool(doc.get("cosim")) and not data.get("dir")
+
+    def runs(self, recordings_root: str = "recordings") -> list[RunSpec]:
+        """Every (cell, seed, strategy), cells outermost, in spec order."""
+        out: list[RunSpec] = []
+        for cell in self.cells():
+            for seed in self.seeds:
+                shared = cell_document(self.base, cell, seed)
+                recording = f"{recordings_root}/{fleet_key(shared)}" if self.records_fleets(shared) else ""
+                for entry in self.strategies:
+                    out.append(RunSpec(cell, seed, entry, run_document(shared, entry, recording), recording))
+        return out
+
+
+# ----------------------------------------------------------------------------- documents
+
+
+def fleet_key(doc: Mapping[str, Any]) -> str:
+    """The name of the recording a document's [cosim] makes: a hash of the table (seed
+    included), so cells that differ only outside [cosim] share one recording."""
+    import hashlib
+    import json
+
+    text = json.dumps(dict(doc.get("cosim", {})), sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+
+def _set(doc: dict[str, Any], key: str, value: Any) -> None:
+    table, _, name = key.partition(".")
+    doc.setdefault(table, {})[name] = value
+
+
+def apply_factor(doc: dict[str, Any], name: str, level: Any) -> None:
+    """Set one factor's level in an experiment document (in place)."""
+    if name == "drift":
+        _set(doc, "cosim.schedule_strength", DRIFT_LEVELS[level] if isinstance(level, str) else float(level))
+    elif name == "egos":
+        doc.setdefault("cosim", {}).pop("penetration", None)
+        _set(doc, "cosim.egos", level)
+    elif name == "penetration":
+        doc.setdefault("cosim", {}).pop("egos", None)
+        _set(doc, "cosim.penetration", level)
+    elif name == "online":
+        _set(doc, "data.source", "sumo-online" if level else "sumo")
+        if level:
+            doc.setdefault("cosim", {}).pop("duration", None)  # a live fleet runs as long as the rounds
+    elif name == "partition":
+        _set(doc, "data.partition_scheme", str(level))
+    else:
+        _set(doc, FACTORS.get(name, name), level)
+
+
+def _copy(doc: Mapping[str, Any]) -> dict[str, Any]:
+    return {k: dict(v) if isinstance(v, Mapping) else v for k, v in doc.items()}
+
+
+def cell_document(base: Mapping[str, Any], cell: Cell, seed: int) -> dict[str, Any]:
+    """The base experiment with a cell's levels and a seed applied (what every strategy of
+    that (cell, seed) shares)."""
+    doc = _copy(base)
+    for name, level in cell.levels:
+        apply_factor(doc, name, level)
+    for key in SEED_KEYS:
+        table = key.split(".")[0]
+        if table != "cosim" or doc.get("cosim"):
+            _set(doc, key, int(seed))
+    return doc
+
+
+def run_document(shared: Mapping[str, Any], entry: StrategyEntry, recording: str) -> dict[str, Any]:
+    """One strategy's experiment in a (cell, seed): its [fl] and [model] overrides, its
+    baseline, the shared recording as its data."""
+    doc = _copy(shared)
+    doc["name"] = entry.label
+    doc["baseline"] = entry.baseline
+    if entry.baseline_client:
+        doc["baseline_client"] = entry.baseline_client
+    fl = {**doc.get("fl", {}), **dict(entry.fl)}
+    fl["progress"] = False
+    doc["fl"] = fl
+    if entry.model:
+        doc["model"] = {**doc.get("model", {}), **dict(entry.model)}
+    if recording:
+        doc["data"] = {**doc["data"], "dir": recording}
+    return doc
+
+
+# ----------------------------------------------------------------------------- parsing
+
+
+def _entry(item: Any, index: int) -> StrategyEntry:
+    where = f"[study] strategies[{index}]"
+    if isinstance(item, str):
+        if item in BASELINE_LABELS:
+            return StrategyEntry(BASELINE_LABELS[item], baseline=item)
+        return StrategyEntry(STRATEGY_LABELS.get(item, item), fl={"strategy": item})
+    if not isinstance(item, Mapping):
+        raise StudySpecError(f"{where}: expected a strategy name or a table {{label = ..., fl = {{...}}}}, got {item!r}")
+    for key in item:
+        if key not in STRATEGY_KEYS:
+            raise StudySpecError(f"{where}: unknown key {key!r}{_nearest(key, STRATEGY_KEYS)} (valid: {', '.join(STRATEGY_KEYS)})")
+    label = item.get("label")
+    if not isinstance(label, str) or not label.strip():
+        raise StudySpecError(f"{where}: needs label = \"a name for the reports\"")
+    baseline = str(item.get("baseline", ""))
+    if baseline not in BASELINES:
+        raise StudySpecError(f"{where}: baseline {baseline!r} is not one of {', '.join(b for b in BASELINES if b)}"
+                             f"{_nearest(baseline, BASELINES)}")
+    for key in ("fl", "model"):
+        if not isinstance(item.get(key, {}), Mapping):
+            raise StudySpecError(f"{where}: {key} must be a table of [{key}] keys, got {item[key]!r}")
+    return StrategyEntry(label.strip(), dict(item.get("fl", {})), baseline, str(item.get("baseline_client", "")),
+                         dict(item.get("model", {})))
+
+
+def _seeds(value: Any) -> tuple[int, ...]:
+    if isinstance(value, bool):
+        raise StudySpecError(f"[study] seeds: a count or a list of integers, got {value!r}")
+    if isinstance(value, int):
+        if value < 1:
+            raise StudySpecError(f"[study] seeds = {value}: at least 1 seed")
+        return tuple(range(value))
+    if not isinstance(value, Sequence) or isinstance(value, str) or not value:
+        raise StudySpecError(f"[study] seeds: a count (e.g. 5) or a non-empty list of integers, got {value!r}")
+    if not all(isinstance(s, int) and not isinstance(s, bool) for s in value):
+        raise StudySpecError(f"[study] seeds: every seed must be an integer, got {list(value)!r}")
+    repeated = sorted({s for s in value if list(value).count(s) > 1})
+    if repeated:
+        raise StudySpecError(f"[study] seeds: {repeated} repeated; each seed once (a repeated seed is the same run)")
+    return tuple(value)
+
+
+def _factors(table: Any) -> tuple[tuple[str, tuple[Any, ...]], ...]:
+    if not isinstance(table, Mapping):
+        raise StudySpecError(f"[study] factors: a table of factor = [levels], got {table!r}")
+    out = []
+    for name, levels in table.items():
+        where = f"[study.factors] {name}"
+        if name not in FACTORS:
+            table_name = name.split(".")[0]
+            if "." not in name or table_name not in ("data", "model", "fl", "cosim"):
+                hint = (" (the probability that a client does not answer a round is the factor 'unresponsive')"
+                        if name == "availability" else _nearest(name, list(FACTORS)))
+                raise StudySpecError(f"{where}: unknown factor{hint}; factors: {', '.join(FACTORS)}, or any "
+                                     "table.key of [data], [model], [fl], [cosim] (e.g. fl.f1)")
+            if name in SEED_KEYS:
+                raise StudySpecError(f"{where}: seeds are set by [study] seeds, not by a factor")
+        if isinstance(levels, (str, bytes)) or not isinstance(levels, Sequence) or not levels:
+            raise StudySpecError(f"{where}: a non-empty list of levels, got {levels!r}")
+        if len({repr(v) for v in levels}) != len(levels):
+            raise StudySpecError(f"{where}: levels {list(levels)!r} repeat one")
+        if name == "drift":
+            for level in levels:
+                if isinstance(level, str) and level not in DRIFT_LEVELS:
+                    raise StudySpecError(f"{where}: level {level!r} is not one of {', '.join(DRIFT_LEVELS)} or a number >= 0")
+        if name == "online" and not all(isinstance(v, bool) for v in levels):
+            raise StudySpecError(f"{where}: levels are true (live fleet, 'fltp run') and false (a recording), got {list(levels)!r}")
+        out.append((str(name), tuple(levels)))
+    return tuple(out)
+
+
+def parse_spec(doc: Mapping[str, Any], where: str = "study spec") -> StudySpec:
+    """Validate a study document (a TOML file's contents): every run's experiment is built
+    once here, so a bad key fails before anything is written."""
+    study = doc.get("study")
+    if not isinstance(study, Mapping):
+        raise StudySpecError(f"{where}: no [study] table; add [study] with strategies = [...] (see examples/study_quick.toml)")
+    for key in study:
+        if key not in STUDY_KEYS:
+            raise StudySpecError(f"[study]: unknown key {key!r}{_nearest(key, STUDY_KEYS)} (valid: {', '.join(STUDY_KEYS)})")
+    for key in doc:
+        if key != "study" and key not in TOP_KEYS:
+            raise StudySpecError(f"{where}: unknown table or key {key!r}{_nearest(key, TOP_KEYS)}")
+    items = study.get("strategies")
+    if not isinstance(items, Sequence) or isinstance(items, str) or not items:
+        raise StudySpecError("[study] strategies: an empty or missing list; name at least one, e.g. "
+                             "strategies = [\"fltp\", \"alfltp-au\", \"constant_velocity\"]")
+    entries = tuple(_entry(item, i) for i, item in enumerate(items))
+    labels = [e.label for e in entries]
+    repeated = sorted({x for x in labels if labels.count(x) > 1})
+    if repeated:
+        raise StudySpecError(f"[study] strategies: label(s) {repeated} used twice; give each entry its own label")
+    reference = str(study.get("reference") or next((e.label for e in entries if e.trains_federated), labels[0]))
+    if reference not in labels:
+        raise StudySpecError(f"[study] reference {reference!r} is not a strategy label{_nearest(reference, labels)} "
+                             f"(labels: {', '.join(labels)})")
+    rounds = study.get("rounds", [])
+    if not isinstance(rounds, Sequence) or not all(isinstance(r, int) and r >= 0 for r in rounds):
+        raise StudySpecError(f"[study] rounds: a list of round numbers for the tables, got {rounds!r}")
+    targets = study.get("targets", {})
+    if not isinstance(targets, Mapping) or not all(isinstance(v, (int, float)) for v in targets.values()):
+        raise StudySpecError(f"[study] targets: a table metric = value (rounds-to-target), got {targets!r}")
+    base = {k: v for k, v in doc.items() if k != "study"}
+    spec = StudySpec(
+        base=base, strategies=entries, seeds=_seeds(study.get("seeds", 5)), factors=_factors(study.get("factors", {})),
+        reference=reference, metric=str(study.get("metric", "val_min_fde")), rounds=tuple(rounds),
+        targets={str(k): float(v) for k, v in targets.items()},
+    )
+    _check_runs(spec)
+    return spec
+
+
+def _check_runs(spec: StudySpec) -> None:
+    """Build each distinct experiment once; an error names the cell and the label."""
+    seed = spec.seeds[0]
+    for cell in spec.cells():
+        shared = cell_document(spec.base, cell, seed)
+        for entry in spec.strategies:
+            doc = run_document(shared, entry, "recording" if spec.records_fleets(shared) else "")
+            try:
+                experiment_config(doc)
+            except (ValueError, TypeError) as exc:
+                raise StudySpecError(f"[study] cell {cell.name}, strategy {entry.label!r}: {exc}") from exc
+
+
+def experiment_config(doc: Mapping[str, Any]) -> ExperimentConfig:
+    """The experiment of one run (the study's own [cosim] keys and the partition scheme are
+    handled by the study, not by the experiment)."""
+    doc = _copy(doc)
+    cosim = doc.get("cosim", {})
+    if cosim and doc.get("data", {}).get("source") == "sumo":
+        from ..online import fleet_config
+
+        fleet_config({k: v for k, v in cosim.items() if k != "duration"})  # validates [cosim]
+    data = doc.get("data", {})
+    if "partition_scheme" in data:
+        data = {k: v for k, v in data.items() if k != "partition_scheme"}
+        data.setdefault("partition", "partition.json")
+        doc["data"] = data
+    return config_from_dict(doc, where="study")
