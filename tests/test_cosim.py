@@ -460,3 +460,20 @@ def test_equip_vehicles_already_driving(cross):
         assert fleet.equip(ids) == []  # already egos
         with pytest.raises(CosimError, match="not in the network"):
             fleet.equip(["ghost"])
+
+
+@pytest.mark.parametrize("strength", [0.5, 1.0])
+def test_schedule_strength_scales_a_driver_change(strength):
+    """The shipped grid sets the car type's sigma to 0.8 at 100 s; at strength s it moves
+    the share s of the way from the value before."""
+    with Fleet(FleetConfig("grid", egos=2, seed=0, schedule_strength=strength)) as fleet:
+        base = fleet.driver.sumo.vehicletype.getImperfection("car")
+        fleet.advance(101.0)
+        now = fleet.driver.sumo.vehicletype.getImperfection("car")
+    assert now == pytest.approx(base + strength * (0.8 - base))
+    assert base != pytest.approx(0.8)
+
+
+def test_schedule_strength_must_be_a_number_at_least_zero():
+    with pytest.raises(CosimError, match="schedule_strength"):
+        FleetConfig("grid", egos=2, schedule_strength=-1.0)

@@ -247,3 +247,24 @@ def test_pool_state_is_checkpointed(fleet, tmp_path):
     pool = _CountingPool(_clients(fleet))
     run_federated(cfg, pool, None, tmp_path / "p", tiny_model, resume=True)
     assert pool.served == 3
+
+
+def test_unresponsive_clients_are_the_same_whichever_strategy_runs(fleet, tmp_path):
+    """[fl] unresponsive: a selected client fails to answer with a probability drawn from
+    (seed, round, client), so two strategies on one seed lose the same clients."""
+    from fltp.fl.rng import client_draw
+
+    cfg = CFG.with_(unresponsive=0.5, rounds=4, f1=0.67, eval_every=0)
+    runs = {s: run_federated(cfg.with_(strategy=s), _clients(fleet), fleet[1], tmp_path / s, tiny_model).history
+            for s in ("fltp", "uniform")}
+    lost_any = False
+    for rows in runs.values():
+        for row in rows:
+            lost = {c for c, why in row["failures"].items() if why == "train unresponsive"}
+            lost_any |= bool(lost)
+            for cid in row["selected"]:
+                gone = client_draw(cfg.seed, row["round"], "unresponsive", cid) < 0.5
+                assert (cid in lost) == gone and (cid in row["returned"]) != gone
+    assert lost_any
+    with pytest.raises(ValueError, match="unresponsive must be in"):
+        CFG.with_(unresponsive=1.0)

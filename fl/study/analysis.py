@@ -140,7 +140,9 @@ def quantities(data: StudyData) -> pd.DataFrame:
             if target is None and (meta["cell"], meta["seed"]) in cv_value:
                 target = value_at(cv_value[(meta["cell"], meta["seed"])], metric, 0)
             if target is not None and meta["baseline"] != "constant_velocity":
-                out[f"rounds_to_target:{metric}"] = rounds_to(df, metric, target)
+                reached = rounds_to(df, metric, target)
+                out[f"rounds_to_target:{metric}"] = reached  # NaN where never reached: see reached_target
+                out[f"reached_target:{metric}"] = float(math.isfinite(reached))
         for metric in ("train_reg", "val_min_fde"):
             out[f"instability:{metric}"] = instability(df, metric)
         for col in ("bytes_sent", "bytes_received", "client_seconds", "seconds"):
@@ -154,7 +156,9 @@ def quantities(data: StudyData) -> pd.DataFrame:
 
 def summarise(tidy: pd.DataFrame, per_run: pd.DataFrame, final_round: int, seed: int = 0) -> pd.DataFrame:
     """summary.csv: label, cell, metric, round, mean, t-interval (ci_low, ci_high),
-    bootstrap interval (boot_low, boot_high), n (seeds)."""
+    bootstrap interval (boot_low, boot_high), n (seeds with a value). Per-run quantities
+    are rows with ``metric`` = ``kind:column`` at the final round; ``rounds_to_target``
+    averages the runs that reached the target, ``reached_target`` is the share that did."""
     rows = []
     groups = [(tidy, ["label", "cell", "metric", "round"])]
     q = per_run.rename(columns={"quantity": "metric"}).assign(round=final_round)
@@ -162,6 +166,8 @@ def summarise(tidy: pd.DataFrame, per_run: pd.DataFrame, final_round: int, seed:
     for frame, keys in groups:
         for key, grp in frame.groupby(keys, sort=False):
             t = stats.t_interval(grp["value"].to_numpy())
+            if t.n == 0:
+                continue  # e.g. a quantity a baseline does not have
             b = stats.bootstrap_interval(grp["value"].to_numpy(), seed=seed)
             rows.append({**dict(zip(keys, key)), "mean": t.mean, "ci_low": t.low, "ci_high": t.high,
                          "boot_low": b.low, "boot_high": b.high, "n": t.n})

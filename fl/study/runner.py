@@ -86,6 +86,7 @@ class RayExecutor:
             raise RuntimeError("--executor ray needs Ray: pip install 'fltp[flower]' (Flower's simulation engine)") from exc
         self.ray = ray
         self.threads = max(1, int(threads))
+        os.environ.setdefault("RAY_ACCEL_ENV_VAR_OVERRIDE_ON_ZERO", "0")  # no GPUs asked for: keep the env as it is
         if not ray.is_initialized():
             ray.init(address=address or os.environ.get("RAY_ADDRESS") or None, include_dashboard=False,
                      log_to_driver=False, logging_level=logging.WARNING)
@@ -336,11 +337,13 @@ class Study:
 
 
 def _seeds_distinct(pairs: Iterable[Mapping[str, Any]]) -> bool:
-    """Within a cell, different seeds recorded different fleets (or share none)."""
+    """Within a cell, different seeds recorded different fleets (or, without recordings,
+    held out different validation scenes)."""
     by_cell: dict[str, list[str]] = {}
     for p in pairs:
-        if p["recording_fingerprint"]:
-            by_cell.setdefault(p["cell"], []).append(p["recording_fingerprint"])
+        key = p["recording_fingerprint"] or (p["validation_fingerprints"] or [None])[0]
+        if key:
+            by_cell.setdefault(p["cell"], []).append(key)
     return all(len(set(fps)) == len(fps) for fps in by_cell.values())
 
 

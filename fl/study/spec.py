@@ -292,7 +292,13 @@ def _factors(table: Any) -> tuple[tuple[str, tuple[Any, ...]], ...]:
     if not isinstance(table, Mapping):
         raise StudySpecError(f"[study] factors: a table of factor = [levels], got {table!r}")
     out = []
-    for name, levels in table.items():
+    flat: dict[str, Any] = {}
+    for name, levels in table.items():  # TOML reads fl.f1 = [...] as a table fl = {f1 = [...]}
+        if isinstance(levels, Mapping):
+            flat.update({f"{name}.{key}": value for key, value in levels.items()})
+        else:
+            flat[name] = levels
+    for name, levels in flat.items():
         where = f"[study.factors] {name}"
         if name not in FACTORS:
             table_name = name.split(".")[0]
