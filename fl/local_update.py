@@ -7,7 +7,8 @@
   layers decay; biases, LayerNorm/BatchNorm/Embedding weights and bare parameters do not.
 * :func:`client_values`: ALFLTP's G_c(D_c, w), the mean over the client's scenes of the
   target agent's NLL and AU (and the mean training loss, for Power-of-Choice), in eval mode
-  without gradients.
+  without gradients; on request also the MC-dropout epistemic uncertainty of the target's
+  predicted endpoint (the ``epistemic`` strategy).
 * :func:`evaluate`: target-agent metrics (``TargetMetrics``) over a validation set.
 
 ``model`` is a working copy: its parameters are overwritten with ``weights`` first, so the
@@ -20,11 +21,13 @@ import math
 import time
 from collections import OrderedDict
 from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 from fltp.model import Scene, SceneBatch, collate
+from fltp.model.outputs import Prediction
 from torch import Tensor, nn
 
 StateDict = Mapping[str, Tensor]
@@ -81,6 +84,10 @@ class TrainStats:
     cls: float  # mean L_cls over the steps
     steps: int
     seconds: float  # the client's own training time
+    #: mean over the steps of the squared batch loss (L_reg + L_cls)^2, for Oort's
+    #: sqrt(mean loss^2): at batch granularity, since HiVT's loss is already a batch mean
+    #: (per-scene losses are never formed); NaN where not reported (an older client)
+    loss_sq: float = math.nan
 
     @property
     def loss(self) -> float:
@@ -103,6 +110,8 @@ class ClientValues:
     loss: float  # L_reg + L_cls, batches weighted by their scene counts
     num_scenes: int
     seconds: float = 0.0
+    #: MC-dropout variance (m^2) of the target's expected endpoint; NaN when not asked for
+    epistemic: float = math.nan
 
 
 def parameter_groups(model: nn.Module, weight_decay: float) -> list[dict]:
@@ -197,7 +206,7 @@ def local_update(
     optimizer = make_optimizer(model, config)
     torch.manual_seed(seed)
     shuffle = np.random.default_rng(seed)
-    reg_sum = cls_sum = 0.0
+    reg_sum = cls_sum = sq_sum = 0.0
     steps = 0
     for epoch in range(config.epochs):
         for group in optimizer.param_groups:
@@ -210,16 +219,75 @@ def local_update(
             optimizer.zero_grad(set_to_none=True)
             terms.total.backward()
             optimizer.step()
-            reg_sum += float(terms.reg.detach())
-            cls_sum += float(terms.cls.detach())
+            reg, cls = float(terms.reg.detach()), float(terms.cls.detach())
+            reg_sum += reg
+            cls_sum += cls
+            sq_sum += (reg + cls) ** 2
             steps += 1
     weights_out = cpu_state(model)
     seconds = time.perf_counter() - t0
     return LocalResult(
         weights=weights_out,
         num_scenes=len(scenes),
-        stats=TrainStats(reg=reg_sum / steps, cls=cls_sum / steps, steps=steps, seconds=seconds),
+        stats=TrainStats(
+            reg=reg_sum / steps, cls=cls_sum / steps, steps=steps, seconds=seconds, loss_sq=sq_sum / steps
+        ),
     )
+
+
+def mc_dropout_mode(model: nn.Module) -> None:
+    """Dropout on, everything else as in eval mode.
+
+    HiVT's blocks apply their fused dropout when the *block* is in train mode (the
+    ``nn.Dropout`` modules only hold the rates), so switching the ``nn.Dropout`` modules
+    alone would leave it deterministic. The model goes to train mode instead, and the only
+    layers whose train mode does more than drop out, normalisation with running statistics
+    (BatchNorm, InstanceNorm), go back to eval. Call under ``torch.no_grad()``.
+    """
+    model.train()
+    for module in model.modules():
+        if isinstance(module, nn.modules.batchnorm._NormBase):
+            module.eval()
+
+
+def expected_endpoints(pred: Prediction, batch: SceneBatch) -> Tensor:
+    """[S, 2] each target agent's mixture mean at the last future step, sum_f softmax(pi)_f
+    loc_f (in the agent's own frame): smooth in the weights, unlike the best mode's
+    endpoint, which jumps when two modes swap rank between passes."""
+    idx = batch.agent_index
+    weights = torch.softmax(pred.pi[idx], dim=-1)  # [S, F]
+    return torch.einsum("sf,fsd->sd", weights, pred.loc[:, idx, -1])
+
+
+def endpoint_variance(model: nn.Module, batch: SceneBatch, passes: int, deadline: float | None = None) -> Tensor:
+    """[S] the trace of the 2x2 covariance (m^2, unbiased, over ``passes`` MC-dropout forward
+    passes) of each target's expected endpoint. Draws dropout masks from torch's generators:
+    seed them around the call. Leaves the model in eval mode."""
+    mc_dropout_mode(model)
+    try:
+        ends = []
+        for _ in range(passes):
+            if deadline is not None and time.monotonic() > deadline:
+                raise ClientTimeout("ran past its time budget during the MC-dropout passes")
+            ends.append(expected_endpoints(model(batch), batch).double())
+    finally:
+        model.eval()
+    x = torch.stack(ends)  # [K, S, 2]
+    return (x - x.mean(dim=0)).square().sum(dim=(0, 2)) / (passes - 1)
+
+
+@contextmanager
+def seeded_torch(device: torch.device, seed: int) -> Iterator[None]:
+    """A block whose torch draws on ``device`` (and the CPU, where HiVT's CPU dropout draws)
+    start from ``seed``; the generators are restored after it, so the draws of the rest of
+    the process (a local update's dropout, a test's) are the same with or without it."""
+    cuda = device.type == "cuda"
+    with torch.random.fork_rng(devices=[device] if cuda else [], device_type="cuda"):
+        torch.default_generator.manual_seed(seed)
+        if cuda:
+            with torch.cuda.device(device):
+                torch.cuda.manual_seed(seed)
+        yield
 
 
 @torch.no_grad()
@@ -230,33 +298,45 @@ def client_values(
     batch_size: int = 32,
     device: str = "cpu",
     deadline: float | None = None,
+    mc_passes: int = 0,
+    mc_seed: int = 0,
 ) -> ClientValues:
     """G_c(D_c, w) for NLL and AU (means over scenes whose target has a valid future) and the
-    mean loss, in eval mode without gradients."""
+    mean loss, in eval mode without gradients.
+
+    ``mc_passes`` > 0 (at least 2) also gives ``epistemic``: the mean over those scenes of
+    :func:`endpoint_variance` over ``mc_passes`` MC-dropout passes, their masks drawn from
+    ``mc_seed`` (so a rerun gives the same value) without moving torch's global generators.
+    It costs ``mc_passes`` extra forward passes per batch; 0 (default) skips it (NaN)."""
     from fltp.model.losses import hivt_loss
     from fltp.model.metrics import target_values
 
     if not scenes:
         raise ValueError("client_values: the client has no scenes")
+    if mc_passes < 0 or mc_passes == 1:
+        raise ValueError(f"client_values: mc_passes must be 0 (off) or at least 2, got {mc_passes}")
     t0 = time.perf_counter()
     dev = torch.device(device)
     model.to(dev)
     if weights is not None:
         load_weights(model, weights)
     model.eval()
-    nll_sum = au_sum = loss_sum = 0.0
+    nll_sum = au_sum = loss_sum = epi_sum = 0.0
     counted = 0
-    for batch in batches(scenes, batch_size):
-        if deadline is not None and time.monotonic() > deadline:
-            raise ClientTimeout("ran past its time budget while computing values")
-        batch = batch.to(dev)
-        pred = model(batch)
-        tv = target_values(pred, batch)
-        valid = tv.valid
-        nll_sum += float(tv.nll[valid].sum())
-        au_sum += float(tv.au[valid].sum())
-        counted += int(valid.sum())
-        loss_sum += float(hivt_loss(pred, batch).total) * batch.num_scenes
+    with seeded_torch(dev, mc_seed) if mc_passes else nullcontext():
+        for batch in batches(scenes, batch_size):
+            if deadline is not None and time.monotonic() > deadline:
+                raise ClientTimeout("ran past its time budget while computing values")
+            batch = batch.to(dev)
+            pred = model(batch)
+            tv = target_values(pred, batch)
+            valid = tv.valid
+            nll_sum += float(tv.nll[valid].sum())
+            au_sum += float(tv.au[valid].sum())
+            counted += int(valid.sum())
+            loss_sum += float(hivt_loss(pred, batch).total) * batch.num_scenes
+            if mc_passes:
+                epi_sum += float(endpoint_variance(model, batch, mc_passes, deadline)[valid].sum())
     n = len(scenes)
     return ClientValues(
         nll=nll_sum / counted if counted else math.nan,
@@ -264,6 +344,7 @@ def client_values(
         loss=loss_sum / n,
         num_scenes=n,
         seconds=time.perf_counter() - t0,
+        epistemic=epi_sum / counted if mc_passes and counted else math.nan,
     )
 
 

@@ -52,6 +52,8 @@ class QueryTask:
     batch_size: int = 32
     device: str = "cpu"
     timeout: float | None = None
+    mc_passes: int = 0  # MC-dropout passes for the epistemic value; 0 = not computed (NaN)
+    seed: int = 0  # torch seed of the MC-dropout masks of this client-round
 
 
 @dataclass(frozen=True)
@@ -109,5 +111,8 @@ def handle_query(model: nn.Module, weights: StateDict, client: ClientData, task:
     """The client's side of a value query."""
     deadline = _deadline(task.timeout)
     scenes = _round_scenes(client, task.num_scenes)
-    values = client_values(model, weights, scenes, task.batch_size, task.device, deadline=deadline)
+    values = client_values(
+        model, weights, scenes, task.batch_size, task.device, deadline=deadline, mc_passes=task.mc_passes,
+        mc_seed=task.seed,
+    )
     return QueryReply(task.client_id, values)

@@ -60,8 +60,8 @@ log = logging.getLogger(__name__)
 Validation = Sequence[Scene] | ClientData | None
 #: the constant-velocity baseline's metrics recorded at round 0 (as ``cv_<metric>``)
 REFERENCE_METRICS = ("min_ade", "min_fde", "mr", "brier_min_fde")
-#: bytes a value reply costs on the wire (three float64 values)
-VALUE_REPLY_BYTES = 24
+#: bytes a value reply costs on the wire (four float64 values)
+VALUE_REPLY_BYTES = 32
 
 
 @dataclass
@@ -209,8 +209,11 @@ class FederatedServer:
         reported: dict[str, Any] = {}
         tq = time.perf_counter()
         if candidates:
+            options = self.strategy.query_options()
             tasks = [
-                QueryTask(round_num, cid, sizes[cid], cfg.eval_batch_size, cfg.device, timeout) for cid in candidates
+                QueryTask(round_num, cid, sizes[cid], cfg.eval_batch_size, cfg.device, timeout,
+                          seed=derive_seed(cfg.seed, round_num, "query", cid), **options)
+                for cid in candidates
             ]
             bytes_sent += self.model_bytes * len(tasks)
             for reply in self.runtime.query(self.weights, tasks, by_id):

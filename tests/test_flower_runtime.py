@@ -58,8 +58,10 @@ def test_tasks_and_replies_round_trip():
     t = TrainTask(4, "PIT-03", 17, 2**63 - 1, update, 12.5)
     assert train_task_from(task_config(t)) == t
     assert train_task_from(task_config(replace(t, timeout=None))).timeout is None
-    q = QueryTask(4, "c1", 9, 8, "cpu", None)
+    q = QueryTask(4, "c1", 9, 8, "cpu", None, mc_passes=5, seed=2**63 - 1)
     assert query_task_from(task_config(q)) == q
+    older = {k: v for k, v in task_config(q).items() if k not in ("mc-passes", "seed")}  # a server before MC dropout
+    assert query_task_from(older) == replace(q, mc_passes=0, seed=0)
     with pytest.raises(WireError, match="wire format"):
         train_task_from({**task_config(t), "format": "other"})
 
@@ -67,11 +69,16 @@ def test_tasks_and_replies_round_trip():
     back = record_weights(weights_record(w))
     assert list(back) == list(w) and all(torch.equal(back[k], w[k]) and back[k].dtype == w[k].dtype for k in w)
 
-    stats = TrainStats(0.5, 0.25, 3, 1.5)
+    stats = TrainStats(0.5, 0.25, 3, 1.5, loss_sq=0.6)
     tr = reply_from(reply_config(TrainReply("c1", w, 5, stats)), weights_record(w))
     assert isinstance(tr, TrainReply) and tr.stats == stats and tr.num_scenes == 5
-    vr = reply_from(reply_config(QueryReply("c1", ClientValues(1.0, float("nan"), 2.0, 4, 0.1))))
+    older = {k: v for k, v in reply_config(TrainReply("c1", w, 5, stats)).items() if k != "loss-sq"}
+    assert math.isnan(reply_from(older, weights_record(w)).stats.loss_sq)
+    vr = reply_from(reply_config(QueryReply("c1", ClientValues(1.0, float("nan"), 2.0, 4, 0.1, epistemic=0.25))))
     assert isinstance(vr, QueryReply) and math.isnan(vr.values.au) and vr.values.nll == 1.0
+    assert vr.values.epistemic == 0.25
+    older = {k: v for k, v in reply_config(vr).items() if k != "epistemic"}
+    assert math.isnan(reply_from(older).values.epistemic)
     f = Failure("c1", "timeout", "slow", 3.0)
     assert reply_from(reply_config(f)) == f
     with pytest.raises(WireError, match="no weights"):

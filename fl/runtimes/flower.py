@@ -121,7 +121,10 @@ def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
             }
         )
     else:
-        base.update({"batch-size": int(task.batch_size), "device": str(task.device)})
+        base.update(
+            {"batch-size": int(task.batch_size), "device": str(task.device), "mc-passes": int(task.mc_passes),
+             "seed": int(task.seed)}
+        )
     return base
 
 
@@ -150,6 +153,7 @@ def query_task_from(cfg: Mapping[str, Any]) -> QueryTask:
     return QueryTask(
         int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["batch-size"]),
         str(cfg["device"]), _none_if_zero(cfg["timeout"]),
+        mc_passes=int(cfg.get("mc-passes", 0)), seed=int(cfg.get("seed", 0)),  # absent: an older server
     )
 
 
@@ -165,13 +169,13 @@ def reply_config(reply: TrainReply | QueryReply | Failure) -> dict[str, Any]:
         s = reply.stats
         base.update(
             {"kind": "train", "num-scenes": int(reply.num_scenes), "reg": float(s.reg), "cls": float(s.cls),
-             "steps": int(s.steps), "seconds": float(s.seconds)}
+             "steps": int(s.steps), "seconds": float(s.seconds), "loss-sq": float(s.loss_sq)}
         )
     else:
         v = reply.values
         base.update(
             {"kind": "values", "nll": float(v.nll), "au": float(v.au), "loss": float(v.loss),
-             "num-scenes": int(v.num_scenes), "seconds": float(v.seconds)}
+             "num-scenes": int(v.num_scenes), "seconds": float(v.seconds), "epistemic": float(v.epistemic)}
         )
     return base
 
@@ -189,11 +193,15 @@ def reply_from(cfg: Mapping[str, Any], weights: Any = None) -> TrainReply | Quer
     if kind == "train":
         if weights is None:
             raise WireError(f"train reply of client {cid!r} holds no weights")
-        stats = TrainStats(float(cfg["reg"]), float(cfg["cls"]), int(cfg["steps"]), float(cfg["seconds"]))
+        stats = TrainStats(
+            float(cfg["reg"]), float(cfg["cls"]), int(cfg["steps"]), float(cfg["seconds"]),
+            float(cfg.get("loss-sq", math.nan)),  # a node without it: NaN, "not reported"
+        )
         return TrainReply(cid, record_weights(weights), int(cfg["num-scenes"]), stats)
     if kind == "values":
         values = ClientValues(
-            float(cfg["nll"]), float(cfg["au"]), float(cfg["loss"]), int(cfg["num-scenes"]), float(cfg["seconds"])
+            float(cfg["nll"]), float(cfg["au"]), float(cfg["loss"]), int(cfg["num-scenes"]), float(cfg["seconds"]),
+            float(cfg.get("epistemic", math.nan)),  # a node without it: NaN, a failed value
         )
         return QueryReply(cid, values)
     raise WireError(f"reply of client {cid!r} has unknown kind {kind!r}")

@@ -4,7 +4,8 @@ A strategy decides, a runtime delivers. Each round the server asks
 
 1. ``select_candidates(round, clients, rng)``: clients to query for their values under the
    current global model (empty: no query phase this round);
-2. the runtime delivers the value queries and returns the candidates' values;
+2. the runtime delivers the value queries (with the fields ``query_options()`` names) and
+   returns the candidates' values;
 3. ``select_train(round, clients, rng, values)``: the clients to train this round;
 4. the runtime delivers the train tasks; the server aggregates; ``observe(round, losses)``
    tells the strategy each trained client's training loss.
@@ -24,9 +25,10 @@ import numpy as np
 from ..clients import ClientInfo
 from ..sampling import num_to_select, sample_without_replacement
 
-#: the value kinds a query returns: target-agent NLL and AU (the paper's G_c) and the mean
-#: training loss L_reg + L_cls (Power-of-Choice)
-VALUE_KINDS = ("nll", "au", "loss")
+#: the value kinds a query returns: target-agent NLL and AU (the paper's G_c), the mean
+#: training loss L_reg + L_cls (Power-of-Choice) and the MC-dropout endpoint variance
+#: (``epistemic``, computed only when the query asks for passes: see ``query_options``)
+VALUE_KINDS = ("nll", "au", "loss", "epistemic")
 
 
 class Strategy:
@@ -47,6 +49,12 @@ class Strategy:
 
     def select_candidates(self, round_num: int, clients: Sequence[ClientInfo], rng: np.random.Generator) -> list[str]:
         return []
+
+    def query_options(self) -> dict[str, Any]:
+        """Extra :class:`~fltp.fl.messages.QueryTask` fields this strategy's queries need
+        (e.g. ``{"mc_passes": 5}``); values that cost more than one forward pass are
+        computed only when asked for. Default: none."""
+        return {}
 
     def select_train(
         self,
