@@ -189,6 +189,21 @@ def test_same_run_as_inprocess(tmp_path):
     assert runtime.stats.replies == runtime.stats.sent and runtime.stats.dropped == 0
 
 
+@pytest.mark.parametrize("strategy", ["epistemic"])
+def test_selectors_that_need_the_new_fields_run_as_inprocess(tmp_path, strategy):
+    """The epistemic value (asked for with mc-passes, sent back as epistemic) crosses the
+    wire: the choices and values equal the in-process run's."""
+    cfg = CFG.with_(strategy=strategy)
+    run_federated(cfg, synthetic_clients(4, 3, 20), None, tmp_path / "ref", model_factory(TINY))
+    runtime = FlowerRuntime(LoopbackGrid(_nodes(4)), model=TINY, poll_interval=0.001)
+    run_federated(cfg, runtime.pool(), None, tmp_path / "flower", model_factory(TINY), runtime=runtime)
+    cols = ["round", "candidates", "candidate_values", "selected", "failures", "train_loss"]
+    ref, got = read_rounds(tmp_path / "ref")[cols], read_rounds(tmp_path / "flower")[cols]
+    assert ref.equals(got)
+    if strategy == "epistemic":
+        assert all(v > 0 for v in ref.iloc[-1]["candidate_values"])
+
+
 def test_missing_replies_become_client_failures(tmp_path):
     nodes = _nodes(4)
     ids = list(nodes)

@@ -7,6 +7,7 @@ the module here.
 
 from .alfltp import ALFLTP, rank_by_value
 from .base import VALUE_KINDS, Strategy, size_proportional
+from .epistemic import Epistemic
 from .fixed import Fixed
 from .fltp import FLTP
 from .loss_softmax import LossSoftmax
@@ -25,6 +26,7 @@ __all__ = [
     "ALFLTP",
     "FLTP",
     "VALUE_KINDS",
+    "Epistemic",
     "Fixed",
     "LossSoftmax",
     "PowerOfChoice",
