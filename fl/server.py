@@ -37,7 +37,7 @@ from torch import Tensor, nn
 from .aggregation import WeightedMean, check_update, state_bytes
 from .clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, fingerprint
 from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
-from .local_update import batches, cpu_state, evaluate
+from .local_update import TrainStats, batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
 from .rng import client_seed, derive_seed, global_rng_state, round_rng, set_global_rng_state
 from .run_dir import (
@@ -246,7 +246,8 @@ class FederatedServer:
         mean = WeightedMean()
         returned: list[str] = []
         regs, clss, steps, client_seconds = [], [], 0, 0.0
-        losses: dict[str, float] = {}
+        trained_stats: dict[str, TrainStats] = {}
+        trained_scenes: dict[str, int] = {}
         for reply in self.runtime.train(self.weights, tasks_t, by_id):
             if isinstance(reply, Failure):
                 failures[reply.client_id] = reply.describe()
@@ -269,12 +270,13 @@ class FederatedServer:
             clss.append(reply.stats.cls)
             steps += reply.stats.steps
             client_seconds += reply.stats.seconds
-            losses[reply.client_id] = reply.stats.loss
+            trained_stats[reply.client_id] = reply.stats
+            trained_scenes[reply.client_id] = reply.num_scenes
         if mean.count:
             self.weights = mean.result()
         elif selected:
             log.warning("round %d: no client returned usable weights; keeping the previous global model", round_num)
-        self.strategy.observe(round_num, losses)
+        self.strategy.observe_train(round_num, trained_stats, trained_scenes)
 
         metrics = self.evaluate() if self._due(round_num) else {}
         reg, cls = _mean(regs), _mean(clss)

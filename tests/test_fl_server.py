@@ -87,7 +87,7 @@ def _stop_after(k):
     return callback
 
 
-@pytest.mark.parametrize("strategy", ["alfltp-au", "loss_softmax", "epistemic"])
+@pytest.mark.parametrize("strategy", ["alfltp-au", "loss_softmax", "epistemic", "oort"])
 def test_resume_after_a_kill_equals_uninterrupted(fleet, tmp_path, strategy):
     cfg = CFG.with_(strategy=strategy, rounds=4)
     full = run_federated(cfg, _clients(fleet), fleet[1], tmp_path / "full", tiny_model)

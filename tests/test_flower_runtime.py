@@ -189,11 +189,11 @@ def test_same_run_as_inprocess(tmp_path):
     assert runtime.stats.replies == runtime.stats.sent and runtime.stats.dropped == 0
 
 
-@pytest.mark.parametrize("strategy", ["epistemic"])
+@pytest.mark.parametrize("strategy", ["epistemic", "oort"])
 def test_selectors_that_need_the_new_fields_run_as_inprocess(tmp_path, strategy):
-    """The epistemic value (asked for with mc-passes, sent back as epistemic) crosses the
-    wire: the choices and values equal the in-process run's."""
-    cfg = CFG.with_(strategy=strategy)
+    """The epistemic value (asked for with mc-passes, sent back as epistemic) and Oort's
+    loss-sq cross the wire: the choices and values equal the in-process run's."""
+    cfg = CFG.with_(strategy=strategy, strategy_params={"cutoff": 1.0} if strategy == "oort" else {})
     run_federated(cfg, synthetic_clients(4, 3, 20), None, tmp_path / "ref", model_factory(TINY))
     runtime = FlowerRuntime(LoopbackGrid(_nodes(4)), model=TINY, poll_interval=0.001)
     run_federated(cfg, runtime.pool(), None, tmp_path / "flower", model_factory(TINY), runtime=runtime)

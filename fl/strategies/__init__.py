@@ -11,6 +11,7 @@ from .epistemic import Epistemic
 from .fixed import Fixed
 from .fltp import FLTP
 from .loss_softmax import LossSoftmax
+from .oort import Oort
 from .power_of_choice import PowerOfChoice
 from .registry import (
     build_strategy,
@@ -29,6 +30,7 @@ __all__ = [
     "Epistemic",
     "Fixed",
     "LossSoftmax",
+    "Oort",
     "PowerOfChoice",
     "Strategy",
     "Uniform",

@@ -7,8 +7,11 @@ A strategy decides, a runtime delivers. Each round the server asks
 2. the runtime delivers the value queries (with the fields ``query_options()`` names) and
    returns the candidates' values;
 3. ``select_train(round, clients, rng, values)``: the clients to train this round;
-4. the runtime delivers the train tasks; the server aggregates; ``observe(round, losses)``
-   tells the strategy each trained client's training loss.
+4. the runtime delivers the train tasks; the server aggregates;
+   ``observe_train(round, stats, num_scenes)`` tells the strategy what each client whose
+   update was aggregated reported (its :class:`~fltp.fl.local_update.TrainStats` and the
+   scenes it trained on); by default that hands their mean training losses to
+   ``observe(round, losses)``, so a strategy that needs only the loss overrides ``observe``.
 
 ``rng`` is built by the server from (seed, round, stream), so a strategy draws only from
 it and keeps no RNG of its own; what else it remembers goes through
@@ -18,12 +21,15 @@ it and keeps no RNG of its own; what else it remembers goes through
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from ..clients import ClientInfo
 from ..sampling import num_to_select, sample_without_replacement
+
+if TYPE_CHECKING:
+    from ..local_update import TrainStats
 
 #: the value kinds a query returns: target-agent NLL and AU (the paper's G_c), the mean
 #: training loss L_reg + L_cls (Power-of-Choice) and the MC-dropout endpoint variance
@@ -77,6 +83,13 @@ class Strategy:
 
     def observe(self, round_num: int, losses: Mapping[str, float]) -> None:
         """Training losses of the clients that returned this round (default: ignored)."""
+
+    def observe_train(self, round_num: int, stats: Mapping[str, TrainStats], num_scenes: Mapping[str, int]) -> None:
+        """What the clients whose updates were aggregated this round reported: their stats and
+        the number of scenes each trained on. A separate hook, not more arguments to
+        :meth:`observe`, so strategies written against ``observe(round, losses)`` keep working
+        unchanged; the default passes the mean losses on to :meth:`observe`."""
+        self.observe(round_num, {cid: s.loss for cid, s in stats.items()})
 
     def params(self) -> dict[str, Any]:
         """The constructor parameters (recorded in the manifest)."""
