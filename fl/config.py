@@ -33,11 +33,14 @@ from .schedule import SCHEDULES, epoch_learning_rates
 
 #: one line per field, for --help and error messages
 FIELD_HELP: dict[str, str] = {
-    "strategy": "client selection strategy: fltp, alfltp (alfltp-nll, alfltp-au), uniform, power_of_choice, loss_softmax, fixed",
+    "strategy": (
+        "client selection strategy: fltp, alfltp (alfltp-nll, alfltp-au), uniform, power_of_choice, loss_softmax, "
+        "epistemic (MC-dropout endpoint variance), oort (statistical utility and exploration), fixed"
+    ),
     "strategy_params": "extra strategy parameters, e.g. {metric = \"au\", reading = \"literal\"}",
     "rounds": "number of communication rounds R",
     "f1": "client sampling rate: floor(f1 * C) clients train per round",
-    "f2": "candidate sampling rate (ALFLTP, Power-of-Choice): floor(f2 * C) clients are valued",
+    "f2": "candidate sampling rate (ALFLTP, Power-of-Choice, epistemic): floor(f2 * C) clients are valued",
     "epochs": "local epochs E",
     "batch_size": "local minibatch size B",
     "lr": "AdamW learning rate (the peak of a schedule)",
