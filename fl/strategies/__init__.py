@@ -7,9 +7,11 @@ the module here.
 
 from .alfltp import ALFLTP, rank_by_value
 from .base import VALUE_KINDS, Strategy, size_proportional
+from .epistemic import Epistemic
 from .fixed import Fixed
 from .fltp import FLTP
 from .loss_softmax import LossSoftmax
+from .oort import Oort
 from .power_of_choice import PowerOfChoice
 from .registry import (
     build_strategy,
@@ -25,8 +27,10 @@ __all__ = [
     "ALFLTP",
     "FLTP",
     "VALUE_KINDS",
+    "Epistemic",
     "Fixed",
     "LossSoftmax",
+    "Oort",
     "PowerOfChoice",
     "Strategy",
     "Uniform",
