@@ -72,7 +72,8 @@ def run_label(manifest: dict, experiment: dict | None = None) -> str:
         metric = str(params.get("metric") or (lower.split("-")[1] if "-" in lower else "nll")).upper()
         return f"ALFLTP-{metric}(f2={float(cfg.get('f2', 0)):.2f})"
     names = {"fltp": "FLTP", "uniform": "FedAvg-uniform", "power_of_choice": "Power-of-Choice",
-             "loss_softmax": "Loss-softmax", "fixed": "Client 0 w/o FL", "constant_velocity": CV_LABEL}
+             "loss_softmax": "Loss-softmax", "epistemic": "Epistemic", "oort": "Oort", "fixed": "Client 0 w/o FL",
+             "constant_velocity": CV_LABEL}
     return names.get(lower, strategy)
 
 

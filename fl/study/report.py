@@ -63,6 +63,12 @@ def _metric(entry: StrategyEntry) -> str | None:
     return None
 
 
+def _rates(wide: StrategyEntry | None, main: StrategyEntry | None, base_fl: Mapping[str, Any]) -> str:
+    if wide is None or main is None:
+        return "f2 = 0.30 vs 0.15"
+    return f"f2 = {_f2(wide, base_fl):.2f} vs {_f2(main, base_fl):.2f}"
+
+
 def claims(study: Study) -> list[Claim]:
     """The paper's qualitative claims mapped onto this study's labels (None: no such label)."""
     spec = study.spec
@@ -84,7 +90,8 @@ def claims(study: Study) -> list[Claim]:
         Claim("AU selection is more stable than NLL selection (smaller round-to-round changes of L_reg)",
               au_main.label if au_main else None, nll_main, "instability:train_reg",
               "mean |round-to-round change| of training L_reg / its mean"),
-        Claim("ALFLTP-AU with f2 = 0.30 beats f2 = 0.15 (lower final minFDE; the paper's table favours 0.30)",
+        Claim(f"ALFLTP-AU with the larger candidate rate beats the smaller ({_rates(au_wide, au_main, base_fl)}; lower "
+              "final minFDE; the paper's table favours f2 = 0.30 over 0.15)",
               au_wide.label if au_wide else None, au_main.label if au_main else None, "final:val_min_fde",
               "final validation minFDE"),
     ]
