@@ -14,11 +14,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy import stats as sps
-
 from fltp.fl.cli import main
 from fltp.fl.study import Study, StudySpecError, parse_spec, stats
 from fltp.fl.study.cli import load_spec_text
+from scipy import stats as sps
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -232,7 +231,7 @@ def test_the_quick_study_end_to_end_killed_and_resumed(tmp_path):
         proc.wait()
     kept = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*/seed*/*/study_run.json")}
     assert kept
-    done = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
+    done = subprocess.run(cmd, check=False, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-2000:]
     assert all(p.stat().st_mtime_ns == t for p, t in kept.items())
     manifest = json.loads((out / "study.json").read_text())
@@ -266,3 +265,29 @@ def test_spec_survives_a_round_trip_through_the_stored_toml(tmp_path):
     (study.out / "study.toml").write_text(study.spec_text)
     study.check_folder()  # the same spec: accepted
     assert parse_spec(__import__("tomllib").loads(study.spec_text)).labels == spec.labels
+
+
+def test_an_argoverse_study_makes_one_partition_per_scheme_and_seed(tmp_path):
+    from argoverse_fixtures import make_dataset
+    from fltp.fl.data import prepare
+
+    root = make_dataset(tmp_path / "av", {"train": 16, "val": 4}, tracks=(3, 8))
+    for split in ("train", "val"):
+        prepare(root, split, tmp_path / f"cache-{split}", workers=1, shard_size=8, progress=False)
+    text = SYNTHETIC.replace(
+        'source = "synthetic"\nclients = 4\nscenes_min = 4\nscenes_max = 8\nvalidation_scenes = 8',
+        f'source = "argoverse"\nclients = 4\ncache = "{tmp_path / "cache-train"}"\n'
+        f'validation_cache = "{tmp_path / "cache-val"}"',
+    ).replace("seeds = 2", "seeds = 1").replace("rounds = 2", "rounds = 1")
+    spec_file = tmp_path / "study.toml"
+    spec_file.write_text(text + '[study.factors]\npartition = ["city", "dirichlet:2.0"]\n')
+    out = tmp_path / "study"
+    assert main(["--quiet", "study", str(spec_file), "--out", str(out)]) == 0
+    manifest = json.loads((out / "study.json").read_text())
+    assert [r["status"] for r in manifest["runs"]] == ["done"] * 6
+    made = sorted(p.relative_to(out / "partitions").as_posix() for p in (out / "partitions").rglob("*.json"))
+    assert made == ["partition-city/seed0.json", "partition-dirichlet-2.0/seed0.json"]
+    city = json.loads((out / "partitions" / "partition-city" / "seed0.json").read_text())
+    assert city["scheme"] == "city" and len(city["clients"]) == 4
+    with pytest.raises(StudySpecError, match="partitions are of Argoverse data"):
+        _spec(SYNTHETIC + '[study.factors]\npartition = ["city"]\n')

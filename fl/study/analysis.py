@@ -175,8 +175,8 @@ def summarise(tidy: pd.DataFrame, per_run: pd.DataFrame, final_round: int, seed:
 
 
 #: the per-run quantities compared against the reference
-COMPARED = ("final:val_min_fde", "final:val_min_ade", "final:val_mr", "final:val_nll", "auc:val_min_fde",
-            "auc:train_reg", "instability:train_reg", "rounds_to_target:val_min_fde")
+COMPARED = ("final:val_min_fde", "final:val_min_ade", "final:val_mr", "final:val_nll", "final:val_brier_min_fde",
+            "auc:val_min_fde", "auc:train_reg", "instability:train_reg", "rounds_to_target:val_min_fde")
 
 
 def pair_values(per_run: pd.DataFrame, quantity: str, label: str, reference: str,

@@ -30,7 +30,7 @@ from .spec import StrategyEntry, slug
 
 ALPHA = 0.05
 PANELS = (("val_min_fde", "minFDE (m)"), ("val_min_ade", "minADE (m)"), ("train_reg", "training $L_{reg}$"), ("val_nll", "NLL"))
-TABLE = (("final:val_min_ade", "minADE"), ("final:val_min_fde", "minFDE"), ("final:val_mr", "MR"), ("final:val_nll", "NLL"))
+TABLE = (("val_min_ade", "minADE"), ("val_min_fde", "minFDE"), ("val_mr", "MR"), ("val_nll", "NLL"))
 
 
 def _csv(df: pd.DataFrame, path: Path) -> None:
@@ -239,27 +239,31 @@ def _markdown(df: pd.DataFrame) -> str:
     return "\n".join([head, rule, *body])
 
 
-def result_table(summary: pd.DataFrame, study: Study, final_round: int) -> str:
-    """Per cell and label: final metrics as mean [95% t-interval] over seeds, and minFDE
-    relative to constant velocity."""
+def result_table(summary: pd.DataFrame, study: Study, round_num: int, final_round: int) -> str:
+    """Per cell and label: the metrics at ``round_num`` as mean [95% t-interval] over seeds,
+    and minFDE relative to constant velocity (an untrained baseline counts at every round)."""
     lines = []
-    final = summary[summary["round"] == final_round].set_index(["cell", "label", "metric"])
-    cv_label = next((e.label for e in study.spec.strategies if e.baseline == "constant_velocity"), None)
+    at = summary[summary["round"] == round_num].set_index(["cell", "label", "metric"])
+    fixed = summary[summary["round"] == 0].set_index(["cell", "label", "metric"])
+    untrained = {e.label for e in study.spec.strategies if e.baseline == "constant_velocity"}
+    cv_label = next(iter(untrained), None)
     for cell in [c.name for c in study.spec.cells()]:
         rows = []
         for label in study.spec.labels:
-            def get(q: str, cell: str = cell, label: str = label) -> pd.Series | None:
-                key = (cell, label, q)
-                return final.loc[key] if key in final.index else None
+            def get(metric: str, cell: str = cell, label: str = label) -> pd.Series | None:
+                if label in untrained:
+                    key = (cell, label, metric)
+                    return fixed.loc[key] if key in fixed.index else None
+                key = (cell, label, f"final:{metric}" if round_num == final_round else metric)
+                return at.loc[key] if key in at.index else None
 
-            fde = get("final:val_min_fde")
-            cv_key = (cell, cv_label, "final:val_min_fde")
-            cv = final.loc[cv_key] if cv_label is not None and cv_key in final.index else None
+            fde = get("val_min_fde")
+            cv = get("val_min_fde", cell, cv_label) if cv_label is not None else None
             ratio = f"{fde['mean'] / cv['mean']:.2f}x" if fde is not None and cv is not None and cv["mean"] else "–"
             n = int(fde["n"]) if fde is not None else 0
             rows.append([label, n, *(_interval(get(q)) for q, _ in TABLE), ratio])
         df = pd.DataFrame(rows, columns=["label", "seeds", *(name for _, name in TABLE), "minFDE / CV"])
-        lines += [f"**{cell}** (round {final_round}; mean [95% t-interval] over seeds)\n", _markdown(df), ""]
+        lines += [f"**{cell}** (round {round_num}; mean [95% t-interval] over seeds)\n", _markdown(df), ""]
     return "\n".join(lines)
 
 
@@ -276,9 +280,9 @@ def _learned(summary: pd.DataFrame, study: Study, final_round: int) -> list[str]
     beat = [(r.label, r.cell) for r in rows.itertuples() if r.cell in cv.index and r.mean < cv[r.cell]]
     if beat:
         return []
-    return ["**Caveat**: no trained label beats constant velocity on final minFDE in any cell, so these claims compare "
+    return [("**Caveat**: no trained label beats constant velocity on final minFDE in any cell, so these claims compare "
             "models that have not yet learned what a constant-velocity extrapolation knows. Train longer (more rounds or "
-            "epochs) before reading them as statements about client selection.\n"]
+            "epochs) before reading them as statements about client selection.\n")]
 
 
 def _claims_section(table: pd.DataFrame) -> list[str]:
@@ -331,22 +335,24 @@ def write_study_report(study: Study) -> Path:
     lines.append(f"**Pairing**: {'every' if pairing.get('paired') else 'NOT every'} (cell, seed) gave all its strategies the "
                  "same recording and the same validation scenes (fingerprints in study.json); different seeds recorded "
                  f"{'different' if pairing.get('seeds_distinct') else 'SOME IDENTICAL'} fleets.\n")
-    lines += ["## Results\n", result_table(summary, study, final_round)]
+    shown = [r for r in study.spec.rounds if 0 < r < final_round] + [final_round]
+    lines += ["## Results\n", *(result_table(summary, study, r, final_round) for r in shown)]
     for cell in cells:
         path = plot_curves(tidy, cell, plots / f"curves_{slug(cell)}.png")
         if path:
             lines.append(f"![{cell}](plots/{path.name})\n")
+    headline = f"final:{study.spec.metric}"
     lines += ["## Paired differences against the reference\n",
-              (f"Per cell: label - {study.spec.reference} over the seeds where both finished; 95% bootstrap interval; "
-              "Wilcoxon p, Holm-adjusted across the labels x cells of each quantity. With n pairs the smallest "
-              "possible two-sided p is 2/2^n (0.25 for 3, 0.0625 for 5). Full table: paired.csv.\n")]
-    main = paired[paired["quantity"] == "final:val_min_fde"]
+              (f"`{headline}` per cell: label - {study.spec.reference} over the seeds where both finished; 95% bootstrap "
+               "interval; Wilcoxon p, Holm-adjusted across the labels x cells of each quantity. With n pairs the smallest "
+               "possible two-sided p is 2/2^n (0.25 for 3, 0.0625 for 5). Every quantity: paired.csv.\n")]
+    main = paired[paired["quantity"] == headline]
     if len(main):
         show = main[["cell", "label", "n", "mean", "reference_mean", "mean_diff", "ci_low", "ci_high", "p_wilcoxon", "p_holm"]]
         lines.append(_markdown(show.round(4)))
         lines.append("")
     for fn, name in ((plot_forest, "forest.png"), (plot_heatmap, "heatmap.png")):
-        path = fn(paired, "final:val_min_fde", plots / name)
+        path = fn(paired, headline, plots / name)
         if path:
             lines.append(f"![{name[:-4]}](plots/{name})\n")
     lines += _claims_section(claim_table)

@@ -64,6 +64,8 @@ STRATEGY_LABELS = {
     "fltp": "FLTP", "alfltp-au": "ALFLTP-AU", "alfltp-nll": "ALFLTP-NLL", "uniform": "FedAvg-uniform",
     "power_of_choice": "Power-of-Choice", "loss_softmax": "Loss-softmax", "epistemic": "Epistemic", "oort": "Oort",
 }
+#: the metrics [study] metric may name (the headline of the paired tables and plots)
+HEADLINE_METRICS = ("val_min_fde", "val_min_ade", "val_mr", "val_nll", "val_brier_min_fde")
 #: the keys a seed sets
 SEED_KEYS = ("fl.seed", "data.seed", "cosim.seed")
 
@@ -354,10 +356,18 @@ def parse_spec(doc: Mapping[str, Any], where: str = "study spec") -> StudySpec:
     targets = study.get("targets", {})
     if not isinstance(targets, Mapping) or not all(isinstance(v, (int, float)) for v in targets.values()):
         raise StudySpecError(f"[study] targets: a table metric = value (rounds-to-target), got {targets!r}")
+    metric = str(study.get("metric", "val_min_fde"))
+    if metric not in HEADLINE_METRICS:
+        raise StudySpecError(f"[study] metric {metric!r}: choose one of {', '.join(HEADLINE_METRICS)}"
+                             f"{_nearest(metric, HEADLINE_METRICS)}")
     base = {k: v for k, v in doc.items() if k != "study"}
+    factors = _factors(study.get("factors", {}))
+    if any(name == "partition" for name, _ in factors) and base.get("data", {}).get("source") != "argoverse":
+        raise StudySpecError("[study.factors] partition: partitions are of Argoverse data; set [data] source = "
+                             "\"argoverse\" with cache and validation_cache")
     spec = StudySpec(
-        base=base, strategies=entries, seeds=_seeds(study.get("seeds", 5)), factors=_factors(study.get("factors", {})),
-        reference=reference, metric=str(study.get("metric", "val_min_fde")), rounds=tuple(rounds),
+        base=base, strategies=entries, seeds=_seeds(study.get("seeds", 5)), factors=factors,
+        reference=reference, metric=metric, rounds=tuple(rounds),
         targets={str(k): float(v) for k, v in targets.items()},
     )
     _check_runs(spec)
