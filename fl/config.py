@@ -28,6 +28,8 @@ from typing import Any
 
 import torch
 
+from fltp.model.precision import PRECISIONS
+
 from .local_update import LocalUpdateConfig
 from .schedule import SCHEDULES, epoch_learning_rates
 
@@ -57,6 +59,7 @@ FIELD_HELP: dict[str, str] = {
     "device": "torch device: cpu, cuda, cuda:1",
     "workers": "0 = clients run one after another here; N = in N worker processes",
     "timeout": "seconds a client task may take before it is left out of the round; 0 = no limit",
+    "precision": "fp32, bf16, fp16 (CUDA) or auto: the forward passes of training, queries and evaluation (set it as [model] precision)",
     "unresponsive": "probability that a selected or queried client does not answer in a round (drawn per client and round from the seed)",
     "progress": "show a progress bar over rounds",
 }
@@ -96,6 +99,7 @@ class FederatedConfig:
     workers: int = 0
     timeout: float = 0.0
     unresponsive: float = 0.0
+    precision: str = "fp32"
     progress: bool = True
 
     def __post_init__(self) -> None:
@@ -118,6 +122,9 @@ class FederatedConfig:
         for name in ("f1", "f2"):
             if not 0.0 < getattr(self, name) <= 1.0:
                 raise ValueError(f"[fl] {name} must be in (0, 1], got {getattr(self, name)}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"precision {self.precision!r} is not one of {', '.join(PRECISIONS)}"
+                             f"{_nearest(str(self.precision), list(PRECISIONS))}")
         if not 0.0 <= self.unresponsive < 1.0:
             raise ValueError(f"[fl] unresponsive must be in [0, 1), got {self.unresponsive}")
         if self.eval_every < 0 or self.workers < 0 or self.timeout < 0 or self.warmup_rounds < 0:
@@ -185,6 +192,7 @@ class FederatedConfig:
             epochs=self.epochs, batch_size=self.batch_size, lr=rates[0], weight_decay=self.weight_decay,
             betas=self.betas, eps=self.eps, device=self.device, output_lr_scale=self.output_lr_scale,
             epoch_lrs=() if self.lr_schedule == "constant" and not self.warmup_rounds else rates,
+            precision=self.precision,
         )
 
     def strategy_arguments(self) -> dict[str, Any]:

@@ -57,14 +57,15 @@ def load_model(target: str | os.PathLike[str]) -> HiVT:
 
 
 def evaluate_target(
-    target: str, data: str, device: str = "cpu", batch_size: int = 32, plots: int = 0, plot_dir: str | None = None
+    target: str, data: str, device: str = "cpu", batch_size: int = 32, plots: int = 0, plot_dir: str | None = None,
+    precision: str = "fp32",
 ) -> dict[str, float]:
     """Target-agent metrics of ``target``'s model on ``data``; optionally draw ``plots`` scenes."""
     model = load_model(target)
     scenes: Sequence[Scene] = load_scenes_from(data)
     if not scenes:
         raise ValueError(f"--data {data}: no scenes")
-    metrics = evaluate(model, None, scenes, batch_size=batch_size, device=device)
+    metrics = evaluate(model, None, scenes, batch_size=batch_size, device=device, precision=precision)
     metrics["scenes"] = len(scenes)
     if plots:
         import torch

@@ -11,6 +11,7 @@ dir = "runs/sim"            # sumo: a recording from 'fltp simulate'
 
 [model]
 preset = "hivt64"           # then any HiVTConfig field, e.g. embed_dim = 32
+precision = "fp32"          # fp32 | bf16 | fp16 (CUDA) | auto: how it runs, not what it is
 
 [fl]
 strategy = "alfltp"
@@ -134,7 +135,8 @@ class ExperimentConfig:
     def hivt_config(self) -> HiVTConfig:
         table = dict(self.model)
         preset = table.pop("preset", None)
-        valid = ["preset", *(f.name for f in fields(HiVTConfig))]
+        table.pop("precision", None)  # how the model runs, not what it is: see config_from_dict
+        valid = ["preset", "precision", *(f.name for f in fields(HiVTConfig))]
         _check_keys(table, valid, "[model]")
         if preset is not None:
             if preset not in HiVTConfig.PRESETS:
@@ -181,6 +183,11 @@ def config_from_dict(doc: Mapping[str, Any], where: str = "config") -> Experimen
     _check_keys(data, [f.name for f in fields(DataConfig)], "[data]")
     fl_table = dict(doc.get("fl", {}))
     model = dict(doc.get("model", {"preset": "hivt64"}))
+    if "precision" in model:  # [model] precision is where users set it; the run carries it in [fl]
+        if "precision" in fl_table and fl_table["precision"] != model["precision"]:
+            raise ValueError(f"[model] precision = {model['precision']!r} and [fl] precision = "
+                             f"{fl_table['precision']!r} disagree; set it once, as [model] precision")
+        fl_table["precision"] = model["precision"]
     return ExperimentConfig(
         name=str(doc.get("name", "")),
         baseline=str(doc.get("baseline", "")),

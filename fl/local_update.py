@@ -28,6 +28,7 @@ import numpy as np
 import torch
 from fltp.model import Scene, SceneBatch, collate
 from fltp.model.outputs import Prediction
+from fltp.model.precision import PRECISIONS, autocast, grad_scaler, resolve_precision
 from torch import Tensor, nn
 
 StateDict = Mapping[str, Tensor]
@@ -58,6 +59,9 @@ class LocalUpdateConfig:
     #: factor on the rate of the model's location output layer (``REGRESSION_OUTPUT``); see
     #: :func:`make_optimizer`
     output_lr_scale: float = 1.0
+    #: fp32, bf16, fp16 (CUDA) or auto (bf16 where the client's device runs it fast); the
+    #: client resolves it (see fltp.model.precision)
+    precision: str = "fp32"
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
@@ -70,6 +74,8 @@ class LocalUpdateConfig:
             raise ValueError(f"epoch_lrs must hold {self.epochs} rates >= 0, got {self.epoch_lrs}")
         if not self.output_lr_scale > 0:
             raise ValueError(f"output_lr_scale must be > 0, got {self.output_lr_scale}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"precision must be one of {', '.join(PRECISIONS)}, got {self.precision!r}")
 
     def epoch_lr(self, epoch: int) -> float:
         """The learning rate of local epoch ``epoch`` (0-based)."""
@@ -204,6 +210,8 @@ def local_update(
     load_weights(model, weights)
     model.train()
     optimizer = make_optimizer(model, config)
+    used = resolve_precision(config.precision, device)
+    scaler = grad_scaler(device, used)
     torch.manual_seed(seed)
     shuffle = np.random.default_rng(seed)
     reg_sum = cls_sum = sq_sum = 0.0
@@ -215,10 +223,17 @@ def local_update(
             if deadline is not None and time.monotonic() > deadline:
                 raise ClientTimeout(f"ran past its time budget after {steps} steps")
             batch = batch.to(device)
-            terms = hivt_loss(model(batch), batch)
+            with autocast(device, used):
+                pred = model(batch)
+            terms = hivt_loss(pred, batch)  # fp32: the model's outputs are fp32
             optimizer.zero_grad(set_to_none=True)
-            terms.total.backward()
-            optimizer.step()
+            if scaler is None:
+                terms.total.backward()
+                optimizer.step()
+            else:
+                scaler.scale(terms.total).backward()
+                scaler.step(optimizer)
+                scaler.update()
             reg, cls = float(terms.reg.detach()), float(terms.cls.detach())
             reg_sum += reg
             cls_sum += cls
@@ -300,6 +315,7 @@ def client_values(
     deadline: float | None = None,
     mc_passes: int = 0,
     mc_seed: int = 0,
+    precision: str = "fp32",
 ) -> ClientValues:
     """G_c(D_c, w) for NLL and AU (means over scenes whose target has a valid future) and the
     mean loss, in eval mode without gradients.
@@ -323,7 +339,8 @@ def client_values(
     model.eval()
     nll_sum = au_sum = loss_sum = epi_sum = 0.0
     counted = 0
-    with seeded_torch(dev, mc_seed) if mc_passes else nullcontext():
+    used = resolve_precision(precision, dev)
+    with seeded_torch(dev, mc_seed) if mc_passes else nullcontext(), autocast(dev, used):
         for batch in batches(scenes, batch_size):
             if deadline is not None and time.monotonic() > deadline:
                 raise ClientTimeout("ran past its time budget while computing values")
@@ -355,9 +372,11 @@ def evaluate(
     data: Sequence[Scene] | Sequence[SceneBatch],
     batch_size: int = 32,
     device: str = "cpu",
+    precision: str = "fp32",
 ) -> dict[str, float]:
     """``TargetMetrics`` (nll, au, min_ade, min_fde, mr, brier_min_fde, coverage_50/90) and
-    the mean loss over ``data``: scenes, or batches already collated."""
+    the mean loss over ``data``: scenes, or batches already collated. The forward pass runs
+    in ``precision``; the metrics in fp32."""
     from fltp.model.losses import hivt_loss
     from fltp.model.metrics import TargetMetrics
 
@@ -370,9 +389,11 @@ def evaluate(
     loss_sum, n = 0.0, 0
     items = list(data)
     it = items if items and isinstance(items[0], SceneBatch) else batches(items, batch_size)  # type: ignore[arg-type]
+    used = resolve_precision(precision, dev)
     for batch in it:
         batch = batch.to(dev)
-        pred = model(batch)
+        with autocast(dev, used):
+            pred = model(batch)
         metrics.update(pred, batch)
         loss_sum += float(hivt_loss(pred, batch).total) * batch.num_scenes
         n += batch.num_scenes

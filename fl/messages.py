@@ -54,6 +54,7 @@ class QueryTask:
     timeout: float | None = None
     mc_passes: int = 0  # MC-dropout passes for the epistemic value; 0 = not computed (NaN)
     seed: int = 0  # torch seed of the MC-dropout masks of this client-round
+    precision: str = "fp32"  # of the forward passes (fltp.model.precision); the client resolves "auto"
 
 
 @dataclass(frozen=True)
@@ -113,6 +114,6 @@ def handle_query(model: nn.Module, weights: StateDict, client: ClientData, task:
     scenes = _round_scenes(client, task.num_scenes)
     values = client_values(
         model, weights, scenes, task.batch_size, task.device, deadline=deadline, mc_passes=task.mc_passes,
-        mc_seed=task.seed,
+        mc_seed=task.seed, precision=task.precision,
     )
     return QueryReply(task.client_id, values)

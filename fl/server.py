@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 import torch
 from fltp.model import ConstantVelocity, Scene
+from fltp.model.precision import resolve_precision
 from torch import Tensor, nn
 
 from .aggregation import WeightedMean, check_update, state_bytes
@@ -39,7 +40,14 @@ from .clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, 
 from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
 from .local_update import TrainStats, batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
-from .rng import client_draw, client_seed, derive_seed, global_rng_state, round_rng, set_global_rng_state
+from .rng import (
+    client_draw,
+    client_seed,
+    derive_seed,
+    global_rng_state,
+    round_rng,
+    set_global_rng_state,
+)
 from .run_dir import (
     RUN_FORMAT,
     RunDirError,
@@ -176,7 +184,8 @@ class FederatedServer:
             data = self.validation.scenes() if _is_client(self.validation) else self.validation  # type: ignore[union-attr]
         if model is not None:
             return evaluate(model, None, data, self.config.eval_batch_size, str(self.device))
-        return evaluate(self.model, self.weights, data, self.config.eval_batch_size, str(self.device))
+        return evaluate(self.model, self.weights, data, self.config.eval_batch_size, str(self.device),
+                        precision=self.config.precision)
 
     def evaluate_reference(self) -> dict[str, float]:
         """The constant-velocity baseline on the validation set: the line a model must beat
@@ -212,7 +221,7 @@ class FederatedServer:
             options = self.strategy.query_options()
             tasks = [
                 QueryTask(round_num, cid, sizes[cid], cfg.eval_batch_size, cfg.device, timeout,
-                          seed=derive_seed(cfg.seed, round_num, "query", cid), **options)
+                          seed=derive_seed(cfg.seed, round_num, "query", cid), precision=cfg.precision, **options)
                 for cid in self._answering(candidates, round_num, failures, "query")
             ]
             bytes_sent += self.model_bytes * len(tasks)
@@ -350,6 +359,13 @@ class FederatedServer:
             self.pool.load_state_dict(state["pool"])
 
 
+def _precision_record(requested: str, device: torch.device) -> dict[str, str]:
+    """What precision the server's evaluation uses and why (clients resolve "auto" on their
+    own device; on one machine they agree)."""
+    used = resolve_precision(requested, device)
+    return {"requested": requested, "used": used.name, "reason": used.reason}
+
+
 def run_federated(
     config: FederatedConfig,
     clients: ClientPool | Sequence[ClientData],
@@ -415,6 +431,7 @@ def run_federated(
                 "strategy": {"name": server.strategy.name, "class": type(server.strategy).__name__, "params": server.strategy.params()},
                 "seeds": {"seed": config.seed, "init": derive_seed(config.seed, 0, "init")},
                 "model": {"class": type(server.model).__name__, "parameters": sum(p.numel() for p in server.model.parameters()), "bytes": server.model_bytes},
+                "precision": _precision_record(config.precision, server.device),
                 "data": {"validation_scenes": len(server.validation_ids),  # completed after round 1
                          "validation_fingerprint": fingerprint([], server.validation_ids)},
                 "versions": package_versions(),

@@ -7,6 +7,8 @@ import json
 import logging
 from pathlib import Path
 
+from fltp.model.precision import PRECISIONS
+
 log = logging.getLogger(__name__)
 
 _RAW = argparse.RawDescriptionHelpFormatter
@@ -19,6 +21,8 @@ def _add_config_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", help="run directory (default runs/<name or strategy>)")
     p.add_argument("--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR with its own config.toml")
     p.add_argument("--device", help="torch device (cpu, cuda, cuda:1); same as --set fl.device=...")
+    p.add_argument("--precision", choices=PRECISIONS,
+                   help="fp32, bf16 (CPUs with AMX/AVX512-BF16, CUDA), fp16 (CUDA) or auto; same as --set model.precision=...")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -54,6 +58,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--data", required=True, help="recording folder, shard file/folder, or synthetic:N")
     p.add_argument("--device", default="cpu")
     p.add_argument("--batch-size", type=int, default=32)
+    p.add_argument("--precision", choices=PRECISIONS, default="fp32", help="of the forward passes (default fp32)")
     p.add_argument("--json", dest="json_out", help="also write the metrics to this JSON file")
     p.add_argument("--plot", type=int, default=0, metavar="K", help="also draw K scenes with their predictions")
     p.set_defaults(func=_evaluate)
@@ -78,10 +83,14 @@ def _resolve(args: argparse.Namespace):
         run_dir = Path(args.resume)
         if not (run_dir / "config.toml").is_file():
             raise FileNotFoundError(f"{run_dir}: no config.toml; is this a run directory?")
-        config = load_config(run_dir / "config.toml", overrides + ([f'fl.device="{args.device}"'] if args.device else []))
+        extra = ([f'fl.device="{args.device}"'] if args.device else []) + (
+            [f'model.precision="{args.precision}"'] if args.precision else [])  # a changed precision is refused
+        config = load_config(run_dir / "config.toml", overrides + extra)
         return config, run_dir
     if args.device:
         overrides.append(f'fl.device="{args.device}"')
+    if args.precision:
+        overrides.append(f'model.precision="{args.precision}"')
     if getattr(args, "quiet", False):
         overrides.append("fl.progress=false")
     config = load_config(args.config, overrides)
@@ -119,7 +128,8 @@ def _run_online(args: argparse.Namespace) -> int:
 def _evaluate(args: argparse.Namespace) -> int:
     from .evaluate import evaluate_target
 
-    metrics = evaluate_target(args.target, args.data, device=args.device, batch_size=args.batch_size, plots=args.plot)
+    metrics = evaluate_target(args.target, args.data, device=args.device, batch_size=args.batch_size, plots=args.plot,
+                              precision=args.precision)
     print(json.dumps(metrics, indent=1))
     if args.json_out:
         from fltp.model import atomic_write_text

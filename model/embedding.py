@@ -25,6 +25,8 @@ import torch.nn.functional as F
 from torch import Tensor, nn
 from torch.utils.checkpoint import checkpoint
 
+from . import precision
+
 
 def init_weights(m: nn.Module) -> None:
     """HiVT's initialisation: Xavier-uniform linear weights, zero biases, unit layer norms."""
@@ -128,22 +130,23 @@ class _FeedForward(torch.autograd.Function):
         mask2 = keep_mask(y, p2) if p2 > 0.0 else None
         out = x + (masked_scale(y, mask2, 1.0 / (1.0 - p2)) if mask2 is not None else y)
         ctx.save_for_backward(x, norm_w, norm_b, w1, b1, w2, mask1, mask2)
-        ctx.eps, ctx.p1, ctx.p2 = eps, p1, p2
+        ctx.eps, ctx.p1, ctx.p2, ctx.autocast = eps, p1, p2, precision.capture()
         return out
 
     @staticmethod
     def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
         x, norm_w, norm_b, w1, b1, w2, mask1, mask2 = ctx.saved_tensors
         gy = masked_scale(grad, mask2, 1.0 / (1.0 - ctx.p2)) if mask2 is not None else grad
-        with torch.enable_grad():
-            leaf = x.detach().requires_grad_()
-            z = F.linear(F.layer_norm(leaf, norm_w.shape, norm_w, norm_b, ctx.eps), w1, b1)
-        s1 = 1.0 / (1.0 - ctx.p1)
-        hidden = masked_scale(z.detach(), mask1, s1)
-        gy2, hidden2 = gy.reshape(-1, gy.shape[-1]), hidden.reshape(-1, hidden.shape[-1])
-        grad_w2, grad_b2 = gy2.t() @ hidden2, gy2.sum(dim=0)
-        del hidden, hidden2
-        grad_z = masked_scale(gy @ w2, mask1, s1)
+        with precision.restored(ctx.autocast):
+            with torch.enable_grad():
+                leaf = x.detach().requires_grad_()
+                z = F.linear(F.layer_norm(leaf, norm_w.shape, norm_w, norm_b, ctx.eps), w1, b1)
+            s1 = 1.0 / (1.0 - ctx.p1)
+            hidden = masked_scale(z.detach(), mask1, s1)
+            gy2, hidden2 = gy.reshape(-1, gy.shape[-1]), hidden.reshape(-1, hidden.shape[-1])
+            grad_w2, grad_b2 = gy2.t() @ hidden2, gy2.sum(dim=0)
+            del hidden, hidden2
+            grad_z = masked_scale(gy @ w2, mask1, s1).to(z.dtype)
         gx, g_nw, g_nb, g_w1, g_b1 = torch.autograd.grad(z, (leaf, norm_w, norm_b, w1, b1), grad_z)
         return grad + gx, g_nw, g_nb, g_w1, g_b1, grad_w2, grad_b2, None, None, None
 
@@ -164,6 +167,7 @@ def feed_forward(
 
 def segment_softmax(src: Tensor, index: Tensor, num_segments: int) -> Tensor:
     """Softmax of ``src`` [E, H] over the rows that share ``index`` [E] (one segment per target)."""
+    src = precision.at_least_fp32(src)  # exp and sums over many edges: never in a half type
     if src.shape[0] == 0:
         return src
     idx = index.unsqueeze(-1).expand_as(src)
@@ -183,13 +187,14 @@ def _attention_forward(
     e, d = key.shape
     head_dim = d // num_heads
     q = query.index_select(0, index)
-    score = (q * key).view(e, num_heads, head_dim).sum(dim=-1) / math.sqrt(head_dim)  # [E, H]
+    score = precision.at_least_fp32(q * key).view(e, num_heads, head_dim).sum(dim=-1) / math.sqrt(head_dim)  # [E, H]
     del q
     alpha = segment_softmax(score, index, query.shape[0])
     keep = keep_mask(alpha, p_drop) if p_drop > 0.0 else None
     weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
     msg = (value.view(e, num_heads, head_dim) * weights.unsqueeze(-1)).view(e, d)
-    return torch.zeros_like(query).index_add_(0, index, msg), alpha, keep
+    out = torch.zeros(query.shape, dtype=torch.promote_types(query.dtype, msg.dtype), device=query.device)
+    return out.index_add_(0, index, msg.to(out.dtype)), alpha, keep
 
 
 def _attention_backward(
@@ -214,8 +219,9 @@ def _attention_backward(
     q = query.index_select(0, index).view(e, h, head_dim)
     grad_key = (q * grad_score).view(e, d)
     del q
-    grad_query = torch.zeros_like(query).index_add_(0, index, (key.view(e, h, head_dim) * grad_score).view(e, d))
-    return grad_query, grad_key, grad_value
+    from_keys = (key.view(e, h, head_dim) * grad_score).view(e, d)
+    grad_query = torch.zeros(query.shape, dtype=from_keys.dtype, device=query.device).index_add_(0, index, from_keys)
+    return grad_query.to(query.dtype), grad_key.to(key.dtype), grad_value.to(value.dtype)
 
 
 KeyValueFn = Callable[..., tuple[Tensor, Tensor]]
@@ -239,7 +245,7 @@ class _EmbeddedEdgeAttention(torch.autograd.Function):
             out, alpha, keep = _attention_forward(query, key, value, index, num_heads, p_drop)
         del key, value
         ctx.save_for_backward(query, index, alpha, keep, *inputs)
-        ctx.embed, ctx.num_heads, ctx.p_drop = embed, num_heads, p_drop
+        ctx.embed, ctx.num_heads, ctx.p_drop, ctx.autocast = embed, num_heads, p_drop, precision.capture()
         ctx.params = inputs_and_params[num_inputs:]
         return out
 
@@ -247,11 +253,12 @@ class _EmbeddedEdgeAttention(torch.autograd.Function):
     def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
         query, index, alpha, keep, *inputs = ctx.saved_tensors
         leaves = [x.detach().requires_grad_(x.requires_grad) for x in inputs]
-        with torch.enable_grad():
-            key, value = ctx.embed(*leaves)
-        grad_query, grad_key, grad_value = _attention_backward(
-            grad, query, key.detach(), value.detach(), index, alpha, keep, ctx.num_heads, ctx.p_drop
-        )
+        with precision.restored(ctx.autocast):
+            with torch.enable_grad():
+                key, value = ctx.embed(*leaves)
+            grad_query, grad_key, grad_value = _attention_backward(
+                grad, query, key.detach(), value.detach(), index, alpha, keep, ctx.num_heads, ctx.p_drop
+            )
         wrt = [x for x in (*leaves, *ctx.params) if x.requires_grad]
         found = iter(torch.autograd.grad((key, value), wrt, (grad_key, grad_value), allow_unused=True))
         rest = [next(found) if x.requires_grad else None for x in (*leaves, *ctx.params)]

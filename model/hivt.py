@@ -184,4 +184,5 @@ class HiVT(nn.Module):
             pair_dst=pair_dst,
         )  # [F, N, D]
         loc, scale, pi = self.decoder(local_embed, global_embed)  # [F, N, H, 2] x2, [N, F]
-        return Prediction(loc=loc, scale=scale, pi=pi)
+        # fp32 out of any autocast region: losses, metrics and the AU are computed in fp32
+        return Prediction(loc=loc.float(), scale=scale.float(), pi=pi.float())

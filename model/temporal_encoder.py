@@ -15,6 +15,7 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor, nn
 
+from . import precision
 from .embedding import dropout, feed_forward, init_weights, keep_mask, masked_scale
 
 
@@ -42,10 +43,10 @@ def _project_qkv(h: Tensor, w_in: Tensor, b_in: Tensor, last_only: bool) -> tupl
 
 def _attention_weights(q: Tensor, k: Tensor, causal: bool) -> Tensor:
     """softmax(q k^T / sqrt(d)), causal: step i attends to steps <= i. [B, H, Lq, L]."""
-    scores = torch.matmul(q, k.transpose(-2, -1)).mul_(q.shape[-1] ** -0.5)
+    scores = precision.at_least_fp32(torch.matmul(q, k.transpose(-2, -1))).mul_(q.shape[-1] ** -0.5)
     if causal:
         length = k.shape[-2]
-        scores.add_(torch.full((length, length), float("-inf"), dtype=q.dtype, device=q.device).triu_(1))
+        scores.add_(torch.full((length, length), float("-inf"), dtype=scores.dtype, device=q.device).triu_(1))
     return torch.softmax(scores, dim=-1)
 
 
@@ -71,10 +72,16 @@ class _AttentionResidual(torch.autograd.Function):
             o = masked_scale(o, mask, 1.0 / (1.0 - p_out))
         ctx.save_for_backward(x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask, weights)
         ctx.eps, ctx.num_heads, ctx.p_attn, ctx.p_out, ctx.last_only = eps, num_heads, p_attn, p_out, last_only
+        ctx.autocast = precision.capture()
         return (x[:, -1:] if last_only else x) + o
 
     @staticmethod
     def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
+        with precision.restored(ctx.autocast):
+            return _AttentionResidual._backward(ctx, grad)
+
+    @staticmethod
+    def _backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:
         x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask, weights = ctx.saved_tensors
         d, nh, last_only = x.shape[-1], ctx.num_heads, ctx.last_only
         g_o = masked_scale(grad, mask, 1.0 / (1.0 - ctx.p_out)) if mask is not None else grad
@@ -112,7 +119,7 @@ class _AttentionResidual(torch.autograd.Function):
             rows = grad_qkv.reshape(-1, 3 * d)
             grad_w_in, grad_b_in = rows.t() @ hd.reshape(-1, d), rows.sum(dim=0)
             grad_h = grad_qkv @ w_in
-        gx, g_nw, g_nb = torch.autograd.grad(h, (leaf, norm_w, norm_b), grad_h)
+        gx, g_nw, g_nb = torch.autograd.grad(h, (leaf, norm_w, norm_b), grad_h.to(h.dtype))
         if last_only:
             gx[:, -1:] += grad
         else:

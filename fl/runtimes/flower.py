@@ -118,12 +118,13 @@ def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
                 "betas": [float(b) for b in u.betas],
                 "eps": float(u.eps),
                 "device": str(u.device),
+                "precision": str(u.precision),
             }
         )
     else:
         base.update(
             {"batch-size": int(task.batch_size), "device": str(task.device), "mc-passes": int(task.mc_passes),
-             "seed": int(task.seed)}
+             "seed": int(task.seed), "precision": str(task.precision)}
         )
     return base
 
@@ -141,6 +142,7 @@ def train_task_from(cfg: Mapping[str, Any]) -> TrainTask:
         eps=float(cfg["eps"]), device=str(cfg["device"]),
         epoch_lrs=tuple(float(r) for r in cfg.get("epoch-lrs", [])),
         output_lr_scale=float(cfg.get("output-lr-scale", 1.0)),
+        precision=str(cfg.get("precision", "fp32")),  # absent: an older server
     )
     return TrainTask(
         int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["seed"]), update,
@@ -154,6 +156,7 @@ def query_task_from(cfg: Mapping[str, Any]) -> QueryTask:
         int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["batch-size"]),
         str(cfg["device"]), _none_if_zero(cfg["timeout"]),
         mc_passes=int(cfg.get("mc-passes", 0)), seed=int(cfg.get("seed", 0)),  # absent: an older server
+        precision=str(cfg.get("precision", "fp32")),
     )
 
 

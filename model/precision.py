@@ -1,0 +1,115 @@
+"""Mixed precision: bf16 autocast on CPUs with bf16 matrix units, AMP (bf16, or fp16 with a
+gradient scaler) on CUDA; weights, optimiser state, softmaxes, layer norms, losses and
+metrics stay fp32.
+
+HiVT's memory-light blocks are ``torch.autograd.Function``s whose backward passes recompute
+part of the forward. Autograd runs a backward outside the autocast region the forward ran
+in, so each of them captures the autocast state in its forward (:func:`capture`) and
+re-enters it in its backward (:func:`restored`); the recomputed activations then have the
+forward's dtypes.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from collections.abc import Iterator
+from dataclasses import dataclass
+from functools import lru_cache
+
+import torch
+
+from .errors import FltpError
+
+PRECISIONS = ("fp32", "bf16", "fp16", "auto")
+#: the CPU flags of units that run bf16 matrix multiplications fast
+BF16_CPU_FLAGS = ("amx_bf16", "avx512_bf16")
+_DTYPES = {"bf16": torch.bfloat16, "fp16": torch.float16}
+
+
+class PrecisionError(FltpError, ValueError):
+    """A precision this device cannot run."""
+
+
+@lru_cache(maxsize=1)
+def cpu_flags() -> frozenset[str]:
+    """The CPU's feature flags (from /proc/cpuinfo; empty where it is not readable)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("flags"):
+                    return frozenset(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return frozenset()
+
+
+@dataclass(frozen=True)
+class Precision:
+    """The precision a run uses, and why."""
+
+    name: str  # fp32 | bf16 | fp16
+    requested: str
+    reason: str
+
+    @property
+    def dtype(self) -> torch.dtype | None:
+        return _DTYPES.get(self.name)
+
+
+def resolve_precision(requested: str, device: str | torch.device = "cpu") -> Precision:
+    """``auto``: bf16 where the CPU reports AMX-BF16 or AVX512-BF16 (or the CUDA device
+    supports bf16), fp32 elsewhere. fp16 needs CUDA (CPUs have no fast fp16 matmuls)."""
+    if requested not in PRECISIONS:
+        raise PrecisionError(f"precision {requested!r} is not one of {', '.join(PRECISIONS)}")
+    kind = torch.device(device).type
+    if requested == "auto":
+        if kind == "cuda":
+            ok = torch.cuda.is_available() and torch.cuda.is_bf16_supported()
+            return Precision("bf16" if ok else "fp32", requested,
+                             "the CUDA device supports bf16" if ok else "the CUDA device lacks bf16")
+        found = [f for f in BF16_CPU_FLAGS if f in cpu_flags()]
+        if kind == "cpu" and found:
+            return Precision("bf16", requested, f"the CPU reports {', '.join(found)}")
+        return Precision("fp32", requested, f"no {' or '.join(BF16_CPU_FLAGS)} on this CPU")
+    if requested == "fp16" and kind != "cuda":
+        raise PrecisionError(f"precision 'fp16' needs a CUDA device (got {kind}); use 'bf16' on a CPU")
+    return Precision(requested, requested, "requested")
+
+
+def autocast(device: str | torch.device, precision: str | Precision) -> contextlib.AbstractContextManager:
+    """The autocast region of a forward pass (a no-op for fp32)."""
+    name = precision.name if isinstance(precision, Precision) else precision
+    if name == "fp32":
+        return contextlib.nullcontext()
+    return torch.autocast(torch.device(device).type, dtype=_DTYPES[name])
+
+
+def grad_scaler(device: str | torch.device, precision: str | Precision) -> torch.amp.GradScaler | None:
+    """A gradient scaler where fp16 needs one (CUDA); None elsewhere."""
+    name = precision.name if isinstance(precision, Precision) else precision
+    kind = torch.device(device).type
+    return torch.amp.GradScaler(kind) if name == "fp16" and kind == "cuda" else None
+
+
+def at_least_fp32(t: torch.Tensor) -> torch.Tensor:
+    """``t`` in fp32 if it is in a half type (softmaxes and long sums), else as it is (fp64
+    stays fp64 for gradient checks)."""
+    return t.float() if t.dtype in (torch.bfloat16, torch.float16) else t
+
+
+AutocastState = tuple[tuple[str, bool, torch.dtype], ...]
+
+
+def capture() -> AutocastState:
+    """The autocast state of the CPU and CUDA, to re-enter in a backward pass."""
+    return tuple((kind, torch.is_autocast_enabled(kind), torch.get_autocast_dtype(kind)) for kind in ("cpu", "cuda"))
+
+
+@contextlib.contextmanager
+def restored(state: AutocastState) -> Iterator[None]:
+    """Re-enter the autocast state :func:`capture` saw."""
+    with contextlib.ExitStack() as stack:
+        for kind, enabled, dtype in state:
+            if enabled:
+                stack.enter_context(torch.autocast(kind, dtype=dtype))
+        yield

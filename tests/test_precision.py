@@ -1,0 +1,97 @@
+"""Mixed precision: bf16 autocast through HiVT's hand-written backward passes, fp32 outputs,
+weights and losses, the auto rule, and the setting's way from the config to the clients."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+from fltp.fl import FederatedConfig, InMemoryClient, read_manifest, run_federated
+from fltp.fl.experiment import config_from_dict
+from fltp.fl.local_update import LocalUpdateConfig, cpu_state, evaluate, local_update
+from fltp.fl.testing import tiny_model
+from fltp.model import collate, synthetic_scenes
+from fltp.model import precision as prec
+from fltp.model.hivt import HiVT, HiVTConfig
+from fltp.model.losses import hivt_loss
+
+
+@pytest.fixture(scope="module")
+def batch():
+    return collate(synthetic_scenes(8, seed=5, agents=(4, 12), lane_vectors=(30, 80)))
+
+
+def _grads(model, batch, dtype):
+    model.zero_grad(set_to_none=True)
+    torch.manual_seed(0)  # the same dropout masks in both precisions
+    with torch.autocast("cpu", dtype=torch.bfloat16, enabled=dtype == "bf16"):
+        pred = model(batch)
+    loss = hivt_loss(pred, batch).total
+    loss.backward()
+    return float(loss.detach()), torch.cat([p.grad.flatten() for p in model.parameters() if p.grad is not None]), pred
+
+
+@pytest.mark.parametrize("dropout, similarity", [(0.0, 0.99), (0.1, 0.95)])
+def test_bf16_training_step_runs_through_the_custom_backward_passes(batch, dropout, similarity):
+    """The gradient in bf16 points where fp32's does (with dropout the masks are the same, but
+    bf16 flips some ReLU signs: 0.98 measured; two fp32 seeds agree at about 0.5)."""
+    torch.manual_seed(1)
+    model = HiVT(HiVTConfig.preset("hivt64", dropout=dropout)).train()
+    loss32, g32, _ = _grads(model, batch, "fp32")
+    loss16, g16, pred = _grads(model, batch, "bf16")
+    assert pred.loc.dtype == pred.scale.dtype == pred.pi.dtype == torch.float32  # losses and metrics in fp32
+    assert g16.dtype == torch.float32 and all(p.dtype == torch.float32 for p in model.parameters())
+    assert abs(loss16 - loss32) / loss32 < 1e-2
+    assert torch.nn.functional.cosine_similarity(g32, g16, dim=0) > similarity
+    assert not torch.equal(g32, g16)  # bf16 did run
+
+
+def test_bf16_eval_outputs_are_within_the_documented_tolerance_of_fp32(batch):
+    torch.manual_seed(2)
+    model = HiVT(HiVTConfig.preset("hivt64")).eval()
+    with torch.no_grad():
+        ref = model(batch)
+        with prec.autocast("cpu", "bf16"):
+            low = model(batch)
+    diff = (ref.loc - low.loc).abs()
+    assert float(diff.mean()) < 0.02 and float(diff.max()) < 0.2  # metres; README states these bounds
+    assert float((ref.pi.softmax(-1) - low.pi.softmax(-1)).abs().max()) < 0.02
+
+
+def test_auto_picks_bf16_only_where_the_cpu_has_bf16_units(monkeypatch):
+    monkeypatch.setattr(prec, "cpu_flags", lambda: frozenset({"avx2", "amx_bf16"}))
+    got = prec.resolve_precision("auto", "cpu")
+    assert (got.name, got.reason) == ("bf16", "the CPU reports amx_bf16")
+    monkeypatch.setattr(prec, "cpu_flags", lambda: frozenset({"avx2"}))
+    assert prec.resolve_precision("auto", "cpu").name == "fp32"
+    with pytest.raises(prec.PrecisionError, match="'fp16' needs a CUDA device"):
+        prec.resolve_precision("fp16", "cpu")
+    with pytest.raises(prec.PrecisionError, match="not one of"):
+        prec.resolve_precision("int8", "cpu")
+    assert prec.grad_scaler("cpu", "bf16") is None
+
+
+def test_a_bf16_local_update_keeps_fp32_weights_and_differs_from_fp32():
+    scenes = synthetic_scenes(6, seed=9)
+    model = tiny_model()
+    start = cpu_state(model)
+    out = {p: local_update(model, start, scenes, LocalUpdateConfig(epochs=1, batch_size=3, precision=p), seed=3)
+           for p in ("fp32", "bf16")}
+    assert all(t.dtype == start[k].dtype for k, t in out["bf16"].weights.items())
+    moved = max(float((out["bf16"].weights[k] - out["fp32"].weights[k]).abs().max()) for k in start
+                if start[k].is_floating_point())
+    assert 0 < moved < 0.05
+    m32 = evaluate(model, out["fp32"].weights, scenes, 3)
+    m16 = evaluate(model, out["fp32"].weights, scenes, 3, precision="bf16")
+    assert m16["min_fde"] == pytest.approx(m32["min_fde"], rel=0.05)
+
+
+def test_model_precision_reaches_the_run_and_its_manifest(tmp_path):
+    doc = {"model": {"preset": "hivt64", "embed_dim": 16, "num_heads": 2, "precision": "bf16"}, "fl": {"rounds": 1}}
+    config = config_from_dict(doc)
+    assert config.fl.precision == "bf16" and config.hivt_config().embed_dim == 16
+    with pytest.raises(ValueError, match="disagree"):
+        config_from_dict({**doc, "fl": {"precision": "fp32"}})
+    cfg = FederatedConfig(rounds=1, f1=1.0, epochs=1, batch_size=4, precision="bf16", progress=False)
+    clients = [InMemoryClient("a", synthetic_scenes(4, seed=1))]
+    run_federated(cfg, clients, synthetic_scenes(4, seed=2), tmp_path / "run", tiny_model)
+    assert read_manifest(tmp_path / "run")["precision"] == {"requested": "bf16", "used": "bf16", "reason": "requested"}
