@@ -65,8 +65,10 @@ def worker(args: argparse.Namespace) -> dict[str, Any]:
     from fltp.model.hivt import HiVT, HiVTConfig
     from fltp.model.losses import hivt_loss
     from fltp.model.outputs import Prediction
+    from fltp.model.precision import autocast
 
     device = torch.device(args.device)
+    precision = args.precision if args.worker == "ours" else "fp32"  # the official model runs as released
     torch.manual_seed(args.seed)
     cfg = HiVTConfig.preset("hivt64", embed_dim=args.embed_dim)
     scenes = synthetic_scenes(args.batch_size * args.batches, seed=args.seed)
@@ -97,7 +99,9 @@ def worker(args: argparse.Namespace) -> dict[str, Any]:
         _sync(device)
         start = time.perf_counter()
         optimizer.zero_grad(set_to_none=True)
-        loss = hivt_loss(predict(inputs[k]), batches[k]).total
+        with autocast(device, precision):
+            pred = predict(inputs[k])
+        loss = hivt_loss(pred, batches[k]).total
         loss.backward()
         optimizer.step()
         _sync(device)
@@ -107,7 +111,7 @@ def worker(args: argparse.Namespace) -> dict[str, Any]:
         k = i % len(batches)
         _sync(device)
         start = time.perf_counter()
-        with torch.inference_mode():
+        with torch.inference_mode(), autocast(device, precision):
             predict(inputs[k])
         _sync(device)
         return time.perf_counter() - start
@@ -123,6 +127,7 @@ def worker(args: argparse.Namespace) -> dict[str, Any]:
     agents = statistics.mean(b.num_agents for b in batches)
     return {
         "model": args.worker,
+        "precision": precision,
         "train_scenes_per_s": args.batch_size / statistics.median(train_times),
         "infer_scenes_per_s": args.batch_size / statistics.median(infer_times),
         "train_step_s": statistics.median(train_times),
@@ -139,6 +144,7 @@ def _run_worker(python: str, kind: str, args: argparse.Namespace, env: dict[str,
         "--embed-dim", str(args.embed_dim), "--batch-size", str(args.batch_size),
         "--steps", str(args.steps), "--warmup", str(args.warmup), "--batches", str(args.batches),
         "--threads", str(args.threads), "--seed", str(args.seed), "--device", args.device,
+        "--precision", args.precision,
     ]
     if args.official_repo:
         cmd += ["--official-repo", str(args.official_repo)]
@@ -161,6 +167,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="runs per model, alternating; the best is reported (shared machines)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--device", default="cpu")
+    parser.add_argument("--precision", default="fp32", choices=["fp32", "bf16", "fp16"],
+                        help="of our model's forward passes (the official model runs fp32)")
     parser.add_argument("--official-repo", type=Path, help="checkout of ZikangZhou/HiVT to compare against")
     parser.add_argument("--official-python", default=sys.executable,
                         help="interpreter with torch_geometric for the official model")
@@ -175,7 +183,9 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(worker(args)))
         return 0
 
+    from fltp.fl.run_dir import cpu_model
     from fltp.model.memory import CPU_MEMORY_ENV, cpu_memory_env
+    from fltp.model.precision import cpu_flags
 
     # Both models run under the process settings the fltp command applies (huge-page tensor
     # allocation), and --plain-runs more times without them, for comparison.
@@ -210,6 +220,9 @@ def main(argv: list[str] | None = None) -> int:
         "threads": args.threads,
         "torch": torch.__version__,
         "device": args.device if args.device != "cpu" else f"cpu ({platform.processor() or platform.machine()})",
+        "precision": args.precision,
+        "cpu_model": cpu_model(),
+        "cpu_flags": sorted(f for f in cpu_flags() if f.startswith(("avx", "amx", "fma", "sse4"))),
         "process_settings": dict(CPU_MEMORY_ENV),
         "runs": {k: [{m: round(r[m], 2) for m in ("train_scenes_per_s", "infer_scenes_per_s", "peak_rss_mb")}
                      for r in v] for k, v in runs.items() if v},

@@ -1,0 +1,88 @@
+"""bf16 against fp32 in training: the same seed, model and generated scenes, N AdamW steps in
+each precision, then the validation minFDE of both.
+
+* ``relative_loss_gap``: |mean loss of the last 50 steps, bf16 - fp32| / fp32 (target <= 0.02);
+* ``min_fde_ratio``: bf16's validation minFDE / fp32's after the N steps (target within 3%);
+* ``speedup``: fp32's step time / bf16's (median).
+
+    python tools/bench_precision.py --json docs/bench/precision.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import torch
+
+
+def train(precision: str, args: argparse.Namespace) -> dict:
+    from fltp.fl.local_update import LocalUpdateConfig, evaluate, make_optimizer
+    from fltp.model import collate, synthetic_scenes
+    from fltp.model.hivt import HiVT, HiVTConfig
+    from fltp.model.losses import hivt_loss
+    from fltp.model.precision import autocast
+
+    torch.manual_seed(args.seed)
+    model = HiVT(HiVTConfig.preset("hivt64", embed_dim=args.embed_dim)).train()
+    scenes = synthetic_scenes(args.batch_size * args.batches, seed=args.seed)
+    batches = [collate(scenes[i * args.batch_size:(i + 1) * args.batch_size]) for i in range(args.batches)]
+    optimizer = make_optimizer(model, LocalUpdateConfig(lr=args.lr, batch_size=args.batch_size))
+    losses, times = [], []
+    torch.manual_seed(args.seed + 1)  # the same dropout masks in both precisions
+    for step in range(args.steps):
+        batch = batches[step % len(batches)]
+        t0 = time.perf_counter()
+        with autocast("cpu", precision):
+            pred = model(batch)
+        loss = hivt_loss(pred, batch).total
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        optimizer.step()
+        times.append(time.perf_counter() - t0)
+        losses.append(float(loss.detach()))
+    val = synthetic_scenes(args.validation, seed=args.seed + 10_000)
+    metrics = evaluate(model, None, val, args.batch_size, precision=precision)
+    return {"last_losses_mean": statistics.mean(losses[-50:]), "first_loss": losses[0],
+            "step_s": statistics.median(times), "val_min_fde": metrics["min_fde"], "val_min_ade": metrics["min_ade"]}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--steps", type=int, default=300)
+    p.add_argument("--batch-size", type=int, default=16)
+    p.add_argument("--batches", type=int, default=16, help="distinct batches cycled through")
+    p.add_argument("--embed-dim", type=int, default=64)
+    p.add_argument("--lr", type=float, default=5e-4)
+    p.add_argument("--validation", type=int, default=128)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", type=Path)
+    args = p.parse_args(argv)
+    torch.set_num_threads(args.threads)
+    from fltp.fl.run_dir import cpu_model
+    from fltp.model.precision import cpu_flags
+
+    fp32, bf16 = train("fp32", args), train("bf16", args)
+    result = {
+        "cpu": cpu_model(), "cpu_bf16_flags": sorted(f for f in cpu_flags() if "bf16" in f), "threads": args.threads,
+        "steps": args.steps, "batch_size": args.batch_size, "embed_dim": args.embed_dim, "torch": torch.__version__,
+        "fp32": fp32, "bf16": bf16,
+        "relative_loss_gap": abs(bf16["last_losses_mean"] - fp32["last_losses_mean"]) / abs(fp32["last_losses_mean"]),
+        "min_fde_ratio": bf16["val_min_fde"] / fp32["val_min_fde"],
+        "speedup": fp32["step_s"] / bf16["step_s"],
+    }
+    text = json.dumps(result, indent=1)
+    print(text)
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(text + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
