@@ -34,10 +34,7 @@ LANE_START_TOLERANCE = 1e-3
 def _get(data: Any, name: str, default: Any = None) -> Any:
     if isinstance(data, Mapping):
         return data.get(name, default)
-    try:
-        return data[name] if hasattr(data, "keys") and name in data.keys() else getattr(data, name, default)
-    except (KeyError, TypeError):
-        return getattr(data, name, default)
+    return getattr(data, name, default)  # a torch_geometric Data serves its fields as attributes
 
 
 def _tensor(data: Any, name: str, where: str) -> Tensor:
