@@ -32,8 +32,7 @@ from typing import Any
 import numpy as np
 
 from ..clients import ClientInfo
-from ..sampling import num_to_select
-from .base import Strategy, size_proportional
+from .base import Strategy, candidates_by_size, size_proportional
 from .registry import register, register_alias
 
 METRICS = ("nll", "au")
@@ -82,9 +81,7 @@ class ALFLTP(Strategy):
         return {"f1": self.f1, "f2": self.f2, "metric": self.metric, "reading": self.reading}
 
     def select_candidates(self, round_num: int, clients: Sequence[ClientInfo], rng: np.random.Generator) -> list[str]:
-        if round_num <= 1:
-            return []
-        return size_proportional(clients, num_to_select(self.f2, len(clients)), rng)
+        return candidates_by_size(round_num, clients, self.f2, rng)
 
     def select_train(
         self,

@@ -111,3 +111,11 @@ def size_proportional(clients: Sequence[ClientInfo], k: int, rng: np.random.Gene
     """``k`` client ids drawn without replacement with probabilities K_c / K (Algorithm 1)."""
     idx = sample_without_replacement([c.num_scenes for c in clients], k, rng)
     return [clients[i].client_id for i in idx]
+
+
+def candidates_by_size(round_num: int, clients: Sequence[ClientInfo], f2: float, rng: np.random.Generator) -> list[str]:
+    """The value-query candidates of ALFLTP-style strategies: none in round 1 (the model has
+    not been trained, its values would say nothing), then floor(f2 * C) drawn by size."""
+    if round_num <= 1:
+        return []
+    return size_proportional(clients, num_to_select(f2, len(clients)), rng)

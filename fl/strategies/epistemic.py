@@ -26,9 +26,8 @@ from typing import Any
 import numpy as np
 
 from ..clients import ClientInfo
-from ..sampling import num_to_select
 from .alfltp import rank_by_value
-from .base import Strategy, size_proportional
+from .base import Strategy, candidates_by_size, size_proportional
 from .registry import register
 
 log = logging.getLogger(__name__)
@@ -61,9 +60,7 @@ class Epistemic(Strategy):
         return {"mc_passes": self.mc_passes}
 
     def select_candidates(self, round_num: int, clients: Sequence[ClientInfo], rng: np.random.Generator) -> list[str]:
-        if round_num <= 1:
-            return []
-        return size_proportional(clients, num_to_select(self.f2, len(clients)), rng)
+        return candidates_by_size(round_num, clients, self.f2, rng)
 
     def select_train(
         self,

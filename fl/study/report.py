@@ -141,6 +141,14 @@ def _verdict(row: pd.Series) -> tuple[str, str]:
 # ----------------------------------------------------------------------------- plots
 
 
+def _save(fig: plt.Figure, path: Path) -> Path:
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+    return path
+
+
 def plot_curves(tidy: pd.DataFrame, cell: str, path: Path) -> Path | None:
     """The cell's round-wise curves: mean over seeds with a 95% t-interval band; untrained
     baselines (round 0 only) as dashed horizontal lines."""
@@ -168,11 +176,7 @@ def plot_curves(tidy: pd.DataFrame, cell: str, path: Path) -> Path | None:
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)
     fig.suptitle(f"{cell}: mean over seeds, 95% t-interval", fontsize=10)
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def plot_forest(paired: pd.DataFrame, quantity: str, path: Path) -> Path | None:
@@ -189,11 +193,7 @@ def plot_forest(paired: pd.DataFrame, quantity: str, path: Path) -> Path | None:
     ax.set_yticks(y, [f"{r.label} | {r.cell}" for r in sub.itertuples()], fontsize=7)
     ax.set_xlabel(f"{quantity}: label - {sub['reference'].iloc[0]} (95% bootstrap CI)")
     ax.grid(alpha=0.3, axis="x")
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def plot_heatmap(paired: pd.DataFrame, quantity: str, path: Path) -> Path | None:
@@ -211,11 +211,7 @@ def plot_heatmap(paired: pd.DataFrame, quantity: str, path: Path) -> Path | None
         if math.isfinite(v):
             ax.text(j, i, f"{v:+.1f}%", ha="center", va="center", fontsize=7)
     fig.colorbar(im, ax=ax, label=f"% change of {quantity} vs {sub['reference'].iloc[0]} (red: worse)")
-    fig.tight_layout()
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 # ----------------------------------------------------------------------------- study.md
