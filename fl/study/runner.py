@@ -27,7 +27,7 @@ from typing import Any
 
 from fltp.model import atomic_write_text
 
-from ..locks import exclusive_lock
+from ..locks import LOCK_FILE, exclusive_lock
 from ..run_dir import config_changes, cpu_model, is_run_dir, package_versions
 from .spec import RunSpec, StudySpec, experiment_config
 
@@ -203,7 +203,7 @@ class Study:
                 raise ValueError(f"{self.out}: holds a study with another spec; changed: {'; '.join(changed)}. "
                                  "Resume it with its own spec, or choose another --out")
             return
-        if any(self.out.iterdir()):
+        if any(p.name != LOCK_FILE for p in self.out.iterdir()):  # a lone lock: a study killed at its start
             raise ValueError(f"{self.out}: not empty and not a study folder; choose a new or empty folder for --out")
 
     # --- data ---
