@@ -1,6 +1,6 @@
-"""Mixed precision: bf16 autocast on CPUs with bf16 matrix units, AMP (bf16, or fp16 with a
-gradient scaler) on CUDA; weights, optimiser state, softmaxes, layer norms, losses and
-metrics stay fp32.
+"""Mixed precision: bf16 autocast on CPUs, AMP (bf16, or fp16 with a gradient scaler) on
+CUDA; weights, optimiser state, softmaxes, layer norms' statistics, losses and metrics stay
+fp32.
 
 HiVT's memory-light blocks are ``torch.autograd.Function``s whose backward passes recompute
 part of the forward. Autograd runs a backward outside the autocast region the forward ran
@@ -57,8 +57,13 @@ class Precision:
 
 
 def resolve_precision(requested: str, device: str | torch.device = "cpu") -> Precision:
-    """``auto``: bf16 where the CPU reports AMX-BF16 or AVX512-BF16 (or the CUDA device
-    supports bf16), fp32 elsewhere. fp16 needs CUDA (CPUs have no fast fp16 matmuls)."""
+    """``auto``: bf16 on a CUDA device that supports it, else fp32. fp16 needs CUDA (CPUs
+    have no fast fp16 matmuls).
+
+    On CPUs ``auto`` stays fp32 even where the CPU reports AMX-BF16 or AVX512-BF16: there
+    oneDNN builds a kernel for every new matrix shape, and HiVT's shapes (agents, edges)
+    change with every batch, so bf16 training measured slower than fp32 on such a CPU
+    (docs/benchmarks.md); ``bf16`` can still be asked for."""
     if requested not in PRECISIONS:
         raise PrecisionError(f"precision {requested!r} is not one of {', '.join(PRECISIONS)}")
     kind = torch.device(device).type
@@ -68,8 +73,9 @@ def resolve_precision(requested: str, device: str | torch.device = "cpu") -> Pre
             return Precision("bf16" if ok else "fp32", requested,
                              "the CUDA device supports bf16" if ok else "the CUDA device lacks bf16")
         found = [f for f in BF16_CPU_FLAGS if f in cpu_flags()]
-        if kind == "cpu" and found:
-            return Precision("bf16", requested, f"the CPU reports {', '.join(found)}")
+        if found:
+            return Precision("fp32", requested, f"the CPU reports {', '.join(found)}, but bf16 training with HiVT's "
+                             "varying batch shapes measured slower than fp32 on such CPUs")
         return Precision("fp32", requested, f"no {' or '.join(BF16_CPU_FLAGS)} on this CPU")
     if requested == "fp16" and kind != "cuda":
         raise PrecisionError(f"precision 'fp16' needs a CUDA device (got {kind}); use 'bf16' on a CPU")

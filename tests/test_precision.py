@@ -57,12 +57,15 @@ def test_bf16_eval_outputs_are_within_the_documented_tolerance_of_fp32(batch):
     assert float((ref.pi.softmax(-1) - low.pi.softmax(-1)).abs().max()) < 0.02
 
 
-def test_auto_picks_bf16_only_where_the_cpu_has_bf16_units(monkeypatch):
+def test_auto_stays_fp32_on_cpus_and_says_why(monkeypatch):
+    """bf16 with HiVT's varying shapes measured slower than fp32 on an AMX CPU, so auto keeps
+    fp32 there and names the flags it saw."""
     monkeypatch.setattr(prec, "cpu_flags", lambda: frozenset({"avx2", "amx_bf16"}))
     got = prec.resolve_precision("auto", "cpu")
-    assert (got.name, got.reason) == ("bf16", "the CPU reports amx_bf16")
+    assert got.name == "fp32" and "amx_bf16" in got.reason and "slower" in got.reason
     monkeypatch.setattr(prec, "cpu_flags", lambda: frozenset({"avx2"}))
-    assert prec.resolve_precision("auto", "cpu").name == "fp32"
+    assert "no amx_bf16 or avx512_bf16" in prec.resolve_precision("auto", "cpu").reason
+    assert prec.resolve_precision("bf16", "cpu").name == "bf16"
     with pytest.raises(prec.PrecisionError, match="'fp16' needs a CUDA device"):
         prec.resolve_precision("fp16", "cpu")
     with pytest.raises(prec.PrecisionError, match="not one of"):
