@@ -154,24 +154,29 @@ def quantities(data: StudyData) -> pd.DataFrame:
 # ----------------------------------------------------------------------------- summaries
 
 
-def summarise(tidy: pd.DataFrame, per_run: pd.DataFrame, final_round: int, seed: int = 0) -> pd.DataFrame:
+def summarise(tidy: pd.DataFrame, per_run: pd.DataFrame, final_round: int, rounds: Sequence[int] = (),
+              seed: int = 0) -> pd.DataFrame:
     """summary.csv: label, cell, metric, round, mean, t-interval (ci_low, ci_high),
-    bootstrap interval (boot_low, boot_high), n (seeds with a value). Per-run quantities
+    bootstrap interval (boot_low, boot_high), n (seeds with a value). Every evaluated round
+    gets its t-interval; the bootstrap is drawn at the chosen ``rounds``, round 0 and the
+    final round (NaN elsewhere: thousands of resamples per row add up). Per-run quantities
     are rows with ``metric`` = ``kind:column`` at the final round; ``rounds_to_target``
     averages the runs that reached the target, ``reached_target`` is the share that did."""
+    chosen = {0, final_round, *rounds}
     rows = []
-    groups = [(tidy, ["label", "cell", "metric", "round"])]
     q = per_run.rename(columns={"quantity": "metric"}).assign(round=final_round)
-    groups.append((q, ["label", "cell", "metric", "round"]))
-    for frame, keys in groups:
+    keys = ["label", "cell", "metric", "round"]
+    for frame in (tidy, q):
         for key, grp in frame.groupby(keys, sort=False):
-            t = stats.t_interval(grp["value"].to_numpy())
+            values = grp["value"].to_numpy()
+            t = stats.t_interval(values)
             if t.n == 0:
                 continue  # e.g. a quantity a baseline does not have
-            b = stats.bootstrap_interval(grp["value"].to_numpy(), seed=seed)
+            boot = stats.bootstrap_interval(values, seed=seed) if key[3] in chosen else None
             rows.append({**dict(zip(keys, key)), "mean": t.mean, "ci_low": t.low, "ci_high": t.high,
-                         "boot_low": b.low, "boot_high": b.high, "n": t.n})
-    return pd.DataFrame(rows, columns=["label", "cell", "metric", "round", "mean", "ci_low", "ci_high", "boot_low", "boot_high", "n"])
+                         "boot_low": boot.low if boot else math.nan, "boot_high": boot.high if boot else math.nan,
+                         "n": t.n})
+    return pd.DataFrame(rows, columns=[*keys, "mean", "ci_low", "ci_high", "boot_low", "boot_high", "n"])
 
 
 #: the per-run quantities compared against the reference

@@ -311,7 +311,7 @@ def write_study_report(study: Study) -> Path:
     final_round = data.final_round
     tidy = analysis.tidy_rounds(data)
     per_run = analysis.quantities(data) if len(data.meta) else pd.DataFrame(columns=["quantity", "value"])
-    summary = analysis.summarise(tidy, per_run, final_round)
+    summary = analysis.summarise(tidy, per_run, final_round, study.spec.rounds)
     cells = [c.name for c in study.spec.cells()]
     paired = analysis.paired_table(per_run, study.spec.labels, study.spec.reference, cells)
     part = analysis.participation(data, analysis.client_info(study))
