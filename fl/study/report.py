@@ -25,7 +25,7 @@ import pandas as pd
 from fltp.model import atomic_path, atomic_write_text
 
 from . import analysis, stats
-from .runner import Study
+from .runner import MANIFEST_FILE, Study, read_json
 from .spec import StrategyEntry, slug
 
 ALPHA = 0.05
@@ -114,7 +114,7 @@ def test_claims(study: Study, per_run: pd.DataFrame, seed: int = 0) -> pd.DataFr
     table = pd.DataFrame(rows)
     if "p_wilcoxon" not in table:
         table["p_wilcoxon"] = math.nan
-    table["p_holm"] = stats.holm(table["p_wilcoxon"].fillna(np.nan).tolist())
+    table["p_holm"] = stats.holm(table["p_wilcoxon"].tolist())
     table["verdict"], table["note"] = zip(*(_verdict(r) for _, r in table.iterrows()))
     return table
 
@@ -320,7 +320,7 @@ def write_study_report(study: Study) -> Path:
                      ("participation.csv", part), ("claims.csv", claim_table)):
         _csv(df, out / name)
 
-    manifest = study.write_manifest(0.0, {}) if not (out / "study.json").exists() else _read(out / "study.json")
+    manifest = read_json(out / MANIFEST_FILE) or study.write_manifest(0.0, {})
     done = sum(1 for r in manifest["runs"] if r["status"] == "done")
     lines = [f"# Study: {out.name}\n",
              (f"{done} of {len(manifest['runs'])} runs finished; {len(cells)} cell(s) x {len(study.spec.seeds)} seed(s) x "
@@ -373,10 +373,4 @@ def write_study_report(study: Study) -> Path:
     path = out / "study.md"
     atomic_write_text(path, "\n".join(lines) + "\n")
     return path
-
-
-def _read(path: Path) -> dict[str, Any]:
-    import json
-
-    return json.loads(path.read_text())
 

@@ -28,7 +28,7 @@ from typing import Any
 from fltp.model import atomic_write_text
 
 from ..locks import LOCK_FILE, exclusive_lock
-from ..run_dir import config_changes, cpu_model, is_run_dir, package_versions
+from ..run_dir import config_changes, cpu_model, is_run_dir, package_versions, read_manifest
 from .spec import RunSpec, StudySpec, experiment_config
 
 log = logging.getLogger(__name__)
@@ -150,8 +150,6 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         log.debug("run %s failed", task["run_id"], exc_info=True)
         return {"run_id": task["run_id"], "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
     seconds = time.perf_counter() - t0
-    from ..run_dir import read_manifest
-
     data = read_manifest(out).get("data", {})
     info = {"run_id": task["run_id"], "status": "done", "seconds": seconds, "resumed": resume,
             "data_fingerprint": data.get("fingerprint"), "validation_fingerprint": data.get("validation_fingerprint")}
@@ -162,7 +160,8 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
 # ----------------------------------------------------------------------------- the study
 
 
-def _read_json(path: Path) -> dict[str, Any] | None:
+def read_json(path: Path) -> dict[str, Any] | None:
+    """A study file's JSON, or None where it is missing or unreadable (not written yet)."""
     try:
         return json.loads(path.read_text())
     except (OSError, ValueError):
@@ -178,13 +177,18 @@ class Study:
         self.out = Path(out).resolve()
         self.runs: list[RunSpec] = spec.runs(str(self.out / "recordings"))
         self._prior_wall = 0.0
+        #: run id -> its study_run.json (None: not finished), read once; this process's own
+        #: finished runs are added as they return, so the manifest after each run reads nothing
+        self._markers: dict[str, dict[str, Any] | None] = {}
 
     def run_dir(self, run: RunSpec) -> Path:
         return self.out / "runs" / run.run_id
 
     def finished(self, run: RunSpec) -> dict[str, Any] | None:
-        marker = _read_json(self.run_dir(run) / RUN_MARKER)
-        return marker if marker and marker.get("status") == "done" else None
+        if run.run_id not in self._markers:
+            marker = read_json(self.run_dir(run) / RUN_MARKER)
+            self._markers[run.run_id] = marker if marker and marker.get("status") == "done" else None
+        return self._markers[run.run_id]
 
     def check_folder(self) -> None:
         """A new or empty folder, or this same study; anything else is refused before a write."""
@@ -213,12 +217,10 @@ class Study:
         for run in self.runs:
             if not run.recording or run.recording in tasks:
                 continue
-            if _read_json(Path(run.recording) / RECORDING_MARKER):
+            if read_json(Path(run.recording) / RECORDING_MARKER):
                 continue
             cosim = dict(run.doc.get("cosim", {}))
-            duration = float(cosim.pop("duration", 300.0))
-            for key in ("warmup", "advance", "min_scenes"):
-                cosim.pop(key, None)
+            duration = float(cosim.pop("duration", 300.0))  # fleet_config drops the online keys itself
             tasks[run.recording] = {"key": run.recording, "out": run.recording, "cosim": cosim, "duration": duration}
         return list(tasks.values())
 
@@ -227,14 +229,14 @@ class Study:
         from fltp.fl.data import cache_index
         from fltp.fl.data.partition import make_partition, write_partition
 
-        made: dict[str, str] = {}
+        made: set[Path] = set()
         for i, run in enumerate(self.runs):
             data = run.doc.get("data", {})
             scheme = data.get("partition_scheme")
             if scheme is None:
                 continue
             path = self.out / "partitions" / run.cell.slug / f"seed{run.seed}.json"
-            if str(path) not in made and not path.is_file():
+            if path not in made and not path.is_file():
                 name, _, alpha = str(scheme).partition(":")
                 records = cache_index(data["cache"])
                 clients = int(data.get("clients", 100))
@@ -242,7 +244,7 @@ class Study:
                                            num_clients=clients, alpha=float(alpha or 0.5))
                 path.parent.mkdir(parents=True, exist_ok=True)
                 write_partition(path, partition)
-            made[str(path)] = scheme
+            made.add(path)
             doc = {**run.doc, "data": {k: v for k, v in data.items() if k != "partition_scheme"} | {"partition": str(path)}}
             self.runs[i] = RunSpec(run.cell, run.seed, run.entry, doc, run.recording)
 
@@ -260,7 +262,7 @@ class Study:
             if not (self.out / SPEC_FILE).is_file():
                 atomic_write_text(self.out / SPEC_FILE, self.spec_text)
             t0 = time.perf_counter()
-            self._prior_wall = float((_read_json(self.out / MANIFEST_FILE) or {}).get("wall_seconds", 0.0))
+            self._prior_wall = float((read_json(self.out / MANIFEST_FILE) or {}).get("wall_seconds", 0.0))
             failed: dict[str, str] = {}
             recordings = self.recording_tasks()
             if recordings:
@@ -271,11 +273,14 @@ class Study:
                             log.error("recording %s failed: %s", result["key"], result["error"])
                         bar.update()
             self.make_partitions()
-            tasks = [t for t in self.run_tasks() if not any(t["doc"].get("data", {}).get("dir") == k for k in failed)]
-            done = len(self.runs) - len(self.run_tasks())
+            pending = self.run_tasks()
+            tasks = [t for t in pending if t["doc"].get("data", {}).get("dir") not in failed]  # its recording failed
+            done = len(self.runs) - len(pending)
             with tqdm(total=len(self.runs), initial=done, desc="study runs", unit="run", disable=not progress) as bar:
                 for result in executor.map(run_task, tasks):
-                    if result["status"] != "done":
+                    if result["status"] == "done":
+                        self._markers[result["run_id"]] = result  # what run_task wrote as study_run.json
+                    else:
                         failed[result["run_id"]] = result["error"]
                         log.error("run %s failed: %s", result["run_id"], result["error"])
                     bar.update()
@@ -294,7 +299,7 @@ class Study:
             by_pair.setdefault(run.pair_key, []).append(run)
         for (cell, seed), runs in by_pair.items():
             markers = {r.entry.label: self.finished(r) for r in runs}
-            rec = _read_json(Path(runs[0].recording) / RECORDING_MARKER) if runs[0].recording else None
+            rec = read_json(Path(runs[0].recording) / RECORDING_MARKER) if runs[0].recording else None
             vals = {m.get("validation_fingerprint") for m in markers.values() if m}
             trains = {m.get("data_fingerprint") for r in runs if r.entry.trains_federated and (m := markers[r.entry.label])}
             rows.append({
@@ -307,7 +312,7 @@ class Study:
         return rows
 
     def write_manifest(self, seconds: float, failed: Mapping[str, str]) -> dict[str, Any]:
-        previous = _read_json(self.out / MANIFEST_FILE) or {}
+        previous = read_json(self.out / MANIFEST_FILE) or {}
         runs = []
         for run in self.runs:
             marker = self.finished(run)
