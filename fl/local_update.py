@@ -59,8 +59,8 @@ class LocalUpdateConfig:
     #: factor on the rate of the model's location output layer (``REGRESSION_OUTPUT``); see
     #: :func:`make_optimizer`
     output_lr_scale: float = 1.0
-    #: fp32, bf16, fp16 (CUDA) or auto (bf16 where the client's device runs it fast); the
-    #: client resolves it (see fltp.model.precision)
+    #: fp32, bf16, fp16 (CUDA) or auto (bf16 on a CUDA device that has it, else fp32); the
+    #: client resolves it on its own device (see fltp.model.precision)
     precision: str = "fp32"
 
     def __post_init__(self) -> None:

@@ -160,6 +160,7 @@ class FederatedServer:
             [] if validation is None else validation.scenes() if _is_client(validation) else validation  # type: ignore[union-attr]
         )
         self.validation_ids = [s.scene_id for s in val_scenes]
+        self.validation_fingerprint = fingerprint([], self.validation_ids)
         self.has_validation = bool(self.validation_ids)
         # small sets are collated once: evaluation runs many times over the same scenes
         self.validation_batches = (
@@ -433,7 +434,7 @@ def run_federated(
                 "model": {"class": type(server.model).__name__, "parameters": sum(p.numel() for p in server.model.parameters()), "bytes": server.model_bytes},
                 "precision": _precision_record(config.precision, server.device),
                 "data": {"validation_scenes": len(server.validation_ids),  # completed after round 1
-                         "validation_fingerprint": fingerprint([], server.validation_ids)},
+                         "validation_fingerprint": server.validation_fingerprint},
                 "versions": package_versions(),
             }
         if on_start is not None:
@@ -464,7 +465,7 @@ def run_federated(
                     "clients_round_1": len(infos),
                     "scenes_round_1": sum(i.num_scenes for i in infos),
                     "validation_scenes": len(server.validation_ids),
-                    "validation_fingerprint": fingerprint([], server.validation_ids),
+                    "validation_fingerprint": server.validation_fingerprint,
                 }
                 write_manifest(run_dir, manifest)
             # checkpoint first: a kill between the two leaves rounds.csv a round behind (resume

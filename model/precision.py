@@ -51,10 +51,6 @@ class Precision:
     requested: str
     reason: str
 
-    @property
-    def dtype(self) -> torch.dtype | None:
-        return _DTYPES.get(self.name)
-
 
 def resolve_precision(requested: str, device: str | torch.device = "cpu") -> Precision:
     """``auto``: bf16 on a CUDA device that supports it, else fp32. fp16 needs CUDA (CPUs
