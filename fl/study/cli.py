@@ -8,7 +8,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from .spec import StudySpec, StudySpecError, parse_spec
+from .spec import StudySpec, StudySpecError, copy_document, parse_spec
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -30,7 +30,7 @@ def load_spec_text(text: str, where: str) -> StudySpec:
 def quick_document(doc: Mapping[str, Any]) -> dict[str, Any]:
     """The spec cut down by --quick: two seeds, each factor's first level, two rounds,
     recordings of at most two minutes."""
-    out = {k: dict(v) if isinstance(v, Mapping) else v for k, v in doc.items()}
+    out = copy_document(doc)
     study = out.setdefault("study", {})
     seeds = study.get("seeds", 5)
     study["seeds"] = list(seeds)[: QUICK["seeds"]] if isinstance(seeds, list) else min(int(seeds), QUICK["seeds"])

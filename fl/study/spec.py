@@ -210,14 +210,15 @@ def apply_factor(doc: dict[str, Any], name: str, level: Any) -> None:
         _set(doc, FACTORS.get(name, name), level)
 
 
-def _copy(doc: Mapping[str, Any]) -> dict[str, Any]:
+def copy_document(doc: Mapping[str, Any]) -> dict[str, Any]:
+    """A copy of an experiment document whose tables can be changed without touching ``doc``."""
     return {k: dict(v) if isinstance(v, Mapping) else v for k, v in doc.items()}
 
 
 def cell_document(base: Mapping[str, Any], cell: Cell, seed: int) -> dict[str, Any]:
     """The base experiment with a cell's levels and a seed applied (what every strategy of
     that (cell, seed) shares)."""
-    doc = _copy(base)
+    doc = copy_document(base)
     for name, level in cell.levels:
         apply_factor(doc, name, level)
     for key in SEED_KEYS:
@@ -230,7 +231,7 @@ def cell_document(base: Mapping[str, Any], cell: Cell, seed: int) -> dict[str, A
 def run_document(shared: Mapping[str, Any], entry: StrategyEntry, recording: str) -> dict[str, Any]:
     """One strategy's experiment in a (cell, seed): its [fl] and [model] overrides, its
     baseline, the shared recording as its data."""
-    doc = _copy(shared)
+    doc = copy_document(shared)
     doc["name"] = entry.label
     doc["baseline"] = entry.baseline
     if entry.baseline_client:
@@ -390,7 +391,7 @@ def _check_runs(spec: StudySpec) -> None:
 def experiment_config(doc: Mapping[str, Any]) -> ExperimentConfig:
     """The experiment of one run (the study's own [cosim] keys and the partition scheme are
     handled by the study, not by the experiment)."""
-    doc = _copy(doc)
+    doc = copy_document(doc)
     cosim = doc.get("cosim", {})
     if cosim and doc.get("data", {}).get("source") == "sumo":
         from ..online import fleet_config
