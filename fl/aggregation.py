@@ -21,6 +21,13 @@ def state_bytes(weights: StateDict) -> int:
     return sum(t.numel() * t.element_size() for t in weights.values())
 
 
+def learned_names(reference: StateDict) -> list[str]:
+    """The tensors training changes: floating point and finite in the global model. The
+    others (integer counters, constant masks of -inf) are what DP and compression leave to
+    the server's own copy."""
+    return [n for n, t in reference.items() if t.is_floating_point() and bool(torch.isfinite(t).all())]
+
+
 def check_update(reference: StateDict, update: StateDict) -> str | None:
     """Why ``update`` cannot be aggregated with ``reference`` (missing or extra keys, a
     shape or dtype mismatch, NaN or infinite values), or None if it can. Infinities that the

@@ -30,7 +30,9 @@ import torch
 
 from fltp.model.precision import PRECISIONS
 
+from .compression import COMPRESSIONS
 from .local_update import LocalUpdateConfig
+from .privacy import PrivacyConfig
 from .schedule import SCHEDULES, epoch_learning_rates
 
 #: one line per field, for --help and error messages
@@ -62,6 +64,9 @@ FIELD_HELP: dict[str, str] = {
     "precision": "fp32, bf16, fp16 (CUDA) or auto: the forward passes of training, queries and evaluation (set it as [model] precision)",
     "unresponsive": "probability that a selected or queried client does not answer in a round (drawn per client and round from the seed)",
     "progress": "show a progress bar over rounds",
+    "compression": "how clients encode their uploads: none, fp16, int8 or topk (with error feedback)",
+    "topk_fraction": "the share of each tensor's entries a topk upload sends",
+    "privacy": "[fl.privacy] client-level DP-FedAvg: clip, noise_multiplier, delta, adaptive_clip, amplification",
 }
 
 #: fields that may differ when a run is resumed (they do not change its results)
@@ -101,16 +106,24 @@ class FederatedConfig:
     unresponsive: float = 0.0
     precision: str = "fp32"
     progress: bool = True
+    compression: str = "none"
+    topk_fraction: float = 0.01
+    privacy: PrivacyConfig = field(default_factory=PrivacyConfig)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "strategy_params", dict(self.strategy_params))
+        if isinstance(self.privacy, Mapping):
+            object.__setattr__(self, "privacy", _privacy_config(self.privacy))
+        elif not isinstance(self.privacy, PrivacyConfig):
+            raise ValueError(f"[fl] privacy must be a table ([fl.privacy]), got {self.privacy!r}")
         object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
         ints = ("rounds", "epochs", "batch_size", "eval_every", "eval_batch_size", "seed", "workers", "warmup_rounds")
         for name in ints:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ValueError(f"[fl] {name} must be an integer, got {value!r}")
-        for name in ("f1", "f2", "lr", "lr_min", "output_lr_scale", "weight_decay", "eps", "timeout", "unresponsive"):
+        for name in ("f1", "f2", "lr", "lr_min", "output_lr_scale", "weight_decay", "eps", "timeout", "unresponsive",
+                     "topk_fraction"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"[fl] {name} must be a number, got {value!r}")
@@ -136,6 +149,11 @@ class FederatedConfig:
             raise ValueError(f"[fl] lr_min must be in [0, lr = {self.lr}], got {self.lr_min}")
         if len(self.betas) != 2 or not all(0.0 <= b < 1.0 for b in self.betas):
             raise ValueError(f"[fl] betas must be two numbers in [0, 1), got {self.betas}")
+        if self.compression not in COMPRESSIONS:
+            raise ValueError(f"[fl] compression {self.compression!r} is not one of {', '.join(COMPRESSIONS)}"
+                             f"{_nearest(str(self.compression), list(COMPRESSIONS))}")
+        if not 0.0 < self.topk_fraction <= 1.0:
+            raise ValueError(f"[fl] topk_fraction must be in (0, 1], got {self.topk_fraction:g} (e.g. 0.01 sends 1%)")
         self.local_update()  # validates epochs, batch_size, lr, weight_decay
         self.build_strategy()  # validates the strategy name and parameters
 
@@ -213,6 +231,14 @@ class FederatedConfig:
 
     def with_(self, **changes: Any) -> FederatedConfig:
         return replace(self, **changes)
+
+
+def _privacy_config(data: Mapping[str, Any]) -> PrivacyConfig:
+    valid = [f.name for f in fields(PrivacyConfig)]
+    for key in data:
+        if key not in valid:
+            raise ValueError(f"unknown key {key!r} in [fl.privacy]{_nearest(key, valid)} (valid: {', '.join(valid)})")
+    return PrivacyConfig(**dict(data))
 
 
 def resolve_device(name: str) -> torch.device:

@@ -57,7 +57,7 @@ COLUMNS = (
     "round", "strategy", "num_available", "candidates", "candidate_values", "selected", "selected_sizes",
     "returned", "failures", "train_reg", "train_cls", "train_loss", "train_steps",
     *(f"val_{k}" for k in METRIC_KEYS),
-    "bytes_sent", "bytes_received", "client_seconds", "query_seconds", "seconds",
+    "download_bytes", "upload_bytes", "bytes_sent", "bytes_received", "client_seconds", "query_seconds", "seconds",
 )
 
 

@@ -90,3 +90,23 @@ def inclusion_probabilities(weights: Sequence[float], k: int) -> np.ndarray:
             if not mask >> i & 1:
                 prob[mask | 1 << i] += prob[mask] * w[i] / rest
     return result
+
+
+def inclusion_bound(weights: Sequence[float], k: int) -> float:
+    """An upper bound on the largest inclusion probability among ``k`` draws of
+    :func:`sample_without_replacement` (positive weights), for any population size.
+
+    Draw j picks item i with probability w_i over the weight not yet drawn, which is at
+    least W minus the j - 1 largest other weights; summing over the k draws bounds i's
+    inclusion probability. The bound grows with w_i and is largest for the heaviest item
+    (whose "others" are the lightest), so that item's bound is the maximum.
+    """
+    w = np.sort(np.asarray(weights, dtype=np.float64))[::-1]
+    if (w <= 0).any() or not np.isfinite(w).all():
+        raise ValueError("inclusion_bound needs finite positive weights")
+    if not 0 <= k <= len(w):
+        raise ValueError(f"cannot draw {k} of {len(w)} items without replacement")
+    if k == len(w):
+        return 1.0
+    drawn_before = np.concatenate([[0.0], np.cumsum(w[1:k])])  # the j - 1 largest others, j = 1..k
+    return float(min(1.0, (w[0] / (w.sum() - drawn_before)).sum()))

@@ -7,8 +7,10 @@ One round (Algorithms 1 and 2):
    Power-of-Choice); the runtime delivers the value queries;
 3. ``strategy.select_train`` names the clients to train; the runtime delivers the train
    tasks, each seeded from (seed, round, client);
-4. the replies that pass :func:`~fltp.fl.aggregation.check_update` are averaged with
-   weights K_c (a round where none does keeps the previous global model);
+4. the replies that pass :func:`~fltp.fl.aggregation.check_update` are decoded as the
+   ``[fl] compression`` sent them (:mod:`fltp.fl.compression`), clipped under
+   ``[fl.privacy]`` and averaged with weights K_c, and the average is noised
+   (:mod:`fltp.fl.privacy`); a round where none passes keeps the previous global model;
 5. every ``eval_every`` rounds the global model is evaluated on the validation set;
 6. the round is appended to ``rounds.csv`` and an atomic checkpoint is written (global
    weights, strategy state, RNG states, the round log), so a killed run resumes where it
@@ -35,11 +37,13 @@ from fltp.model import ConstantVelocity, Scene
 from fltp.model.precision import resolve_precision
 from torch import Tensor, nn
 
-from .aggregation import WeightedMean, check_update, state_bytes
+from .aggregation import WeightedMean, check_update, learned_names, state_bytes
 from .clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, fingerprint
+from .compression import UploadCodec
 from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
 from .local_update import TrainStats, batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
+from .privacy import DPFedAvg, amplification, clip_update
 from .rng import (
     client_draw,
     client_seed,
@@ -127,6 +131,7 @@ def _check_data(run_dir: Path, manifest: Mapping[str, Any], pool: ClientPool, va
 
 
 def _config_differences(old: Mapping[str, Any], new: Mapping[str, Any]) -> list[str]:
+    old = {**FederatedConfig().to_dict(), **old}  # a run made before a key existed had its default
     keys = sorted(set(old) | set(new))
     return [k for k in keys if k not in RESUMABLE_CHANGES and old.get(k) != new.get(k)]
 
@@ -172,6 +177,9 @@ class FederatedServer:
         self.round = 0
         self.history: list[dict[str, Any]] = []
         self.round1_infos: list[Any] | None = None
+        self.dp = DPFedAvg(config.privacy, config.seed) if config.privacy.enabled else None
+        self.privacy_rule: str | None = None  # which amplification rule the accountant used
+        self.codec = UploadCodec(config.compression, config.topk_fraction) if config.compression != "none" else None
 
     # --- evaluation ---
 
@@ -253,6 +261,9 @@ class FederatedServer:
             for cid in self._answering(selected, round_num, failures, "train")
         ]
         bytes_sent += self.model_bytes * len(tasks_t)
+        coded_bytes = self.codec.wire_bytes(self.weights) if self.codec else 0
+        names = learned_names(self.weights)
+        norms: list[float] = []
         mean = WeightedMean()
         returned: list[str] = []
         regs, clss, steps, client_seconds = [], [], 0, 0.0
@@ -266,7 +277,8 @@ class FederatedServer:
             if not isinstance(reply, TrainReply) or reply.client_id not in selected or reply.client_id in returned:
                 log.warning("round %d: dropping an unexpected train reply %r", round_num, type(reply).__name__)
                 continue
-            bytes_received += state_bytes(reply.weights) if isinstance(reply.weights, Mapping) else 0
+            if isinstance(reply.weights, Mapping):
+                bytes_received += coded_bytes or state_bytes(reply.weights)
             reason = check_update(self.weights, reply.weights)
             if reason is None and not 0 < reply.num_scenes <= sizes[reply.client_id]:
                 reason = f"shape: reported {reply.num_scenes} scenes, selected with {sizes[reply.client_id]}"
@@ -274,7 +286,11 @@ class FederatedServer:
                 failures[reply.client_id] = reason
                 log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reason)
                 continue
-            mean.add(reply.weights, reply.num_scenes)
+            update = self.codec.transmit(reply.client_id, self.weights, reply.weights) if self.codec else reply.weights
+            if self.dp is not None:
+                update, norm = clip_update(self.weights, update, self.dp.clip, names)
+                norms.append(norm)
+            mean.add(update, reply.num_scenes)
             returned.append(reply.client_id)
             regs.append(reply.stats.reg)
             clss.append(reply.stats.cls)
@@ -282,10 +298,20 @@ class FederatedServer:
             client_seconds += reply.stats.seconds
             trained_stats[reply.client_id] = reply.stats
             trained_scenes[reply.client_id] = reply.num_scenes
-        if mean.count:
+        privacy: dict[str, Any] = {}
+        if mean.count and self.dp is not None:
+            q, rule = amplification(cfg.privacy, self.strategy, infos)
+            if rule != self.privacy_rule:
+                log.info("DP accounting: amplification %s", rule)
+                self.privacy_rule = rule
+            shares = [trained_scenes[c] / mean.total_weight for c in returned]
+            self.weights, privacy = self.dp.finish(round_num, mean.result(), names, shares, norms, q)
+        elif mean.count:
             self.weights = mean.result()
         elif selected:
             log.warning("round %d: no client returned usable weights; keeping the previous global model", round_num)
+        if self.dp is not None and not privacy:  # nothing released: the cost stays what it was
+            privacy = {"epsilon": self.dp.accountant.epsilon(), "dp_clip": self.dp.clip}
         self.strategy.observe_train(round_num, trained_stats, trained_scenes)
 
         metrics = self.evaluate() if self._due(round_num) else {}
@@ -305,7 +331,10 @@ class FederatedServer:
             "train_loss": None if reg is None or cls is None else reg + cls,
             "train_steps": steps,
             **{f"val_{k}": v for k, v in metrics.items()},
-            "bytes_sent": bytes_sent,
+            **privacy,
+            "download_bytes": bytes_sent,
+            "upload_bytes": bytes_received,
+            "bytes_sent": bytes_sent,  # the same counts under the names older runs and studies read
             "bytes_received": bytes_received,
             "client_seconds": client_seconds,
             "query_seconds": query_seconds,
@@ -345,6 +374,8 @@ class FederatedServer:
             "config": self.config.to_dict(),
             # a pool that changes over rounds (a SUMO fleet) may keep its own state
             "pool": self.pool.state_dict() if hasattr(self.pool, "state_dict") else None,
+            "privacy": self.dp.state_dict() if self.dp is not None else None,
+            "compression": self.codec.state_dict() if self.codec is not None else None,
         }
 
     def load_state(self, state: Mapping[str, Any]) -> None:
@@ -358,6 +389,10 @@ class FederatedServer:
         self.round = int(state["round"])
         if state.get("pool") is not None and hasattr(self.pool, "load_state_dict"):
             self.pool.load_state_dict(state["pool"])
+        if self.dp is not None:
+            self.dp.load_state_dict(state["privacy"])
+        if self.codec is not None:
+            self.codec.load_state_dict(state["compression"])
 
 
 def _precision_record(requested: str, device: torch.device) -> dict[str, str]:
@@ -467,6 +502,10 @@ def run_federated(
                     "validation_scenes": len(server.validation_ids),
                     "validation_fingerprint": server.validation_fingerprint,
                 }
+                write_manifest(run_dir, manifest)
+            if server.dp is not None and (manifest.get("privacy") or {}).get("amplification") != server.privacy_rule:
+                manifest["privacy"] = {"mechanism": "DP-FedAvg (client-level, zero-out adjacency), RDP accountant",
+                                       "amplification": server.privacy_rule, "delta": config.privacy.delta}
                 write_manifest(run_dir, manifest)
             # checkpoint first: a kill between the two leaves rounds.csv a round behind (resume
             # rewrites it from the checkpoint's log), never rounds without a checkpoint

@@ -91,6 +91,13 @@ class Strategy:
         unchanged; the default passes the mean losses on to :meth:`observe`."""
         self.observe(round_num, {cid: s.loss for cid, s in stats.items()})
 
+    def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """An upper bound on any client's probability of being trained this round, for the DP
+        accountant's amplification by sampling; None where the selection reads values the
+        clients compute on their data (then no amplification is claimed). Default: None,
+        so a strategy claims amplification only by stating its bound."""
+        return None
+
     def params(self) -> dict[str, Any]:
         """The constructor parameters (recorded in the manifest)."""
         return {"f1": self.f1}

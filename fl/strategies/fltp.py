@@ -7,6 +7,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from ..clients import ClientInfo
+from ..sampling import inclusion_bound
 from .base import Strategy, size_proportional
 from .registry import register
 
@@ -26,3 +27,7 @@ class FLTP(Strategy):
         values: Mapping[str, float] | None = None,
     ) -> list[str]:
         return size_proportional(clients, self.num_train(len(clients)), rng)
+
+    def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """Size-only sampling: :func:`~fltp.fl.sampling.inclusion_bound` of the sizes K_c."""
+        return inclusion_bound([c.num_scenes for c in clients], self.num_train(len(clients)))

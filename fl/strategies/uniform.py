@@ -25,3 +25,7 @@ class Uniform(Strategy):
         k = self.num_train(len(clients))
         idx = rng.choice(len(clients), size=k, replace=False)
         return [clients[int(i)].client_id for i in idx]
+
+    def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """k of C uniformly without replacement: every client's probability is k / C."""
+        return self.num_train(len(clients)) / len(clients) if clients else None
