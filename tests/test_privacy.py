@@ -1,0 +1,178 @@
+"""Client-level DP-FedAvg: clipping, noise, the accountant, what selection may claim, resume."""
+
+import math
+from collections import OrderedDict
+
+import dp_accounting
+import numpy as np
+import pytest
+import torch
+from dp_accounting.rdp import RdpAccountant
+from fltp.fl import FederatedConfig, InMemoryClient, read_manifest, read_rounds, run_federated
+from fltp.fl.aggregation import learned_names
+from fltp.fl.clients import ClientInfo
+from fltp.fl.experiment import config_from_dict
+from fltp.fl.local_update import local_update
+from fltp.fl.privacy import RDP_ORDERS, DPFedAvg, PrivacyConfig, amplification, clip_update, epsilon, update_norm
+from fltp.fl.sampling import inclusion_bound, inclusion_probabilities
+from fltp.fl.server import initial_model
+from fltp.fl.strategies import build_strategy
+from fltp.fl.testing import tiny_model
+from fltp.model import synthetic_scenes
+
+DP = {"clip": 0.05, "noise_multiplier": 1.0, "delta": 1e-5}
+
+
+@pytest.fixture(scope="module")
+def fleet():
+    clients = [synthetic_scenes(3 + i, seed=100 + i, agents=(3, 8), lane_vectors=(20, 60)) for i in range(6)]
+    val = synthetic_scenes(6, seed=999, agents=(3, 8), lane_vectors=(20, 60))
+    return clients, val
+
+
+def _clients(fleet):
+    return [InMemoryClient(f"c{i}", s) for i, s in enumerate(fleet[0])]
+
+
+CFG = FederatedConfig(strategy="fltp", rounds=3, f1=0.5, f2=0.67, epochs=1, batch_size=4, eval_every=3,
+                      progress=False, seed=5)
+
+
+def test_clipping_bounds_every_trained_update(fleet):
+    w0 = initial_model(tiny_model, 0).state_dict()
+    names = learned_names(w0)
+    for i, scenes in enumerate(fleet[0][:3]):
+        trained = local_update(tiny_model(), w0, scenes, CFG.local_update(), seed=i).weights
+        raw = update_norm(w0, trained, names)
+        for clip in (raw / 3, raw * 2):
+            clipped, norm = clip_update(w0, trained, clip, names)
+            assert norm == pytest.approx(raw)
+            assert update_norm(w0, clipped, names) <= min(raw, clip) * (1 + 1e-5)
+            assert update_norm(w0, clipped, names) == pytest.approx(min(raw, clip), rel=1e-4)
+
+
+def test_noiseless_dp_round_moves_the_model_at_most_clip(fleet, tmp_path):
+    cfg = CFG.with_(rounds=1, privacy={"clip": 0.01})
+    res = run_federated(cfg, _clients(fleet), fleet[1], tmp_path / "r", tiny_model)
+    w0 = initial_model(tiny_model, cfg.seed).state_dict()
+    assert update_norm(w0, res.weights, learned_names(w0)) <= 0.01 * (1 + 1e-4)
+    row = read_rounds(tmp_path / "r").iloc[1]
+    assert row["dp_clipped"] == len(row["returned"]) == 3  # training moves far more than 0.01
+    assert row["dp_noise_std"] == 0 and math.isinf(row["epsilon"])  # clipping alone states nothing
+
+
+def test_noise_scale_matches_its_formula():
+    mean = OrderedDict(w=torch.zeros(200_000), b=torch.zeros(1000))
+    dp = DPFedAvg(PrivacyConfig(clip=2.0, noise_multiplier=1.5), seed=1)
+    shares = [0.5, 0.3, 0.2]
+    noised, info = dp.finish(4, mean, ["w", "b"], shares, [1.0, 3.0, 0.5], q=0.2)
+    expected = 1.5 * 2.0 * 0.5  # z * clip * max share
+    assert info["dp_noise_std"] == pytest.approx(expected)
+    x = torch.cat([noised["w"], noised["b"]]).double()
+    assert float(x.std()) == pytest.approx(expected, rel=0.01)
+    assert abs(float(x.mean())) < 4 * expected / math.sqrt(x.numel())
+    assert info["dp_clipped"] == 1  # the norm 3.0 was above the clip
+    # equal shares give the textbook z * clip / m
+    _, info = DPFedAvg(PrivacyConfig(clip=2.0, noise_multiplier=1.5), seed=1).finish(
+        4, mean, ["w"], [0.25] * 4, [1.0] * 4, q=1.0)
+    assert info["dp_noise_std"] == pytest.approx(1.5 * 2.0 / 4)
+    # the draws are a function of (seed, round)
+    again, _ = DPFedAvg(PrivacyConfig(clip=2.0, noise_multiplier=1.5), seed=1).finish(4, mean, ["w", "b"], shares, [1.0] * 3, 0.2)
+    other, _ = DPFedAvg(PrivacyConfig(clip=2.0, noise_multiplier=1.5), seed=1).finish(5, mean, ["w", "b"], shares, [1.0] * 3, 0.2)
+    assert torch.equal(again["w"], noised["w"]) and not torch.equal(other["w"], noised["w"])
+
+
+def test_adaptive_clip_moves_toward_the_quantile_and_keeps_the_total_multiplier():
+    cfg = PrivacyConfig(clip=1.0, noise_multiplier=1.0, adaptive_clip=True, clip_count_stddev=2.0)
+    dp = DPFedAvg(cfg, seed=0)
+    z_update = dp.update_multiplier(10)
+    assert (z_update ** -2 + (2 * 2.0) ** -2) ** -0.5 == pytest.approx(1.0)  # Andrew et al., Theorem 1
+    mean = OrderedDict(w=torch.zeros(10))
+    for r in range(1, 30):  # every update is far above the clip: the clip grows
+        dp.finish(r, mean, ["w"], [0.1] * 10, [100.0] * 10, q=1.0)
+    assert dp.clip > 5.0
+
+
+def test_epsilon_matches_the_accountant_for_a_hand_set_schedule():
+    schedule = [(0.1, 1.0)] * 5 + [(0.3, 1.2)] * 2 + [(1.0, 2.0)] * 3 + [(0.1, 1.0)]
+    direct = RdpAccountant(orders=list(RDP_ORDERS))
+    for q, z in schedule:  # one event at a time, unlike epsilon's grouped composition
+        event = dp_accounting.GaussianDpEvent(z)
+        direct.compose(event if q == 1.0 else dp_accounting.PoissonSampledDpEvent(q, event))
+    expected = direct.get_epsilon(1e-5)
+    assert epsilon(schedule, 1e-5) == pytest.approx(expected, rel=1e-9)
+    assert 0 < epsilon(schedule[:5], 1e-5) < expected
+    assert epsilon([], 1e-5) == 0.0 and math.isinf(epsilon([(0.1, 0.0)], 1e-5))
+
+
+def test_run_records_epsilon_per_round_as_the_accountant_gives_it(fleet, tmp_path):
+    cfg = CFG.with_(privacy=DP)
+    run_federated(cfg, _clients(fleet), fleet[1], tmp_path / "r", tiny_model)
+    rounds = read_rounds(tmp_path / "r").iloc[1:]
+    eps = list(rounds["epsilon"])
+    assert all(0 < a < b for a, b in zip(eps, eps[1:]))
+    for r in range(len(eps)):
+        events = [(q, 1.0) for q in rounds["dp_q"].iloc[: r + 1]]
+        assert eps[r] == pytest.approx(epsilon(events, 1e-5), rel=1e-9)
+
+
+def test_fltp_claims_its_inclusion_bound_and_no_more(fleet, tmp_path):
+    sizes = [3 + i for i in range(6)]
+    exact = inclusion_probabilities(sizes, 3)
+    bound = inclusion_bound(sizes, 3)
+    assert exact.max() <= bound < 1.0
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        w = rng.integers(1, 100, size=int(rng.integers(2, 12)))
+        k = int(rng.integers(1, len(w) + 1))
+        assert inclusion_probabilities(w, k).max() <= inclusion_bound(w, k) + 1e-12
+    run_federated(CFG.with_(privacy=DP), _clients(fleet), fleet[1], tmp_path / "r", tiny_model)
+    assert (read_rounds(tmp_path / "r")["dp_q"].iloc[1:] == bound).all()
+    assert read_manifest(tmp_path / "r")["privacy"]["amplification"].startswith("poisson")
+
+
+@pytest.mark.parametrize("strategy", ["alfltp-nll", "alfltp-au", "power_of_choice", "loss_softmax", "epistemic", "oort"])
+def test_data_dependent_selection_claims_no_amplification(strategy):
+    infos = [ClientInfo(f"c{i}", 3 + i) for i in range(6)]
+    q, rule = amplification(PrivacyConfig(**DP), build_strategy(strategy, {}), infos)
+    assert q == 1.0 and rule.startswith("none") and "not privatised" in rule
+
+
+def test_alfltp_run_accounts_every_round_in_full(fleet, tmp_path):
+    cfg = CFG.with_(strategy="alfltp-nll", privacy=DP)
+    run_federated(cfg, _clients(fleet), fleet[1], tmp_path / "a", tiny_model)
+    rounds = read_rounds(tmp_path / "a").iloc[1:]
+    assert (rounds["dp_q"] == 1.0).all()
+    assert rounds["epsilon"].iloc[-1] == pytest.approx(epsilon([(1.0, 1.0)] * 3, 1e-5))
+    assert read_manifest(tmp_path / "a")["privacy"]["amplification"].startswith("none: alfltp")
+    # configured off, FLTP claims none either
+    q, rule = amplification(PrivacyConfig(**DP, amplification="none"), build_strategy("fltp", {}),
+                            [ClientInfo("a", 3), ClientInfo("b", 4)])
+    assert q == 1.0 and "amplification = \"none\"" in rule
+
+
+def test_dp_run_resumes_to_the_uninterrupted_one(fleet, tmp_path):
+    cfg = CFG.with_(rounds=4, privacy={**DP, "adaptive_clip": True}, compression="topk", topk_fraction=0.2)
+    full = run_federated(cfg, _clients(fleet), fleet[1], tmp_path / "full", tiny_model)
+    run_federated(cfg.with_(rounds=2), _clients(fleet), fleet[1], tmp_path / "cut", tiny_model)
+    resumed = run_federated(cfg, _clients(fleet), fleet[1], tmp_path / "cut", tiny_model, resume=True)
+    assert all(torch.equal(full.weights[k], resumed.weights[k]) for k in full.weights)
+    cols = ["selected", "epsilon", "dp_clip", "dp_noise_std", "upload_bytes"]
+    assert read_rounds(tmp_path / "full")[cols].equals(read_rounds(tmp_path / "cut")[cols])
+    assert read_rounds(tmp_path / "full")["dp_clip"].iloc[1:].nunique() > 1  # the clip did adapt
+
+
+@pytest.mark.parametrize("table, key, fix", [
+    ({"privacy": {"clip": -1.0}}, "[fl.privacy] clip", "set the L2 bound"),
+    ({"privacy": {"clip": 1.0, "delta": 1.0}}, "[fl.privacy] delta", "1e-5"),
+    ({"privacy": {"noise_multiplier": 1.0}}, "[fl.privacy] noise_multiplier", "set clip > 0"),
+    ({"privacy": {"clip": 1.0, "amplification": "yes"}}, "[fl.privacy] amplification", "auto, none"),
+    ({"privacy": {"clipp": 1.0}}, "[fl.privacy]", "did you mean 'clip'"),
+    ({"compression": "gzip"}, "[fl] compression", "none, fp16, int8, topk"),
+    ({"compression": "topk", "topk_fraction": 0.0}, "[fl] topk_fraction", "0.01"),
+])
+def test_bad_privacy_settings_get_one_line_errors(table, key, fix):
+    with pytest.raises(ValueError) as err:
+        config_from_dict({"fl": table})
+    message = str(err.value)
+    assert key in message and fix in message and "\n" not in message
