@@ -61,10 +61,19 @@ class Run:
 
 
 def run_label(manifest: dict, experiment: dict | None = None) -> str:
-    """A run's display label, in the paper's naming where it applies."""
+    """A run's display label, in the paper's naming where it applies, with its DP noise and
+    upload compression where they are on (so such runs are not averaged in with plain ones)."""
     if experiment and experiment.get("label"):
         return str(experiment["label"])
     cfg = manifest.get("config", {})
+    privacy = cfg.get("privacy") or {}
+    extras = [f"DP z={float(privacy.get('noise_multiplier', 0)):g}"] if float(privacy.get("clip", 0)) > 0 else []
+    if cfg.get("compression", "none") != "none":
+        extras.append(str(cfg["compression"]) + (f" {float(cfg.get('topk_fraction', 0)):g}" if cfg["compression"] == "topk" else ""))
+    return _paper_label(cfg) + (f" [{', '.join(extras)}]" if extras else "")
+
+
+def _paper_label(cfg: Mapping[str, Any]) -> str:
     strategy = str(cfg.get("strategy", "?"))
     params = dict(cfg.get("strategy_params") or {})
     lower = strategy.lower()
@@ -227,6 +236,7 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
                 row[f"paper_{m}"] = float(ref[m].iloc[0]) if len(ref) else math.nan
             if _untrained(runs):
                 row["nll"] = math.nan
+            row.update(_cost(runs, rnd))
             rows.append(row)
     reference = cv_reference([r for runs in groups.values() for r in runs])
     if CV_LABEL not in groups and reference:
@@ -234,6 +244,21 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
                      **{m: reference.get(m, math.nan) if m != "nll" else math.nan for m in TABLE_METRICS},
                      **{f"paper_{m}": math.nan for m in TABLE_METRICS}})
     return pd.DataFrame(rows)
+
+
+def _cost(runs: Sequence[Run], rnd: int) -> dict[str, float]:
+    """What the metrics cost by round ``rnd``, mean over seeds: the privacy spent (ε at the
+    run's delta) and the megabytes uploaded, where the runs record them."""
+    out: dict[str, float] = {}
+    for column, name, total in (("epsilon", "epsilon", False), ("upload_bytes", "upload_MB", True)):
+        if not all(column in r.rounds for r in runs):
+            continue
+        vals = []
+        for r in runs:
+            upto = r.rounds[(r.rounds["round"] > 0) & (r.rounds["round"] <= rnd)][column].astype(float)
+            vals.append(upto.sum() / 1e6 if total else (upto.iloc[-1] if len(upto) else math.nan))
+        out[name] = float(np.mean(vals))
+    return out
 
 
 def _markdown(df: pd.DataFrame) -> str:
@@ -304,7 +329,9 @@ def write_report(
     md += ["", "## Validation metrics (target agent)\n", _markdown(table)]
     md += _against_cv(table)
     md.append("`paper_*` columns: the paper's Argoverse v1.1 validation numbers for the same model and round, "
-              "where the label is one of the paper's.\n")
+              "where the label is one of the paper's. `epsilon`: the client-level DP cost spent by that round "
+              "(at the run's `[fl.privacy] delta`; see the manifest's `privacy` entry for the amplification rule); "
+              "`upload_MB`: the clients' uploads up to that round.\n")
     md += ["## Round-wise curves\n", *[f"![{p.stem}]({rel(p)})\n" for p in curve_paths]]
     if selection_paths:
         md += ["## Client selection\n", *[f"![{p.stem}]({rel(p)})\n" for p in selection_paths]]

@@ -12,7 +12,14 @@ thread (as in every simulated client). JSON keys:
 * ``flower_warmup_s``: round 1's extra time (Ray actors import fltp and build models);
 * ``per_round_overhead_s``: mean extra seconds of the later rounds (Flower round minus
   in-process round, from ``rounds.csv``): the hello, packing, polling, actor calls;
-* ``same_selection``/``max_abs_weight_diff``: the two runs agree.
+* ``same_selection``/``max_abs_weight_diff``: the two runs agree;
+* ``deployment_round_overhead_s``: mean extra seconds of a loopback deployment's rounds
+  (a SuperLink and ``--clients`` SuperNodes in ``--isolation process``, each served by
+  the warm executor of :mod:`fltp.fl.flower_app.executor`; round 1 left out) over the
+  in-process rounds; ``deployment_subprocess_round_overhead_s``: the same with Flower's
+  default ``subprocess`` isolation (a new ClientApp process per message), for comparison.
+  Both with ``--deploy-strategy`` (default fltp) and ``hello-every = 0`` (a fixed
+  federation: one message per node a round).
 
 Needs the ``flower`` extra.
 """
@@ -23,10 +30,79 @@ import argparse
 import json
 import os
 import platform
+import signal
+import socket
+import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+APP = Path(__file__).resolve().parents[1] / "examples" / "flower"
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _wait_for_port(port: int, timeout: float = 60.0) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        with socket.socket() as s:
+            if s.connect_ex(("127.0.0.1", port)) == 0:
+                return
+        time.sleep(0.2)
+    raise RuntimeError(f"nothing listens on 127.0.0.1:{port} after {timeout:g} s")
+
+
+def deploy(tmp: Path, clients: int, scenes: int, rounds: int, strategy: str, warm: bool) -> Path:
+    """One insecure loopback deployment run into ``tmp/run``; the processes it starts are
+    stopped (by their process groups) before it returns."""
+    home = tmp / "flwr-home"
+    home.mkdir(parents=True)
+    env = {**os.environ, "FLWR_HOME": str(home), "FLWR_TELEMETRY_ENABLED": "0", "PYTHONUNBUFFERED": "1",
+           "PATH": os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")])}
+    port = _free_port()
+    (home / "config.toml").write_text(f'[superlink]\ndefault = "local"\n\n[superlink.local]\n'
+                                      f'address = "127.0.0.1:{port}"\ninsecure = true\n')
+    bin_dir = Path(sys.executable).parent
+    procs: list[subprocess.Popen] = []
+
+    def start(cmd: list[str], name: str) -> None:
+        with open(tmp / f"{name}.log", "wb") as log:
+            procs.append(subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True))
+
+    try:
+        start([str(bin_dir / "flower-superlink"), "--insecure", "--host", "127.0.0.1", "--port", str(port),
+               "--disable-runtime-dependency-installation"], "superlink")
+        _wait_for_port(port)
+        for i in range(clients):
+            api = _free_port()
+            start([str(bin_dir / "flower-supernode"), "--insecure", "--superlink", f"127.0.0.1:{port}",
+                   "--port", str(api), "--node-config", f"partition-id={i} synthetic-scenes={scenes}",
+                   *(["--isolation", "process"] if warm else [])], f"supernode{i}")
+            if warm:
+                _wait_for_port(api)
+                start([sys.executable, "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
+                       f"127.0.0.1:{api}", "--insecure"], f"executor{i}")
+        run_dir = tmp / "run"
+        overrides = (f'run-dir="{run_dir}" fl.rounds={rounds} fl.strategy="{strategy}" fl.eval-every=0 '
+                     f'min-nodes={clients} hello-every=0')
+        subprocess.run([str(bin_dir / "flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"],
+                       env=env, stdout=open(tmp / "run.log", "wb"), stderr=subprocess.STDOUT, timeout=1800, check=True)
+        deadline = time.monotonic() + 60  # the last files land as the ServerApp exits
+        while time.monotonic() < deadline and not (run_dir / "manifest.json").exists():
+            time.sleep(0.5)
+        return run_dir
+    finally:
+        for proc in reversed(procs):
+            try:
+                os.killpg(proc.pid, signal.SIGTERM)
+                proc.wait(10)
+            except (ProcessLookupError, subprocess.TimeoutExpired):
+                os.killpg(proc.pid, signal.SIGKILL)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -37,6 +113,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scenes", type=int, default=4, help="base scenes per client")
     parser.add_argument("--strategy", default="alfltp-nll")
     parser.add_argument("--num-cpus", type=int, default=None, help="CPUs Ray may use (default: all)")
+    parser.add_argument("--deploy-strategy", default="fltp", help="the strategy of the deployment runs")
+    parser.add_argument("--deploy-rounds", type=int, default=4)
+    parser.add_argument("--skip-subprocess", action="store_true", help="skip the slow default-isolation deployment")
     args = parser.parse_args(argv)
     os.environ.setdefault("FLWR_TELEMETRY_ENABLED", "0")
 
@@ -70,6 +149,20 @@ def main(argv: list[str] | None = None) -> int:
         per_round = float(extra[1:].mean()) if len(extra) > 1 else float(extra[0])
         same = a["selected"].tolist() == b["selected"].tolist() and a["candidates"].tolist() == b["candidates"].tolist()
         diff = max(float((ref.weights[k].double() - got.weights[k].double()).abs().max()) for k in ref.weights)
+        dcfg = cfg.with_(strategy=args.deploy_strategy, rounds=args.deploy_rounds)
+        dclients = synthetic_clients(2, args.scenes)
+        run_federated(dcfg, dclients, None, tmp_path / "inprocess-deploy", model_factory(model))
+        base = read_rounds(tmp_path / "inprocess-deploy")
+        base = base[base["round"] > 1]["seconds"].to_numpy()
+
+        def overhead(warm: bool) -> float:
+            folder = tmp_path / ("deploy-warm" if warm else "deploy-subprocess")
+            folder.mkdir()
+            rows = read_rounds(deploy(folder, 2, args.scenes, args.deploy_rounds, args.deploy_strategy, warm))
+            return float((rows[rows["round"] > 1]["seconds"].to_numpy() - base).mean())
+
+        deployment = overhead(warm=True)
+        subprocess_overhead = None if args.skip_subprocess else overhead(warm=False)
         out = {
             "inprocess_s": round(inprocess_s, 3),
             "flower_sim_s": round(flower_s, 3),
@@ -78,6 +171,10 @@ def main(argv: list[str] | None = None) -> int:
             "per_round_overhead_s": round(per_round, 3),
             "inprocess_round_s": round(float(a["seconds"].mean()), 3),
             "flower_round_s": round(float(b["seconds"].mean()), 3),
+            "deployment_round_overhead_s": round(deployment, 3),
+            "deployment_subprocess_round_overhead_s": None if subprocess_overhead is None else round(subprocess_overhead, 3),
+            "deployment_strategy": args.deploy_strategy,
+            "deployment_rounds": args.deploy_rounds,
             "same_selection": bool(same),
             "max_abs_weight_diff": diff,
             "clients": args.clients,
