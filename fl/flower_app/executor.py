@@ -2,12 +2,14 @@
 
 Flower 1.42 runs every ClientApp message in a new ``flwr-clientapp`` process (the
 SuperNode's own SuperExec starts one per message in ``subprocess`` isolation), and that
-process spends seconds importing torch, fltp and flwr before it trains. In ``process``
-isolation the SuperNode leaves launching to an executor outside it: this one is Flower's
-own SuperExec loop (``run_superexec``, its task acquisition and exec plugin) with one
-executor swapped in, which forks each task's process from a parent that has already
-imported everything. Each message still runs in a process of its own, through Flower's
-``run_clientapp``, as in ``subprocess`` isolation; only the start-up is gone.
+process spends seconds importing torch, fltp and flwr and then as long again on torch's
+first backward pass and optimiser step (lazy imports and set-up that every later step
+skips). In ``process`` isolation the SuperNode leaves launching to an executor outside it:
+this one is Flower's own SuperExec loop (``run_superexec``, its task acquisition and exec
+plugin) with one executor swapped in, which forks each task's process from a parent that
+has already imported everything and trained a throw-away model once. Each message still
+runs in a process of its own, through Flower's ``run_clientapp``, as in ``subprocess``
+isolation; only the start-up is gone.
 
     flower-supernode --isolation process --port 9094 ...
     python -m fltp.fl.flower_app.executor --runtime-api-address 127.0.0.1:9094 --insecure
@@ -81,11 +83,28 @@ class ForkExecutor:
         self._fallback.close()
 
 
-def warm_imports() -> None:
-    """What every ClientApp process would import (the children inherit it). No torch
-    operation runs here: its thread pools must start in the children, after the fork."""
-    import fltp.fl.flower_app.client_app  # noqa: F401
+def warm_up() -> None:
+    """Import what every ClientApp process would and run one local update and one value
+    query of a small HiVT on generated scenes, so the children inherit torch set up. On one
+    thread: the children start their own thread pools after the fork."""
     import flwr.supernode.runtime.run_clientapp  # noqa: F401
+    import torch
+
+    import fltp.fl.flower_app.client_app  # noqa: F401
+    from fltp.fl.config import FederatedConfig
+    from fltp.fl.local_update import client_values, local_update
+    from fltp.fl.flower_app.models import build_model, model_spec
+    from fltp.model import synthetic_scenes
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    model = build_model(model_spec("hivt", embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1,
+                                   num_modes=2))
+    scenes = synthetic_scenes(2, seed=0)
+    config = FederatedConfig(epochs=1, batch_size=2, progress=False).local_update()
+    local_update(model, model.state_dict(), scenes, config, seed=0)
+    client_values(model, None, scenes, batch_size=2)
+    torch.set_num_threads(threads)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -95,7 +114,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--root-certificates", default=None, help="PEM file of the Runtime API's CA")
     args = parser.parse_args(argv)
     os.environ.setdefault("FLWR_SUPEREXEC_TASK_POLL_INTERVAL", POLL_INTERVAL)
-    warm_imports()
+    warm_up()
     from flwr.supercore.superexec import run_superexec as superexec
 
     superexec.get_executor = lambda *a, **k: ForkExecutor()  # the one part swapped in
