@@ -47,7 +47,7 @@ VALUES = "query.values"
 TRAIN = "train"
 
 #: the version of the record layout below; a node that speaks another is left out
-WIRE_FORMAT = "fltp-flower-v1"
+WIRE_FORMAT = "fltp-flower-v2"  # v2: weights packed into one array per dtype
 
 #: seconds a reply may take past its task's own limit (transfer, queueing)
 DEFAULT_GRACE = 30.0
@@ -60,24 +60,44 @@ class WireError(ValueError):
 # --- weights -------------------------------------------------------------------------------
 
 
+#: the record key of the weights' layout (names, dtypes, shapes in order, as JSON bytes)
+LAYOUT_KEY = "layout"
+
+
 def weights_record(weights: StateDict) -> Any:
-    """The weights as a Flower ``ArrayRecord`` (keys and order kept, dtypes exact)."""
+    """The weights as a Flower ``ArrayRecord`` of one flat array per dtype plus their layout
+    (keys and order kept, dtypes exact). Flower moves every array as objects of their own,
+    one request each between a SuperNode and its ClientApp process: a model's hundreds of
+    small tensors sent one by one took seconds a message."""
     from flwr.app import Array, ArrayRecord
 
-    record = ArrayRecord()
+    layout, flat = [], {}
     for name, tensor in weights.items():
         if tensor.dtype == torch.bfloat16:
             raise WireError(f"weight {name!r}: bfloat16 has no NumPy dtype and cannot be sent; cast the model to float32")
-        # copy(order="C") keeps 0-d tensors 0-d (np.ascontiguousarray would make them 1-d)
-        record[name] = Array(tensor.detach().cpu().numpy().copy(order="C"))
+        array = tensor.detach().cpu().numpy()
+        layout.append([name, array.dtype.str, list(array.shape)])
+        flat.setdefault(array.dtype.str, []).append(array.reshape(-1))
+    record = ArrayRecord()
+    record[LAYOUT_KEY] = Array(np.frombuffer(json.dumps(layout).encode(), dtype=np.uint8).copy())
+    for dtype, parts in flat.items():
+        record[dtype] = Array(np.concatenate(parts))
     return record
 
 
 def record_weights(record: Any) -> OrderedDict[str, torch.Tensor]:
-    """An ``ArrayRecord`` back as a CPU state dict (tensors own their memory)."""
+    """What :func:`weights_record` packed, as a CPU state dict (tensors own their memory)."""
+    if LAYOUT_KEY not in record:
+        raise WireError(f"weights record without its {LAYOUT_KEY!r} entry: the sender speaks another wire format")
+    layout = json.loads(record[LAYOUT_KEY].numpy().tobytes().decode())
+    flat = {dtype: record[dtype].numpy() for dtype in {d for _, d, _ in layout}}
+    offsets = dict.fromkeys(flat, 0)
     out: OrderedDict[str, torch.Tensor] = OrderedDict()
-    for name in record:
-        out[name] = torch.from_numpy(np.array(record[name].numpy(), copy=True))
+    for name, dtype, shape in layout:
+        n = int(np.prod(shape, dtype=np.int64))
+        part = flat[dtype][offsets[dtype]: offsets[dtype] + n]
+        offsets[dtype] += n
+        out[name] = torch.from_numpy(np.array(part, copy=True).reshape(shape))
     return out
 
 
