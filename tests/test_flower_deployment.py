@@ -18,6 +18,7 @@ from flower_support import (
     bin_path,
     flower_env,
     free_port,
+    python,
     run_bounded,
     start,
     stop,
@@ -108,3 +109,55 @@ def test_tls_authenticated_deployment_on_loopback(tmp_path):
         for proc in reversed(procs):
             stop(proc)
     assert json.dumps(manifest)  # the manifest is plain JSON (no node ids as floats)
+
+
+def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
+    """SuperNodes in ``--isolation process`` served by fltp's warm executor (each message in
+    a process forked from a warmed-up parent) give the in-process run's selections and,
+    to rounding, its weights."""
+    from fltp.fl import FederatedConfig, run_federated
+    from fltp.fl.flower_app.data import synthetic_clients
+    from fltp.fl.flower_app.models import model_factory, model_spec
+    from fltp.fl.run_dir import checkpoint_path, load_checkpoint
+
+    env = _env(tmp_path)
+    port = free_port()
+    (Path(env["FLWR_HOME"]) / "config.toml").write_text(
+        f'[superlink]\ndefault = "local"\n\n[superlink.local]\naddress = "127.0.0.1:{port}"\ninsecure = true\n')
+    procs = []
+    try:
+        procs.append(start([bin_path("flower-superlink"), "--insecure", "--host", "127.0.0.1", "--port", str(port),
+                            "--disable-runtime-dependency-installation"], env, tmp_path / "superlink.log"))
+        wait_for_port(port, 60, procs[0])
+        for i in range(2):
+            api = free_port()
+            procs.append(start([bin_path("flower-supernode"), "--insecure", "--superlink", f"127.0.0.1:{port}",
+                                "--port", str(api), "--isolation", "process",
+                                "--node-config", f"partition-id={i} synthetic-scenes=2"], env, tmp_path / f"node{i}.log"))
+            wait_for_port(api, 60, procs[-1])
+            procs.append(start([python(), "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
+                                f"127.0.0.1:{api}", "--insecure"], env, tmp_path / f"executor{i}.log"))
+        run_dir = tmp_path / "run"
+        overrides = f'run-dir="{run_dir}" fl.rounds={ROUNDS} min-nodes=2 hello-every=0 fl.eval-every=0'
+        rc = run_bounded([bin_path("flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"],
+                         env, 240, tmp_path / "run.log")
+        assert rc == 0, tail(tmp_path / "run.log") + tail(tmp_path / "executor0.log")
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and not (run_dir / "manifest.json").exists():
+            time.sleep(0.5)
+    finally:
+        for proc in reversed(procs):
+            stop(proc)
+    got = read_rounds(run_dir)
+    assert list(got["round"]) == list(range(1, ROUNDS + 1)) and all(r == s for r, s in zip(got["returned"], got["selected"]))
+    # the example app's config: alfltp-nll, f1 0.5, f2 1.0, one epoch of batch 4, seed 0, a small HiVT
+    cfg = FederatedConfig(strategy="alfltp-nll", rounds=ROUNDS, f1=0.5, f2=1.0, epochs=1, batch_size=4, eval_every=0,
+                          progress=False, seed=0)
+    model = model_spec("hivt", embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1, num_modes=2)
+    ref = run_federated(cfg, synthetic_clients(2, 2), None, tmp_path / "inprocess", model_factory(model))
+    assert read_rounds(tmp_path / "inprocess")["selected"].tolist() == got["selected"].tolist()
+    weights = load_checkpoint(checkpoint_path(run_dir))["weights"]
+    # a deployment's ClientApp processes round differently from this process at the 1e-4 level
+    # (the same with Flower's own subprocess isolation); a lost or doubled update is far off
+    diff = max(float((ref.weights[k].double() - weights[k].double()).abs().max()) for k in ref.weights)
+    assert diff < 1e-3
