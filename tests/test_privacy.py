@@ -176,3 +176,14 @@ def test_bad_privacy_settings_get_one_line_errors(table, key, fix):
         config_from_dict({"fl": table})
     message = str(err.value)
     assert key in message and fix in message and "\n" not in message
+
+
+def test_flower_run_config_sets_the_privacy_table():
+    pytest.importorskip("flwr")
+    from fltp.fl.flower_app.server_app import settings_from_run_config
+
+    config = settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.noise-multiplier": 1.0,
+                                       "fl.compression": "fp16"})["config"]
+    assert config.privacy == PrivacyConfig(clip=0.5, noise_multiplier=1.0) and config.compression == "fp16"
+    with pytest.raises(ValueError, match=r"\[fl.privacy\] delta"):
+        settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.delta": 2.0})

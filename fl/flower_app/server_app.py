@@ -15,7 +15,8 @@ The run config (``[tool.flwr.app.config]``, or ``flwr run --run-config``), flat 
 ``node-wait``              seconds to wait for them (default 120)
 ``fl-config``              a TOML file whose ``[fl]`` table is the base config (optional)
 ``fl.<field>``             a :class:`~fltp.fl.FederatedConfig` field (``-`` or ``_``),
-                           e.g. ``fl.strategy``, ``fl.rounds``; ``fl.strategy-params.<k>``
+                           e.g. ``fl.strategy``, ``fl.rounds``; ``fl.strategy-params.<k>``;
+                           ``fl.privacy.<k>``: an ``[fl.privacy]`` key, e.g. ``fl.privacy.clip``
 ``model.name``             ``hivt`` (default) or ``tiny``; ``model.preset`` (``hivt64``);
                            ``model.<field>``: a HiVTConfig field, e.g. ``model.embed-dim``
 ``validation.shards``      comma-separated scene shards to evaluate the global model on
@@ -67,6 +68,7 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
     """The keyword arguments of :func:`serve` a run config describes; unknown keys raise."""
     fl: dict[str, Any] = {}
     params: dict[str, Any] = {}
+    privacy: dict[str, Any] = {}
     model: dict[str, Any] = {}
     val: dict[str, Any] = {}
     for key, value in run_config.items():
@@ -74,6 +76,8 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
         if head == "fl" and rest:
             if rest.startswith(("strategy-params.", "strategy_params.")):
                 params[rest.split(".", 1)[1]] = value
+            elif rest.startswith("privacy."):
+                privacy[_field(rest.split(".", 1)[1])] = value
             else:
                 fl[_field(rest)] = value
         elif head == "model" and rest:
@@ -87,6 +91,8 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
         base = FederatedConfig.from_toml(str(run_config["fl-config"]))
     if params:
         fl["strategy_params"] = {**base.strategy_params, **params}
+    if privacy:
+        fl["privacy"] = {**base.to_dict()["privacy"], **privacy}
     config = base.merged(fl)
     name = str(model.pop("name", "hivt"))
     preset = model.pop("preset", None)
