@@ -115,7 +115,8 @@ class FederatedConfig:
         if isinstance(self.privacy, Mapping):
             object.__setattr__(self, "privacy", _privacy_config(self.privacy))
         elif not isinstance(self.privacy, PrivacyConfig):
-            raise ValueError(f"[fl] privacy must be a table ([fl.privacy]), got {self.privacy!r}")
+            # a ValueError like every config error: the CLI reports those in one line
+            raise ValueError(f"[fl] privacy must be a table ([fl.privacy]), got {self.privacy!r}")  # noqa: TRY004
         object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
         ints = ("rounds", "epochs", "batch_size", "eval_every", "eval_batch_size", "seed", "workers", "warmup_rounds")
         for name in ints:

@@ -70,7 +70,7 @@ class PrivacyConfig:
                 raise ValueError(f"[fl.privacy] {name} must be a finite number, got {value!r}")
             object.__setattr__(self, name, float(value))
         if not isinstance(self.adaptive_clip, bool):
-            raise ValueError(f"[fl.privacy] adaptive_clip must be true or false, got {self.adaptive_clip!r}")
+            raise ValueError(f"[fl.privacy] adaptive_clip must be true or false, got {self.adaptive_clip!r}")  # noqa: TRY004
         if self.clip < 0:
             raise ValueError(f"[fl.privacy] clip must be >= 0, got {self.clip:g}: set the L2 bound on a client's "
                              "update (e.g. clip = 1.0), or 0 to turn DP off")

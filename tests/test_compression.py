@@ -9,15 +9,6 @@ from fltp.fl.aggregation import learned_names, state_bytes
 from fltp.fl.compression import UploadCodec, encoded_bytes, roundtrip, topk_count
 from fltp.fl.server import initial_model
 from fltp.fl.testing import tiny_model
-from fltp.model import synthetic_scenes
-
-
-@pytest.fixture(scope="module")
-def fleet():
-    clients = [synthetic_scenes(3 + i, seed=100 + i, agents=(3, 8), lane_vectors=(20, 60)) for i in range(6)]
-    val = synthetic_scenes(6, seed=999, agents=(3, 8), lane_vectors=(20, 60))
-    return clients, val
-
 
 CFG = FederatedConfig(strategy="fltp", rounds=3, f1=0.5, epochs=1, batch_size=4, eval_every=3, progress=False, seed=2)
 

@@ -21,14 +21,6 @@ from fltp.fl.testing import FaultInjector, tiny_model
 from fltp.model import synthetic_scenes
 
 
-@pytest.fixture(scope="module")
-def fleet():
-    """Six clients of different sizes (3..8 scenes) and a validation set."""
-    clients = [synthetic_scenes(3 + i, seed=100 + i, agents=(3, 8), lane_vectors=(20, 60)) for i in range(6)]
-    val = synthetic_scenes(6, seed=999, agents=(3, 8), lane_vectors=(20, 60))
-    return clients, val
-
-
 def _clients(fleet):
     return [InMemoryClient(f"c{i}", s) for i, s in enumerate(fleet[0])]
 

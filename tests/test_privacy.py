@@ -1,5 +1,6 @@
 """Client-level DP-FedAvg: clipping, noise, the accountant, what selection may claim, resume."""
 
+import itertools
 import math
 from collections import OrderedDict
 
@@ -13,21 +14,21 @@ from fltp.fl.aggregation import learned_names
 from fltp.fl.clients import ClientInfo
 from fltp.fl.experiment import config_from_dict
 from fltp.fl.local_update import local_update
-from fltp.fl.privacy import RDP_ORDERS, DPFedAvg, PrivacyConfig, amplification, clip_update, epsilon, update_norm
+from fltp.fl.privacy import (
+    RDP_ORDERS,
+    DPFedAvg,
+    PrivacyConfig,
+    amplification,
+    clip_update,
+    epsilon,
+    update_norm,
+)
 from fltp.fl.sampling import inclusion_bound, inclusion_probabilities
 from fltp.fl.server import initial_model
 from fltp.fl.strategies import build_strategy
 from fltp.fl.testing import tiny_model
-from fltp.model import synthetic_scenes
 
 DP = {"clip": 0.05, "noise_multiplier": 1.0, "delta": 1e-5}
-
-
-@pytest.fixture(scope="module")
-def fleet():
-    clients = [synthetic_scenes(3 + i, seed=100 + i, agents=(3, 8), lane_vectors=(20, 60)) for i in range(6)]
-    val = synthetic_scenes(6, seed=999, agents=(3, 8), lane_vectors=(20, 60))
-    return clients, val
 
 
 def _clients(fleet):
@@ -110,7 +111,7 @@ def test_run_records_epsilon_per_round_as_the_accountant_gives_it(fleet, tmp_pat
     run_federated(cfg, _clients(fleet), fleet[1], tmp_path / "r", tiny_model)
     rounds = read_rounds(tmp_path / "r").iloc[1:]
     eps = list(rounds["epsilon"])
-    assert all(0 < a < b for a, b in zip(eps, eps[1:]))
+    assert all(0 < a < b for a, b in itertools.pairwise(eps))
     for r in range(len(eps)):
         events = [(q, 1.0) for q in rounds["dp_q"].iloc[: r + 1]]
         assert eps[r] == pytest.approx(epsilon(events, 1e-5), rel=1e-9)

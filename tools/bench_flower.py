@@ -90,8 +90,9 @@ def deploy(tmp: Path, clients: int, scenes: int, rounds: int, strategy: str, war
         run_dir = tmp / "run"
         overrides = (f'run-dir="{run_dir}" fl.rounds={rounds} fl.strategy="{strategy}" fl.eval-every=0 '
                      f'min-nodes={clients} hello-every=0')
-        subprocess.run([str(bin_dir / "flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"],
-                       env=env, stdout=open(tmp / "run.log", "wb"), stderr=subprocess.STDOUT, timeout=1800, check=True)
+        with open(tmp / "run.log", "wb") as log:
+            subprocess.run([str(bin_dir / "flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"],
+                           env=env, stdout=log, stderr=subprocess.STDOUT, timeout=1800, check=True)
         deadline = time.monotonic() + 60  # the last files land as the ServerApp exits
         while time.monotonic() < deadline and not (run_dir / "manifest.json").exists():
             time.sleep(0.5)

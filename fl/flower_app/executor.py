@@ -87,13 +87,12 @@ def warm_up() -> None:
     """Import what every ClientApp process would and run one local update and one value
     query of a small HiVT on generated scenes, so the children inherit torch set up. On one
     thread: the children start their own thread pools after the fork."""
+    import fltp.fl.flower_app.client_app  # noqa: F401
     import flwr.supernode.runtime.run_clientapp  # noqa: F401
     import torch
-
-    import fltp.fl.flower_app.client_app  # noqa: F401
     from fltp.fl.config import FederatedConfig
-    from fltp.fl.local_update import client_values, local_update
     from fltp.fl.flower_app.models import build_model, model_spec
+    from fltp.fl.local_update import client_values, local_update
     from fltp.model import synthetic_scenes
 
     threads = torch.get_num_threads()
