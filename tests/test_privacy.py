@@ -188,3 +188,19 @@ def test_flower_run_config_sets_the_privacy_table():
     assert config.privacy == PrivacyConfig(clip=0.5, noise_multiplier=1.0) and config.compression == "fp16"
     with pytest.raises(ValueError, match=r"\[fl.privacy\] delta"):
         settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.delta": 2.0})
+
+
+def test_a_study_puts_the_noise_multiplier_on_a_factor_axis():
+    from fltp.fl.study import parse_spec
+    from fltp.fl.study.spec import cell_document
+
+    base = {"data": {"source": "synthetic", "clients": 4}, "model": {"preset": "hivt64", "embed_dim": 16},
+            "fl": {"rounds": 2, "privacy": {"clip": 0.5, "delta": 1e-6}}}
+    spec = parse_spec({**base, "study": {"strategies": ["fltp", "alfltp-au"], "seeds": 1,
+                                         "factors": {"noise_multiplier": [0.5, 2.0], "fl": {"compression": ["none", "fp16"]}}}})
+    docs = [cell_document(spec.base, cell, 0) for cell in spec.cells()]
+    assert len(docs) == 4
+    assert sorted({d["fl"]["privacy"]["noise_multiplier"] for d in docs}) == [0.5, 2.0]
+    assert all(d["fl"]["privacy"]["clip"] == 0.5 and d["fl"]["privacy"]["delta"] == 1e-6 for d in docs)
+    assert "noise_multiplier" not in spec.base["fl"]["privacy"]  # the cells did not write into the base
+    assert {d["fl"]["compression"] for d in docs} == {"none", "fp16"}

@@ -24,7 +24,8 @@ drift = ["none", "strong"]
 ```
 
 A factor is one of :data:`FACTORS` or any ``table.key`` of the base experiment
-(``model.dropout``, ``fl.f1``, ``cosim.stride``). Seed ``s`` seeds the fleet
+(``model.dropout``, ``fl.f1``, ``fl.compression``, ``cosim.stride``); ``noise_multiplier``
+sets ``[fl.privacy] noise_multiplier``, so privacy is an axis (the base sets ``clip``). Seed ``s`` seeds the fleet
 (``cosim.seed``), the validation split (``data.seed``) and the run (``fl.seed``), so within
 one (cell, seed) every strategy sees the same recording and the same validation egos.
 """
@@ -56,6 +57,7 @@ FACTORS: dict[str, str] = {
     "unresponsive": "fl.unresponsive",
     "online": "data.source",
     "partition": "data.partition_scheme",
+    "noise_multiplier": "fl.privacy.noise_multiplier",
 }
 #: the short strategy forms that are baselines, and their labels
 BASELINE_LABELS = {"local_only": "Local only", "centralised": "Centralised", "constant_velocity": "Constant velocity"}
@@ -186,8 +188,14 @@ def fleet_key(doc: Mapping[str, Any]) -> str:
 
 
 def _set(doc: dict[str, Any], key: str, value: Any) -> None:
-    table, _, name = key.partition(".")
-    doc.setdefault(table, {})[name] = value
+    """Set ``table.key`` (or ``table.sub.key``) in ``doc``, copying the tables on the way so
+    that documents sharing a nested table (``[fl.privacy]``) do not change each other."""
+    *tables, name = key.split(".")
+    target = doc
+    for part in tables:
+        target[part] = dict(target.get(part) or {})
+        target = target[part]
+    target[name] = value
 
 
 def apply_factor(doc: dict[str, Any], name: str, level: Any) -> None:
