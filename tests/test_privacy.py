@@ -6,6 +6,7 @@ from collections import OrderedDict
 
 import dp_accounting
 import numpy as np
+import pandas as pd
 import pytest
 import torch
 from dp_accounting.rdp import RdpAccountant
@@ -204,3 +205,19 @@ def test_a_study_puts_the_noise_multiplier_on_a_factor_axis():
     assert all(d["fl"]["privacy"]["clip"] == 0.5 and d["fl"]["privacy"]["delta"] == 1e-6 for d in docs)
     assert "noise_multiplier" not in spec.base["fl"]["privacy"]  # the cells did not write into the base
     assert {d["fl"]["compression"] for d in docs} == {"none", "fp16"}
+
+
+def test_report_sets_epsilon_and_upload_beside_the_metrics(fleet, tmp_path):
+    from fltp.fl.report import write_report
+
+    plain = CFG.with_(rounds=2, eval_every=1)
+    run_federated(plain, _clients(fleet), fleet[1], tmp_path / "plain", tiny_model)
+    run_federated(plain.with_(privacy=DP, compression="fp16"), _clients(fleet), fleet[1], tmp_path / "dp", tiny_model)
+    table = read_rounds(tmp_path / "dp")
+    write_report([tmp_path / "plain", tmp_path / "dp"], tmp_path / "report")
+    summary = pd.read_csv(tmp_path / "report" / "summary.csv").set_index("model")
+    assert summary.loc["FLTP [DP z=1, fp16]", "epsilon"] == pytest.approx(table["epsilon"].iloc[-1])
+    assert math.isnan(summary.loc["FLTP", "epsilon"])
+    upload = summary.loc["FLTP [DP z=1, fp16]", "upload_MB"] / summary.loc["FLTP", "upload_MB"]
+    assert upload == pytest.approx(0.5, rel=0.01)
+    assert "epsilon" in (tmp_path / "report" / "report.md").read_text()
