@@ -189,6 +189,19 @@ def test_same_run_as_inprocess(tmp_path):
     assert runtime.stats.replies == runtime.stats.sent and runtime.stats.dropped == 0
 
 
+def test_dp_and_compressed_run_on_flower_equals_inprocess(tmp_path):
+    """DP-FedAvg and top-k uploads live in the server loop: over Flower they clip, noise,
+    account and keep residuals exactly as in-process."""
+    cfg = CFG.with_(strategy="fltp", privacy={"clip": 0.1, "noise_multiplier": 1.0, "adaptive_clip": True},
+                    compression="topk", topk_fraction=0.1)
+    ref = run_federated(cfg, synthetic_clients(4, 3, 20), None, tmp_path / "ref", model_factory(TINY))
+    runtime = FlowerRuntime(LoopbackGrid(_nodes(4)), model=TINY, poll_interval=0.001)
+    got = run_federated(cfg, runtime.pool(), None, tmp_path / "flower", model_factory(TINY), runtime=runtime)
+    cols = ["selected", "epsilon", "dp_q", "dp_clip", "dp_noise_std", "upload_bytes", "download_bytes"]
+    assert read_rounds(tmp_path / "ref")[cols].equals(read_rounds(tmp_path / "flower")[cols])
+    assert _same(ref.weights, got.weights)
+
+
 @pytest.mark.parametrize("strategy", ["epistemic", "oort"])
 def test_selectors_that_need_the_new_fields_run_as_inprocess(tmp_path, strategy):
     """The epistemic value (asked for with mc-passes, sent back as epistemic) and Oort's

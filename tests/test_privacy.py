@@ -221,3 +221,11 @@ def test_report_sets_epsilon_and_upload_beside_the_metrics(fleet, tmp_path):
     upload = summary.loc["FLTP [DP z=1, fp16]", "upload_MB"] / summary.loc["FLTP", "upload_MB"]
     assert upload == pytest.approx(0.5, rel=0.01)
     assert "epsilon" in (tmp_path / "report" / "report.md").read_text()
+
+
+def test_a_run_made_before_privacy_and_compression_existed_still_resumes():
+    from fltp.fl.server import _config_differences
+
+    old = {k: v for k, v in CFG.to_dict().items() if k not in ("privacy", "compression", "topk_fraction")}
+    assert _config_differences(old, CFG.to_dict()) == []
+    assert _config_differences(old, CFG.with_(compression="fp16").to_dict()) == ["compression"]
