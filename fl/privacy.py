@@ -191,46 +191,63 @@ class DPFedAvg:
 
     def load_state_dict(self, state: Mapping[str, Any]) -> None:
         self.clip = float(state["clip"])
-        self.accountant.events = [(float(q), float(z)) for q, z in state["events"]]
+        self.accountant.load(state["events"])
 
 
 class Accountant:
-    """The rounds' (sampling rate, noise multiplier) history and its ε at ``delta``."""
+    """The rounds' (sampling rate, noise multiplier) history and its ε at ``delta``; each
+    round is composed as it is recorded, so a long run costs one composition a round (the
+    history is what the checkpoint keeps)."""
 
     def __init__(self, delta: float) -> None:
         self.delta = delta
         self.events: list[tuple[float, float]] = []
+        self._rdp = _rdp_accountant()
 
     def record(self, q: float, noise_multiplier: float) -> None:
-        self.events.append((float(q), float(noise_multiplier)))
+        event = (float(q), float(noise_multiplier))
+        self.events.append(event)
+        _compose(self._rdp, [event])
+
+    def load(self, events: Sequence[Sequence[float]]) -> None:
+        self.events = [(float(q), float(z)) for q, z in events]
+        self._rdp = _rdp_accountant()
+        _compose(self._rdp, self.events)
 
     def epsilon(self) -> float:
         """ε of all recorded rounds at ``delta`` (inf where a round had no noise)."""
-        return epsilon(self.events, self.delta)
+        if not self.events:
+            return 0.0
+        if any(z <= 0 for _, z in self.events):
+            return math.inf
+        return float(self._rdp.get_epsilon(self.delta))
 
 
-def epsilon(events: Sequence[tuple[float, float]], delta: float) -> float:
-    """ε at ``delta`` of composing Poisson-subsampled Gaussian mechanisms (q, z), one a round,
-    by dp-accounting's RDP accountant; runs of equal events are composed in one step."""
-    if not events:
-        return 0.0
-    if any(z <= 0 for _, z in events):
-        return math.inf
+def _rdp_accountant() -> Any:
     try:
-        import dp_accounting
         from dp_accounting.rdp import RdpAccountant
     except ModuleNotFoundError as exc:
         raise ModuleNotFoundError("DP accounting needs dp-accounting: pip install 'fltp[privacy]'") from exc
-    accountant = RdpAccountant(orders=list(RDP_ORDERS))
-    start = 0
-    for i in range(1, len(events) + 1):
-        if i == len(events) or events[i] != events[start]:
-            q, z = events[start]
+    return RdpAccountant(orders=list(RDP_ORDERS))
+
+
+def _compose(accountant: Any, events: Sequence[tuple[float, float]]) -> None:
+    """Compose Poisson-subsampled Gaussian mechanisms (q, z), one a round and one at a time,
+    so a reloaded history sums to exactly the uninterrupted one (rounds without noise are
+    left to :meth:`Accountant.epsilon`)."""
+    import dp_accounting
+
+    for q, z in events:
+        if z > 0:
             gaussian = dp_accounting.GaussianDpEvent(z)
-            event = gaussian if q >= 1.0 else dp_accounting.PoissonSampledDpEvent(q, gaussian)
-            accountant.compose(event, i - start)
-            start = i
-    return float(accountant.get_epsilon(delta))
+            accountant.compose(gaussian if q >= 1.0 else dp_accounting.PoissonSampledDpEvent(q, gaussian))
+
+
+def epsilon(events: Sequence[tuple[float, float]], delta: float) -> float:
+    """ε at ``delta`` of the rounds ``events`` (q, z), by dp-accounting's RDP accountant."""
+    accountant = Accountant(delta)
+    accountant.load(events)
+    return accountant.epsilon()
 
 
 # --- what selection lets the accountant claim ---

@@ -98,9 +98,9 @@ def test_adaptive_clip_moves_toward_the_quantile_and_keeps_the_total_multiplier(
 def test_epsilon_matches_the_accountant_for_a_hand_set_schedule():
     schedule = [(0.1, 1.0)] * 5 + [(0.3, 1.2)] * 2 + [(1.0, 2.0)] * 3 + [(0.1, 1.0)]
     direct = RdpAccountant(orders=list(RDP_ORDERS))
-    for q, z in schedule:  # one event at a time, unlike epsilon's grouped composition
+    for (q, z), run in itertools.groupby(schedule):  # runs composed as one event, unlike fltp's round by round
         event = dp_accounting.GaussianDpEvent(z)
-        direct.compose(event if q == 1.0 else dp_accounting.PoissonSampledDpEvent(q, event))
+        direct.compose(event if q == 1.0 else dp_accounting.PoissonSampledDpEvent(q, event), len(list(run)))
     expected = direct.get_epsilon(1e-5)
     assert epsilon(schedule, 1e-5) == pytest.approx(expected, rel=1e-9)
     assert 0 < epsilon(schedule[:5], 1e-5) < expected
