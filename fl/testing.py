@@ -24,25 +24,29 @@ from .messages import TrainTask, handle_train
 class TinyPredictor(nn.Module):
     """Per agent, an MLP from its observed motion (in its own frame) to F Laplace modes."""
 
-    def __init__(self, hidden: int = 32, num_modes: int = 2, dropout: float = 0.1) -> None:
+    def __init__(
+        self, hidden: int = 32, num_modes: int = 2, dropout: float = 0.1,
+        historical_steps: int = HISTORY_STEPS, future_steps: int = FUTURE_STEPS,
+    ) -> None:
         super().__init__()
-        self.num_modes = num_modes
-        self.encoder = nn.Sequential(nn.Linear(HISTORY_STEPS * 2 + 1, hidden), nn.ReLU(), nn.Dropout(dropout))
+        self.num_modes, self.historical_steps, self.future_steps = num_modes, historical_steps, future_steps
+        self.encoder = nn.Sequential(nn.Linear(historical_steps * 2 + 1, hidden), nn.ReLU(), nn.Dropout(dropout))
         self.norm = nn.LayerNorm(hidden)
         self.token = nn.Parameter(torch.zeros(hidden))  # a bare parameter (no weight decay)
-        self.loc = nn.Linear(hidden, num_modes * FUTURE_STEPS * 2)
-        self.scale = nn.Linear(hidden, num_modes * FUTURE_STEPS * 2)
+        self.loc = nn.Linear(hidden, num_modes * future_steps * 2)
+        self.scale = nn.Linear(hidden, num_modes * future_steps * 2)
         self.pi = nn.Linear(hidden, num_modes)
 
     def forward(self, batch: SceneBatch) -> Prediction:
-        disp = torch.bmm(batch.history_displacements(), batch.agent_rotations())  # [N, 20, 2]
-        missing = batch.padding_mask[:, HISTORY_STEPS - 1 : HISTORY_STEPS].float()  # [N, 1]
-        h = self.norm(self.encoder(torch.cat([disp.flatten(1), missing], dim=1)) + self.token)
-        n = h.shape[0]
-        loc = self.loc(h).view(n, self.num_modes, FUTURE_STEPS, 2).transpose(0, 1)
+        h, f = self.historical_steps, self.future_steps
+        disp = torch.bmm(batch.history_displacements(), batch.agent_rotations())  # [N, H, 2]
+        missing = batch.padding_mask[:, h - 1 : h].float()  # [N, 1]
+        z = self.norm(self.encoder(torch.cat([disp.flatten(1), missing], dim=1)) + self.token)
+        n = z.shape[0]
+        loc = self.loc(z).view(n, self.num_modes, f, 2).transpose(0, 1)
         loc = loc.cumsum(dim=2)  # predict step displacements
-        scale = F.elu(self.scale(h).view(n, self.num_modes, FUTURE_STEPS, 2).transpose(0, 1)) + 1.0 + 1e-3
-        return Prediction(loc=loc, scale=scale, pi=self.pi(h))
+        scale = F.elu(self.scale(z).view(n, self.num_modes, f, 2).transpose(0, 1)) + 1.0 + 1e-3
+        return Prediction(loc=loc, scale=scale, pi=self.pi(z))
 
 
 def tiny_model() -> TinyPredictor:

@@ -22,7 +22,7 @@ import torch
 from torch import Tensor, nn
 
 from .outputs import Prediction
-from .scene import FUTURE_STEPS, HISTORY_STEPS, STEP_SECONDS, SceneBatch
+from .scene import STEP_SECONDS, SceneBatch
 
 #: accelerations of the six modes (m/s^2): braking to a stop ... pulling away
 ACCELERATIONS: Final[tuple[float, ...]] = (-4.0, -2.0, -0.75, 0.0, 0.75, 2.0)
@@ -39,11 +39,11 @@ def observed_velocity(batch: SceneBatch, steps: int = VELOCITY_STEPS) -> Tensor:
     """[N, 2] each agent's mean velocity (AV frame, m/s) over its last ``steps`` observed
     steps before the current one; a shorter span where its track is shorter, zero where the
     agent has fewer than two observed steps ending at the current step."""
-    current = HISTORY_STEPS - 1
-    seen = ~batch.padding_mask[:, :HISTORY_STEPS]  # [N, 20]
+    current = batch.historical_steps - 1
+    seen = ~batch.padding_mask[:, : current + 1]  # [N, H]
     velocity = torch.zeros(batch.num_agents, 2, dtype=batch.positions.dtype, device=batch.device)
     found = torch.zeros(batch.num_agents, dtype=torch.bool, device=batch.device)
-    for span in range(steps, 0, -1):  # the longest span whose both ends were observed
+    for span in range(min(steps, current), 0, -1):  # the longest span whose both ends were observed
         ok = seen[:, current] & seen[:, current - span] & ~found
         delta = batch.positions[:, current] - batch.positions[:, current - span]
         velocity = torch.where(ok.unsqueeze(-1), delta / (span * STEP_SECONDS), velocity)
@@ -59,14 +59,14 @@ def constant_velocity_prediction(
     speed = torch.linalg.vector_norm(local, dim=-1)  # [N]
     heading = torch.tensor([1.0, 0.0], dtype=local.dtype, device=local.device).expand_as(local)
     direction = torch.where((speed > STANDING_SPEED).unsqueeze(-1), local / speed.clamp(min=1e-6).unsqueeze(-1), heading)
-    t = torch.arange(1, FUTURE_STEPS + 1, dtype=local.dtype, device=local.device) * STEP_SECONDS  # [30]
+    t = torch.arange(1, batch.future_steps + 1, dtype=local.dtype, device=local.device) * STEP_SECONDS  # [H]
     acc = torch.tensor(list(accelerations), dtype=local.dtype, device=local.device)  # [F]
     # travelled distance under constant acceleration, frozen once the speed reaches zero
     braking = (acc < 0)[:, None]
     stop = torch.where(braking, speed[None, :] / (-acc[:, None]).clamp(min=1e-6), torch.tensor(float("inf")))  # [F, N]
-    tt = torch.minimum(t[None, None, :], stop[..., None])  # [F, N, 30]
+    tt = torch.minimum(t[None, None, :], stop[..., None])  # [F, N, H]
     dist = speed[None, :, None] * tt + 0.5 * acc[:, None, None] * tt**2
-    loc = dist.clamp(min=0.0).unsqueeze(-1) * direction[None, :, None, :]  # [F, N, 30, 2]
+    loc = dist.clamp(min=0.0).unsqueeze(-1) * direction[None, :, None, :]  # [F, N, H, 2]
     scale = (SCALE_BASE + SCALE_GROWTH * t).view(1, 1, -1, 1).expand_as(loc).contiguous()
     pi = torch.zeros(batch.num_agents, len(accelerations), dtype=local.dtype, device=local.device)
     return Prediction(loc=loc, scale=scale, pi=pi)

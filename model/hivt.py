@@ -19,7 +19,7 @@ from .decoder import MLPDecoder
 from .global_interactor import GlobalInteractor
 from .local_encoder import LocalEncoder, LocalInputs, scene_pairs
 from .outputs import Prediction
-from .scene import FUTURE_STEPS, HISTORY_STEPS, LOCAL_RADIUS, SceneBatch
+from .scene import FUTURE_STEPS, HISTORY_STEPS, LOCAL_RADIUS, SceneBatch, SceneError
 
 
 @dataclass(frozen=True)
@@ -43,6 +43,9 @@ class HiVTConfig:
     PRESETS: ClassVar[Mapping[str, Mapping[str, Any]]] = {
         "hivt64": {"embed_dim": 64},
         "hivt128": {"embed_dim": 128},
+        # Argoverse 2: 5 s observed, 6 s predicted at 10 Hz; the layers are HiVT64's
+        "hivt64-av2": {"embed_dim": 64, "historical_steps": 50, "future_steps": 60},
+        "hivt128-av2": {"embed_dim": 128, "historical_steps": 50, "future_steps": 60},
     }
 
     def __post_init__(self) -> None:
@@ -53,11 +56,8 @@ class HiVTConfig:
             raise ValueError(
                 f"HiVTConfig: field 'embed_dim' ({self.embed_dim}) must be a multiple of 'num_heads' ({self.num_heads})"
             )
-        if self.historical_steps != HISTORY_STEPS or self.future_steps != FUTURE_STEPS:
-            raise ValueError(
-                f"HiVTConfig: scenes hold {HISTORY_STEPS} observed and {FUTURE_STEPS} future steps; "
-                f"got historical_steps={self.historical_steps}, future_steps={self.future_steps}"
-            )
+        if self.historical_steps < 2:
+            raise ValueError(f"HiVTConfig: field 'historical_steps' must be >= 2, got {self.historical_steps}")
         if self.node_dim != 2 or self.edge_dim != 2:
             raise ValueError("HiVTConfig: fields 'node_dim' and 'edge_dim' must be 2 (planar vectors)")
         if not 0.0 <= self.dropout < 1.0:
@@ -65,7 +65,8 @@ class HiVTConfig:
 
     @classmethod
     def preset(cls, name: str, **overrides: Any) -> HiVTConfig:
-        """``"hivt64"`` or ``"hivt128"`` (the paper's models), with optional field overrides."""
+        """``"hivt64"`` or ``"hivt128"`` (the paper's models, 20 + 30 steps) or their 50 + 60 step
+        Argoverse 2 versions ``"hivt64-av2"``, ``"hivt128-av2"``, with optional field overrides."""
         try:
             base = dict(cls.PRESETS[name.lower()])
         except KeyError:
@@ -104,8 +105,8 @@ class HiVTConfig:
 class HiVT(nn.Module):
     """HiVT: local encoder, global interactor, MLP decoder.
 
-    ``forward(batch)`` -> :class:`Prediction` with loc/scale [F, N, 30, 2] in each agent's own
-    frame and pi [N, F] logits.
+    ``forward(batch)`` -> :class:`Prediction` with loc/scale [F, N, future_steps, 2] in each
+    agent's own frame and pi [N, F] logits. The batch's step counts must be the config's.
     """
 
     #: the layer that outputs the predicted locations (metres); optimisers may give it its own rate
@@ -149,6 +150,11 @@ class HiVT(nn.Module):
     def forward(self, batch: SceneBatch) -> Prediction:
         cfg = self.config
         t = cfg.historical_steps
+        if (batch.historical_steps, batch.future_steps) != (t, cfg.future_steps):
+            raise SceneError(
+                f"HiVT: the batch holds {batch.historical_steps} observed + {batch.future_steps} future steps, the model "
+                f"{t} + {cfg.future_steps}; set [model] historical_steps/future_steps (or preset \"hivt64-av2\" for AV2)"
+            )
         if cfg.rotate:
             cos, sin = torch.cos(batch.rotate_angles), torch.sin(batch.rotate_angles)
         else:

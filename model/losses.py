@@ -17,7 +17,7 @@ import torch.nn.functional as F
 from torch import Tensor
 
 from .outputs import Prediction
-from .scene import HISTORY_STEPS, SceneBatch
+from .scene import SceneBatch
 
 SCALE_EPS = 1e-6
 
@@ -50,13 +50,13 @@ def best_modes(loc: Tensor, targets: Tensor, valid: Tensor) -> tuple[Tensor, Ten
 
 def hivt_loss(pred: Prediction, batch: SceneBatch) -> LossTerms:
     """L_reg and L_cls over every agent of the batch (HiVT's ``training_step``)."""
-    targets = batch.local_future_targets()  # [N, 30, 2]
-    valid = ~batch.padding_mask[:, HISTORY_STEPS:]  # [N, 30]
+    targets = batch.local_future_targets()  # [N, F, 2]
+    valid = ~batch.padding_mask[:, batch.historical_steps :]  # [N, F]
     valid_steps = valid.sum(dim=-1)
     has_future = valid_steps > 0
     best, l2 = best_modes(pred.loc, targets, valid)
     agents = torch.arange(pred.loc.shape[1], device=pred.loc.device)
-    nll = laplace_nll(pred.loc[best, agents], pred.scale[best, agents], targets)  # [N, 30, 2]
+    nll = laplace_nll(pred.loc[best, agents], pred.scale[best, agents], targets)  # [N, F, 2]
     step_mask = valid.unsqueeze(-1).expand_as(nll)
     reg = nll[step_mask].mean() if bool(step_mask.any()) else nll.sum() * 0.0
     if bool(has_future.any()):

@@ -23,7 +23,7 @@ from torch import Tensor
 
 from .losses import best_modes, laplace_nll
 from .outputs import Prediction
-from .scene import HISTORY_STEPS, SceneBatch
+from .scene import SceneBatch
 
 MISS_THRESHOLD_M = 2.0
 # half-width of the central q interval of a Laplace(mu, b): b * ln(1 / (1 - q))
@@ -41,9 +41,9 @@ class TargetValues:
 
 def _target_view(pred: Prediction, batch: SceneBatch):
     idx = batch.agent_index
-    loc, scale = pred.loc[:, idx], pred.scale[:, idx]  # [F, S, 30, 2]
-    targets = batch.local_future_targets()[idx]  # [S, 30, 2]
-    valid = ~batch.padding_mask[idx, HISTORY_STEPS:]  # [S, 30]
+    loc, scale = pred.loc[:, idx], pred.scale[:, idx]  # [M, S, F, 2]
+    targets = batch.local_future_targets()[idx]  # [S, F, 2]
+    valid = ~batch.padding_mask[idx, batch.historical_steps :]  # [S, F]
     return loc, scale, pred.pi[idx], targets, valid
 
 

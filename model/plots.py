@@ -13,7 +13,7 @@ import torch  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402
 
 from .outputs import Prediction  # noqa: E402
-from .scene import HISTORY_STEPS, SceneBatch  # noqa: E402
+from .scene import SceneBatch  # noqa: E402
 
 
 def plot_scene(
@@ -41,14 +41,14 @@ def plot_scene(
     for (x, y), (dx, dy), inter in zip(starts.tolist(), vecs.tolist(), b.is_intersections[l0:l1].tolist()):
         ax.plot([x, x + dx], [y, y + dy], color="#b0b0b0" if not inter else "#d9a441", lw=1, zorder=1)
     for i in range(a0, a1):
-        seen = ~b.padding_mask[i, :HISTORY_STEPS]
-        hist = b.positions[i, :HISTORY_STEPS][seen]
+        seen = ~b.padding_mask[i, :b.historical_steps]
+        hist = b.positions[i, :b.historical_steps][seen]
         color = "#d62728" if i == target else ("#2ca02c" if i == ego else "#1f77b4")
         if len(hist):
             ax.plot(hist[:, 0], hist[:, 1], color=color, lw=2 if i in (target, ego) else 1, zorder=3)
             ax.scatter(hist[-1:, 0], hist[-1:, 1], color=color, s=12, zorder=4)
-    fut_seen = ~b.padding_mask[target, HISTORY_STEPS:]
-    fut = b.positions[target, HISTORY_STEPS:][fut_seen]
+    fut_seen = ~b.padding_mask[target, b.historical_steps:]
+    fut = b.positions[target, b.historical_steps:][fut_seen]
     ax.plot(fut[:, 0], fut[:, 1], color="black", lw=2, ls="--", label="ground truth", zorder=5)
     if pred is not None:
         world = pred.in_av_frame(b).detach().cpu()[:, target]  # [F, 30, 2]
@@ -64,7 +64,7 @@ def plot_scene(
                     angle=float(torch.rad2deg(torch.tensor(heading))), color="#9467bd", alpha=0.12, zorder=2,
                 ))
     if extent is not None:
-        cx, cy = b.positions[target, HISTORY_STEPS - 1].tolist()
+        cx, cy = b.positions[target, b.historical_steps - 1].tolist()
         ax.set_xlim(cx - extent, cx + extent)
         ax.set_ylim(cy - extent, cy + extent)
     ax.set_aspect("equal")

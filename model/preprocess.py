@@ -17,7 +17,7 @@ from typing import Mapping, Sequence
 import numpy as np
 import torch
 
-from .scene import HISTORY_STEPS, LOCAL_RADIUS, TOTAL_STEPS, TURN_NONE, TURN_RIGHT, Scene, SceneError
+from .scene import HISTORY_STEPS, LOCAL_RADIUS, TURN_NONE, TURN_RIGHT, Scene, SceneError
 
 
 @dataclass(frozen=True)
@@ -42,35 +42,39 @@ def scene_from_world(
     timestamp: float = 0.0,
     meta: Mapping[str, str] | None = None,
     headings: np.ndarray | None = None,
+    historical_steps: int = HISTORY_STEPS,
 ) -> Scene:
     """Build a scene from world-frame tracks.
 
     Parameters
     ----------
-    tracks : [N, 50, 2] world positions (any float dtype; cast to float32 first, as HiVT does);
-        values at unobserved steps are ignored.
-    observed : [N, 50] bool, True where the agent was seen. Every agent must be seen at some
-        observed step (producers drop the others, as HiVT does); the AV at steps 18 and 19.
+    tracks : [N, T, 2] world positions (any float dtype; cast to float32 first, as HiVT does);
+        values at unobserved steps are ignored. T is 50 for v1.1 and SUMO, 110 for AV2.
+    observed : [N, T] bool, True where the agent was seen. Every agent must be seen at some
+        observed step (producers drop the others, as HiVT does); the AV at steps H - 2 and H - 1.
     lanes : the lanes selected around the agents (the producer's lane query).
     headings : [N] world heading (rad) of each agent at its last observed history step, NaN
         where unknown, from a producer that knows them (a simulator). Where given, it sets the
         AV's frame and the agent's ``rotate_angles`` instead of the last-two-steps
         displacement, which gives a stopped AV heading 0.
+    historical_steps : H, the observed steps (20 for v1.1, 50 for AV2); the rest of the T
+        steps are the future.
     """
+    h = int(historical_steps)
     tracks = np.asarray(tracks)
     observed = np.asarray(observed, dtype=bool)
-    if tracks.ndim != 3 or tracks.shape[1:] != (TOTAL_STEPS, 2):
-        raise SceneError(f"scene {scene_id!r}: field 'tracks' must have shape [N, {TOTAL_STEPS}, 2], got {tracks.shape}")
+    if tracks.ndim != 3 or tracks.shape[2] != 2 or not 2 <= h < tracks.shape[1]:
+        raise SceneError(f"scene {scene_id!r}: field 'tracks' must have shape [N, T > {h}, 2], got {tracks.shape}")
     if observed.shape != tracks.shape[:2]:
         raise SceneError(f"scene {scene_id!r}: field 'observed' must have shape {tracks.shape[:2]}, got {observed.shape}")
     n = tracks.shape[0]
     for name, idx in (("av_index", av_index), ("agent_index", agent_index)):
         if not 0 <= idx < n:
             raise SceneError(f"scene {scene_id!r}: field {name!r} = {idx} is not an agent row in [0, {n})")
-    if not observed[:, :HISTORY_STEPS].any(axis=1).all():
-        raise SceneError(f"scene {scene_id!r}: field 'observed': every agent must be seen in the first {HISTORY_STEPS} steps")
-    if not (observed[av_index, HISTORY_STEPS - 2] and observed[av_index, HISTORY_STEPS - 1]):
-        raise SceneError(f"scene {scene_id!r}: field 'observed': the AV must be seen at steps {HISTORY_STEPS - 2} and {HISTORY_STEPS - 1}")
+    if not observed[:, :h].any(axis=1).all():
+        raise SceneError(f"scene {scene_id!r}: field 'observed': every agent must be seen in the first {h} steps")
+    if not (observed[av_index, h - 2] and observed[av_index, h - 1]):
+        raise SceneError(f"scene {scene_id!r}: field 'observed': the AV must be seen at steps {h - 2} and {h - 1}")
     xy = torch.from_numpy(np.where(observed[..., None], tracks, 0.0).astype(np.float32))
     if not bool(torch.isfinite(xy).all()):
         raise SceneError(f"scene {scene_id!r}: field 'tracks' holds NaN or infinite values at observed steps")
@@ -81,8 +85,8 @@ def scene_from_world(
         if given.shape != (n,):
             raise SceneError(f"scene {scene_id!r}: field 'headings' must have shape [{n}], got {tuple(given.shape)}")
         known = torch.isfinite(given)
-    origin = xy[av_index, HISTORY_STEPS - 1].clone()
-    heading = origin - xy[av_index, HISTORY_STEPS - 2]
+    origin = xy[av_index, h - 1].clone()
+    heading = origin - xy[av_index, h - 2]
     theta = given[av_index] if known[av_index] else torch.atan2(heading[1], heading[0])
     rotate_mat = torch.stack(
         [torch.stack([torch.cos(theta), -torch.sin(theta)]), torch.stack([torch.sin(theta), torch.cos(theta)])]
@@ -91,9 +95,9 @@ def scene_from_world(
     positions = torch.where(obs.unsqueeze(-1), torch.matmul(xy - origin, rotate_mat), torch.zeros(()))
 
     padding_mask = ~obs
-    hist = obs[:, :HISTORY_STEPS]
+    hist = obs[:, :h]
     # the last two observed history steps of each agent give its heading
-    steps = torch.arange(HISTORY_STEPS).expand(n, HISTORY_STEPS)
+    steps = torch.arange(h).expand(n, h)
     masked = torch.where(hist, steps, torch.full_like(steps, -1))
     last2 = masked.topk(2, dim=1).values  # [N, 2]: last, second last (or -1)
     enough = last2[:, 1] >= 0
@@ -103,18 +107,18 @@ def scene_from_world(
     if bool(known.any()):
         rel = torch.where(known, given, theta) - theta
         rotate_angles = torch.where(known, torch.atan2(torch.sin(rel), torch.cos(rel)), rotate_angles)
-    no_prediction = padding_mask[:, HISTORY_STEPS - 1] | ~enough
-    padding_mask[no_prediction, HISTORY_STEPS:] = True
+    no_prediction = padding_mask[:, h - 1] | ~enough
+    padding_mask[no_prediction, h:] = True
 
-    bos_mask = torch.zeros(n, HISTORY_STEPS, dtype=torch.bool)
+    bos_mask = torch.zeros(n, h, dtype=torch.bool)
     bos_mask[:, 0] = ~padding_mask[:, 0]
-    bos_mask[:, 1:] = padding_mask[:, : HISTORY_STEPS - 1] & ~padding_mask[:, 1:HISTORY_STEPS]
+    bos_mask[:, 1:] = padding_mask[:, : h - 1] & ~padding_mask[:, 1:h]
 
     lane_positions, lane_vectors, flags = _lane_vectors(scene_id, lanes, origin, rotate_mat)
-    present = torch.nonzero(obs[:, HISTORY_STEPS - 1]).squeeze(1)
+    present = torch.nonzero(obs[:, h - 1]).squeeze(1)
     if lane_positions.shape[0] and present.numel():
         dist = torch.linalg.vector_norm(
-            lane_positions.unsqueeze(1) - positions[present, HISTORY_STEPS - 1].unsqueeze(0), dim=-1
+            lane_positions.unsqueeze(1) - positions[present, h - 1].unsqueeze(0), dim=-1
         )  # [L, P]
         lane_rows, agent_cols = torch.nonzero(dist < radius, as_tuple=True)
         lane_actor_index = torch.stack([lane_rows, present[agent_cols]])

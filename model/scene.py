@@ -14,6 +14,12 @@ Conventions follow HiVT's ``ArgoverseV1Dataset``:
 * ``bos_mask[:, t]`` is True where an agent's track (re)starts at observed step ``t``.
 * ``rotate_angles`` is each agent's heading at the current step in the AV frame.
 * ``lane_actor_index`` row 0 indexes lane vectors, row 1 agents.
+
+A scene's step counts are its own: ``bos_mask`` holds its H observed steps and
+``positions`` its T = H + F steps (20 + 30 for Argoverse v1.1 and SUMO, 50 + 60 for
+Argoverse 2), so every consumer reads them from the scene or batch
+(:attr:`Scene.historical_steps`, :attr:`SceneBatch.future_steps`) rather than assuming
+the v1.1 constants below, which remain the defaults of the producers that have no others.
 """
 
 from __future__ import annotations
@@ -40,11 +46,12 @@ class SceneError(ValueError):
     """A scene field has the wrong shape, dtype or content; the message names both."""
 
 
-# name -> (dtype, shape with symbolic sizes); "N" agents, "L" lane vectors, "E" lane-agent edges.
+# name -> (dtype, shape with symbolic sizes); "N" agents, "T" steps, "H" observed steps,
+# "L" lane vectors, "E" lane-agent edges.
 _TENSOR_FIELDS: Final[dict[str, tuple[torch.dtype, tuple[int | str, ...]]]] = {
-    "positions": (torch.float32, ("N", TOTAL_STEPS, 2)),
-    "padding_mask": (torch.bool, ("N", TOTAL_STEPS)),
-    "bos_mask": (torch.bool, ("N", HISTORY_STEPS)),
+    "positions": (torch.float32, ("N", "T", 2)),
+    "padding_mask": (torch.bool, ("N", "T")),
+    "bos_mask": (torch.bool, ("N", "H")),
     "rotate_angles": (torch.float32, ("N",)),
     "lane_positions": (torch.float32, ("L", 2)),
     "lane_vectors": (torch.float32, ("L", 2)),
@@ -82,10 +89,10 @@ class Scene:
 
     scene_id: str
     source: str  # city code (PIT, MIA) or SUMO scenario label
-    positions: Tensor  # [N, 50, 2] float32
-    padding_mask: Tensor  # [N, 50] bool, True = missing
-    bos_mask: Tensor  # [N, 20] bool
-    rotate_angles: Tensor  # [N] float32, heading at step 19 in the AV frame
+    positions: Tensor  # [N, T, 2] float32 (T = 50 for v1.1, 110 for AV2)
+    padding_mask: Tensor  # [N, T] bool, True = missing
+    bos_mask: Tensor  # [N, H] bool (H = 20 for v1.1, 50 for AV2)
+    rotate_angles: Tensor  # [N] float32, heading at step H - 1 in the AV frame
     agent_index: int  # the target agent ("AGENT")
     av_index: int  # the ego ("AV")
     lane_positions: Tensor  # [L, 2] float32, start of each centerline segment
@@ -94,8 +101,8 @@ class Scene:
     turn_directions: Tensor  # [L] int64: TURN_NONE, TURN_LEFT, TURN_RIGHT
     traffic_controls: Tensor  # [L] bool
     lane_actor_index: Tensor  # [2, E] int64: (lane row, agent row)
-    origin: Tensor  # [2] float32, AV position at step 19 in world coordinates
-    theta: float  # AV heading at step 19 in the world frame (rad)
+    origin: Tensor  # [2] float32, AV position at step H - 1 in world coordinates
+    theta: float  # AV heading at step H - 1 in the world frame (rad)
     timestamp: float = 0.0  # when the scene was recorded (s): SUMO time, or the log's first stamp
     meta: Mapping[str, str] = field(default_factory=dict)  # e.g. {"ego": "veh12"}
 
@@ -122,11 +129,16 @@ class Scene:
                 if got != want:
                     raise SceneError(
                         f"scene {sid!r}: field {name!r} must have shape {_fmt(shape)} "
-                        f"(N={sizes.get('N')}, L={sizes.get('L')}), got {tuple(value.shape)}"
+                        f"({', '.join(f'{k}={v}' for k, v in sizes.items())}), got {tuple(value.shape)}"
                     )
             if value.is_floating_point() and not bool(torch.isfinite(value).all()):
                 raise SceneError(f"scene {sid!r}: field {name!r} holds NaN or infinite values")
         n, num_lanes = sizes["N"], sizes["L"]
+        if not 2 <= sizes["H"] < sizes["T"]:
+            raise SceneError(
+                f"scene {sid!r}: field 'bos_mask' holds {sizes['H']} observed steps; it needs at least 2 and "
+                f"fewer than the {sizes['T']} steps of 'positions'"
+            )
         if n < 1:
             raise SceneError(f"scene {sid!r}: field 'positions' must hold at least one agent")
         for name in ("agent_index", "av_index"):
@@ -161,6 +173,14 @@ class Scene:
     def num_lanes(self) -> int:
         return int(self.lane_positions.shape[0])
 
+    @property
+    def historical_steps(self) -> int:
+        return int(self.bos_mask.shape[1])
+
+    @property
+    def future_steps(self) -> int:
+        return int(self.positions.shape[1]) - self.historical_steps
+
     def with_(self, **changes: Any) -> Scene:
         """A copy with some fields replaced (validated again)."""
         return replace(self, **changes)
@@ -178,9 +198,9 @@ class SceneBatch:
     ``agent_index``/``av_index`` and ``lane_actor_index`` are global rows.
     """
 
-    positions: Tensor  # [N, 50, 2]
-    padding_mask: Tensor  # [N, 50]
-    bos_mask: Tensor  # [N, 20]
+    positions: Tensor  # [N, T, 2]
+    padding_mask: Tensor  # [N, T]
+    bos_mask: Tensor  # [N, H]
     rotate_angles: Tensor  # [N]
     lane_positions: Tensor  # [L, 2]
     lane_vectors: Tensor  # [L, 2]
@@ -214,6 +234,14 @@ class SceneBatch:
         return int(self.lane_positions.shape[0])
 
     @property
+    def historical_steps(self) -> int:
+        return int(self.bos_mask.shape[1])
+
+    @property
+    def future_steps(self) -> int:
+        return int(self.positions.shape[1]) - self.historical_steps
+
+    @property
     def device(self) -> torch.device:
         return self.positions.device
 
@@ -226,20 +254,22 @@ class SceneBatch:
         return SceneBatch(**moved)
 
     def history_displacements(self) -> Tensor:
-        """[N, 20, 2] step-to-step motion over the observed steps, zero where either end is missing
+        """[N, H, 2] step-to-step motion over the observed steps, zero where either end is missing
         and at step 0 (HiVT's ``x`` input)."""
-        pos, pad = self.positions[:, :HISTORY_STEPS], self.padding_mask[:, :HISTORY_STEPS]
+        h = self.historical_steps
+        pos, pad = self.positions[:, :h], self.padding_mask[:, :h]
         disp = torch.zeros_like(pos)
         missing = (pad[:, :-1] | pad[:, 1:]).unsqueeze(-1)
         disp[:, 1:] = torch.where(missing, torch.zeros_like(pos[:, 1:]), pos[:, 1:] - pos[:, :-1])
         return disp
 
     def future_targets(self) -> Tensor:
-        """[N, 30, 2] future positions relative to the current one in the AV frame, zero where
+        """[N, F, 2] future positions relative to the current one in the AV frame, zero where
         the step is padded or the current step is missing (HiVT's ``y`` before rotation)."""
-        current = self.positions[:, HISTORY_STEPS - 1 : HISTORY_STEPS]
-        fut = self.positions[:, HISTORY_STEPS:]
-        missing = (self.padding_mask[:, HISTORY_STEPS - 1 : HISTORY_STEPS] | self.padding_mask[:, HISTORY_STEPS:])
+        h = self.historical_steps
+        current = self.positions[:, h - 1 : h]
+        fut = self.positions[:, h:]
+        missing = (self.padding_mask[:, h - 1 : h] | self.padding_mask[:, h:])
         return torch.where(missing.unsqueeze(-1), torch.zeros_like(fut), fut - current)
 
     def agent_rotations(self) -> Tensor:
@@ -249,7 +279,7 @@ class SceneBatch:
         return torch.stack([torch.stack([cos, -sin], -1), torch.stack([sin, cos], -1)], -2)
 
     def local_future_targets(self) -> Tensor:
-        """[N, 30, 2] :meth:`future_targets` in each agent's own frame: what HiVT regresses."""
+        """[N, F, 2] :meth:`future_targets` in each agent's own frame: what HiVT regresses."""
         return torch.bmm(self.future_targets(), self.agent_rotations())
 
     def split(self) -> list[Scene]:
@@ -283,9 +313,16 @@ class SceneBatch:
 
 
 def collate(scenes: Sequence[Scene]) -> SceneBatch:
-    """Pack scenes of any sizes into one :class:`SceneBatch`."""
+    """Pack scenes of any sizes, but one step layout, into one :class:`SceneBatch`."""
     if not scenes:
         raise SceneError("collate: no scenes to batch")
+    steps = (scenes[0].historical_steps, scenes[0].future_steps)
+    for s in scenes:
+        if (s.historical_steps, s.future_steps) != steps:
+            raise SceneError(
+                f"collate: scene {s.scene_id!r} has {s.historical_steps} observed + {s.future_steps} future steps, "
+                f"scene {scenes[0].scene_id!r} {steps[0]} + {steps[1]}; batch scenes of one source"
+            )
     n = torch.tensor([s.num_agents for s in scenes])
     num_lanes = torch.tensor([s.num_lanes for s in scenes])
     agent_ptr = torch.zeros(len(scenes) + 1, dtype=torch.int64)

@@ -65,7 +65,7 @@ def test_unreadable_shard_names_the_file(tmp_path):
 @pytest.mark.parametrize(
     "field, value, message",
     [
-        ("positions", torch.zeros(3, 49, 2), "'positions' must have shape"),
+        ("positions", torch.zeros(3, 49, 2), r"'padding_mask' must have shape \[N, T\] \(N=3, T=49\)"),
         ("positions", torch.zeros(3, 50, 2, dtype=torch.float64), "'positions' must have dtype"),
         ("positions", torch.full((3, 50, 2), math.nan), "'positions' holds NaN"),
         ("padding_mask", torch.zeros(4, 50, dtype=torch.bool), "'padding_mask' must have shape"),
