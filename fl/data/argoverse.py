@@ -15,54 +15,47 @@ A file HiVT would crash on or turn into a scene with NaN (no AV or AGENT, under 
 timestamps, a missing column, an unknown city, a NaN coordinate) raises
 :class:`ArgoverseDataError` naming the file, the field and the fix.
 
-:func:`prepare` does a whole split on a pool of processes (the maps are read once, in the
-parent, and handed to each worker at its start) and caches the scenes in shards of at most
-``shard_size`` scenes. ``manifest.json`` in the cache
-lists the finished shards with their scene ids and cities and the files skipped, and is
-rewritten atomically after each shard, so an interrupted run resumes where it stopped.
+:func:`prepare` does a whole split through :func:`.cache.prepare_shards` (parallel,
+resumable, with a manifest; the maps are read once, in the parent, and handed to each
+worker at its start).
 """
 
 from __future__ import annotations
 
-import hashlib
-import json
 import logging
-import multiprocessing as mp
-import os
-import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Final, Literal
+from typing import Final
 
 import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.csv as pacsv
-from fltp.model import (
-    HISTORY_STEPS,
-    LOCAL_RADIUS,
-    TOTAL_STEPS,
-    FltpError,
-    Scene,
-    SceneError,
-    atomic_write_text,
-    load_scenes,
-    save_scenes,
-    scene_from_world,
-)
+from fltp.model import HISTORY_STEPS, LOCAL_RADIUS, TOTAL_STEPS, Scene, SceneError, scene_from_world
 
 from .argoverse_map import CITY_IDS, CityMap, load_city_map, map_paths
+from .cache import (
+    CACHE_FORMAT,
+    DEFAULT_SHARD_SIZE,
+    MANIFEST_NAME,
+    OnError,
+    PrepareReport,
+    SceneRecord,
+    SourceDataError,
+    cache_index,
+    iter_cached,
+    prepare_shards,
+    read_format_json,
+    read_manifest,
+    write_manifest,
+)
 
 log = logging.getLogger(__name__)
 
 SPLIT_DIRS: Final[Mapping[str, str]] = {"train": "train", "val": "val", "test": "test_obs", "sample": "forecasting_sample"}
 COLUMNS: Final = ("TIMESTAMP", "TRACK_ID", "OBJECT_TYPE", "X", "Y", "CITY_NAME")
 OBJECT_TYPES: Final = ("AV", "AGENT", "OTHERS")
-CACHE_FORMAT: Final = "fltp-argoverse-cache-v1"
-MANIFEST_NAME: Final = "manifest.json"
-DEFAULT_SHARD_SIZE: Final = 1000  # ~60 MB files; small enough that a split makes many shards for the pool
-OnError = Literal["raise", "skip"]
 
 _COLUMN_TYPES: Final = {
     "TIMESTAMP": pa.float64(), "TRACK_ID": pa.string(), "OBJECT_TYPE": pa.string(),
@@ -71,7 +64,7 @@ _COLUMN_TYPES: Final = {
 _FIX_FILE: Final = "re-extract the file from the v1.1 archive or remove it"
 
 
-class ArgoverseDataError(FltpError, ValueError):
+class ArgoverseDataError(SourceDataError):
     """A forecasting file cannot become a scene; the message names the file, the field and the fix."""
 
 
@@ -235,29 +228,6 @@ def split_files(root: str | Path, split: str) -> list[Path]:
     return sorted(files, key=lambda p: (0, int(p.stem), "") if p.stem.isdigit() else (1, 0, p.name))
 
 
-@dataclass
-class PrepareReport:
-    """What :func:`prepare` did: scenes written, files skipped (file -> reason), time."""
-
-    cache_dir: Path
-    split: str
-    scenes: int = 0  # in the cache
-    scenes_made: int = 0  # by this run (not in reused shards)
-    skipped: dict[str, str] = field(default_factory=dict)
-    shards_done: int = 0
-    shards_total: int = 0
-    shards_reused: int = 0
-    seconds: float = 0.0  # all of it, map loading included
-    map_load_s: float = 0.0
-    workers: int = 1
-
-    @property
-    def scenes_per_s(self) -> float:
-        """Scenes made per second once the maps are loaded (reused shards not counted)."""
-        busy = self.seconds - self.map_load_s
-        return self.scenes_made / busy if busy > 0 else 0.0
-
-
 def load_maps_present(map_dir: str | Path) -> dict[str, CityMap]:
     """The maps of the v1.1 cities whose vector map XML is in ``map_dir`` (at least one)."""
     cities = [c for c in sorted(CITY_IDS) if map_paths(map_dir, c)[0].is_file()]
@@ -267,90 +237,16 @@ def load_maps_present(map_dir: str | Path) -> dict[str, CityMap]:
     return {c: load_city_map(map_dir, c) for c in cities}
 
 
-def _make_shard(
-    task: tuple[str, list[str], str, str, float], maps: Mapping[str, CityMap], tick: Callable[[], None]
-) -> dict[str, Any]:
-    """Build one shard's scenes and write it; returns its manifest entry.
+@dataclass(frozen=True)
+class CsvScenes:
+    """The v1.1 scene builder of :func:`prepare`: picklable, so each worker gets the maps once."""
 
-    A bad file never costs the shard's good ones: they are written either way, and the bad
-    file is listed under ``skipped`` (skip mode) or ``failed`` (raise mode: :func:`prepare`
-    then stops naming it, and redoes only this shard once it is fixed)."""
-    shard_path, files, split, on_error, radius = task
-    scenes, bad = [], {}
-    for f in files:
-        try:
-            scenes.append(scene_from_csv(f, maps, split, radius))
-        except (ArgoverseDataError, FileNotFoundError) as exc:
-            bad[Path(f).name] = str(exc)
-            if on_error == "skip":
-                log.warning("skipped %s", exc)
-        tick()
-    if scenes:
-        save_scenes(shard_path, scenes)
-    entry: dict[str, Any] = {
-        "file": Path(shard_path).name if scenes else None,
-        "scenes": [[s.scene_id, s.source] for s in scenes],
-        "skipped": bad if on_error == "skip" else {},
-    }
-    if on_error == "raise" and bad:
-        entry["failed"] = bad
-    return entry
+    maps: Mapping[str, CityMap]
+    split: str
+    radius: float
 
-
-# per-process state of the pool's workers: the maps, and the shared count of files done
-_WORKER: dict[str, Any] = {}
-
-
-def _init_worker(maps: Mapping[str, CityMap], counter: Any) -> None:
-    import torch
-
-    torch.set_num_threads(1)  # one process per core
-    _WORKER["maps"], _WORKER["counter"] = maps, counter
-
-
-def _worker_shard(task: tuple[str, list[str], str, str, float]) -> dict[str, Any]:
-    counter = _WORKER["counter"]
-
-    def tick() -> None:
-        with counter.get_lock():
-            counter.value += 1
-
-    return _make_shard(task, _WORKER["maps"], tick)
-
-
-def _plan_digest(files: Sequence[Path], split: str, shard_size: int, radius: float) -> str:
-    h = hashlib.sha256(f"{split}|{shard_size}|{radius}|".encode())
-    for f in files:
-        h.update(f.name.encode() + b"\0")
-    return h.hexdigest()[:16]
-
-
-def read_format_json(path: Path, fmt: str, missing: str, redo: str) -> dict[str, Any]:
-    """A JSON document whose ``format`` field must be ``fmt``; errors name the file and say
-    what to do (``missing``: the file is absent, ``redo``: it is unreadable or of another format)."""
-    if not path.is_file():
-        raise FileNotFoundError(f"{path}: {missing}")
-    try:
-        doc = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: not valid JSON ({exc}); {redo}") from exc
-    if doc.get("format") != fmt:
-        raise ValueError(f"{path}: field 'format' is {doc.get('format')!r}, expected {fmt!r}; {redo}")
-    return doc
-
-
-def read_manifest(cache_dir: str | Path) -> dict[str, Any]:
-    """The cache's manifest (finished shards, their scenes, the skipped files)."""
-    return read_format_json(
-        Path(cache_dir) / MANIFEST_NAME, CACHE_FORMAT,
-        missing=f"no scene cache here; run 'fltp argoverse prepare ROOT --out {Path(cache_dir)}' first",
-        redo="delete the cache folder and prepare it again",
-    )
-
-
-def write_manifest(cache_dir: Path, manifest: Mapping[str, Any]) -> None:
-    """Write the cache manifest atomically (compact: it lists every scene)."""
-    atomic_write_text(cache_dir / MANIFEST_NAME, json.dumps(manifest, sort_keys=True, separators=(",", ":")))
+    def __call__(self, path: str) -> Scene:
+        return scene_from_csv(path, self.maps, self.split, self.radius)
 
 
 def prepare(
@@ -378,140 +274,19 @@ def prepare(
     limit : only the first ``limit`` files (for trials).
     on_shard : called with each finished shard's name after the manifest is written.
     """
-    if on_error not in ("raise", "skip"):
-        raise ValueError(f"on_error must be 'raise' or 'skip', got {on_error!r}")
-    if shard_size < 1:
-        raise ValueError(f"shard_size must be >= 1, got {shard_size}")
-    t0 = time.perf_counter()
-    cache_dir = Path(cache_dir)
     files = split_files(root, split)[:limit]
     map_dir = Path(map_dir) if map_dir is not None else Path(root) / "map_files"
     if not map_dir.is_dir():
         raise FileNotFoundError(f"{map_dir}: map folder not found; extract the v1.1 map_files under the dataset root or pass --map-dir")
-    digest = _plan_digest(files, split, shard_size, radius)
-    shards = [files[i : i + shard_size] for i in range(0, len(files), shard_size)]
-    names = [f"{split}-{k:05d}.npz" for k in range(len(shards))]
-
-    manifest: dict[str, Any] = {"format": CACHE_FORMAT, "split": split, "plan": digest, "shard_size": shard_size,
-                                "files": len(files), "shards_expected": len(shards), "shards": {}}
-    if (cache_dir / MANIFEST_NAME).exists():
-        old = read_manifest(cache_dir)
-        if old.get("plan") != digest:
-            raise ValueError(
-                f"{cache_dir / MANIFEST_NAME}: this cache was prepared from other files or settings "
-                f"(split {old.get('split')!r}, {old.get('files')} files); use a new --out folder or delete this one"
-            )
-        manifest["shards"] = {k: _reusable(v, on_error) for k, v in old["shards"].items()
-                              if (v["file"] is None or (cache_dir / v["file"]).is_file())
-                              and not (v.get("failed") and on_error == "raise")}
-    todo = [(str(cache_dir / n), [str(f) for f in fs], split, on_error, radius)
-            for n, fs in zip(names, shards) if n not in manifest["shards"]]
-    report = PrepareReport(cache_dir, split, shards_total=len(shards), shards_reused=len(shards) - len(todo))
-    cache_dir.mkdir(parents=True, exist_ok=True)
-
-    workers = max(1, min(workers or os.cpu_count() or 1, len(todo) or 1))
-    report.workers = workers
-    done_files = sum(len(s) for n, s in zip(names, shards) if n in manifest["shards"])
-    bar = _progress(len(files), done_files, split, progress)
-
-    def finish(name: str, entry: dict[str, Any]) -> None:
-        manifest["shards"][name] = entry
-        report.scenes_made += len(entry["scenes"])
-        write_manifest(cache_dir, manifest)
-        if on_shard is not None:
-            on_shard(name)
-
-    t_maps = time.perf_counter()
-    maps = load_maps_present(map_dir) if todo else {}
-    report.map_load_s = time.perf_counter() - t_maps
-    try:
-        if workers == 1:
-            for task in todo:
-                finish(Path(task[0]).name, _make_shard(task, maps, lambda: bar.update(1)))
-                if manifest["shards"][Path(task[0]).name].get("failed"):
-                    break
-        else:
-            counter = mp.Value("q", 0)
-            with mp.get_context().Pool(workers, _init_worker, (maps, counter)) as pool:
-                pending = {Path(t[0]).name: pool.apply_async(_worker_shard, (t,)) for t in todo}
-                seen = 0
-                while pending and not any(e.get("failed") for e in manifest["shards"].values()):
-                    for name in [n for n, r in pending.items() if r.ready()]:
-                        finish(name, pending.pop(name).get())
-                    done = counter.value
-                    bar.update(done - seen)
-                    seen = done
-                    if pending:
-                        time.sleep(0.1)
-    finally:
-        bar.close()
-
-    failed = {n: e for n, e in manifest["shards"].items() if e.get("failed")}
-    if failed:
-        name, entry = min(failed.items())
-        first = next(iter(entry["failed"].values()))
-        raise ArgoverseDataError(
-            f"{first} (the shard's other {len(entry['scenes'])} scenes are kept in {cache_dir / name}; fix or remove "
-            "the file and rerun to redo only that shard, or pass --on-error skip to leave it out)"
-        )
-    for entry in manifest["shards"].values():
-        report.scenes += len(entry["scenes"])
-        report.skipped.update(entry["skipped"])
-    report.shards_done = len(manifest["shards"])
-    report.seconds = time.perf_counter() - t0
-    if report.skipped:
-        log.warning("%s: %d file(s) skipped (listed in %s)", split, len(report.skipped), cache_dir / MANIFEST_NAME)
-    return report
+    return prepare_shards(
+        files, split, cache_dir, lambda: CsvScenes(load_maps_present(map_dir), split, radius),
+        settings=f"{split}|{shard_size}|{radius}|", error=ArgoverseDataError, workers=workers,
+        shard_size=shard_size, on_error=on_error, progress=progress, on_shard=on_shard,
+    )
 
 
-def _reusable(entry: dict[str, Any], on_error: str) -> dict[str, Any]:
-    """A finished shard's entry for this prepare: in skip mode, files that failed an earlier
-    raise-mode prepare count as skipped."""
-    if not entry.get("failed"):
-        return entry
-    kept = {k: v for k, v in entry.items() if k != "failed"}
-    return {**kept, "skipped": {**entry["skipped"], **entry["failed"]}}
-
-
-def _progress(total: int, initial: int, split: str, enabled: bool) -> Any:
-    from tqdm import tqdm
-
-    return tqdm(total=total, initial=initial, desc=f"argoverse {split}", unit="scene", disable=not enabled,
-                dynamic_ncols=True)
-
-
-@dataclass(frozen=True)
-class SceneRecord:
-    """Where one cached scene lives."""
-
-    scene_id: str
-    city: str
-    shard: str  # file name within the cache
-    row: int  # position within the shard
-
-
-def cache_index(cache_dir: str | Path, require_complete: bool = False) -> list[SceneRecord]:
-    """Every cached scene, in shard order; scene ids are checked to be unique. An unfinished
-    cache (an interrupted prepare) is an error with ``require_complete``, else a warning."""
-    manifest = read_manifest(cache_dir)
-    records: list[SceneRecord] = []
-    for entry in sorted(manifest["shards"].values(), key=lambda e: e["file"] or ""):
-        records += [SceneRecord(sid, city, entry["file"], row) for row, (sid, city) in enumerate(entry["scenes"])]
-    ids = [r.scene_id for r in records]
-    if len(set(ids)) != len(ids):
-        raise ValueError(f"{Path(cache_dir)}: a scene id occurs twice in the cache; prepare one split per cache folder")
-    expected = manifest["shards_expected"]
-    if len(manifest["shards"]) < expected:
-        message = (f"{Path(cache_dir)}: the cache is unfinished ({len(manifest['shards'])} of {expected} shards); "
-                   "rerun the same prepare command to complete it")
-        if require_complete:
-            raise ValueError(message)
-        log.warning(message)
-    return records
-
-
-def iter_cached(cache_dir: str | Path) -> Iterable[Scene]:
-    """All cached scenes, shard by shard."""
-    for entry in sorted(read_manifest(cache_dir)["shards"].values(), key=lambda e: e["file"] or ""):
-        if entry["file"]:
-            yield from load_scenes(Path(cache_dir) / entry["file"])
+__all__ = [
+    "CACHE_FORMAT", "DEFAULT_SHARD_SIZE", "MANIFEST_NAME", "SPLIT_DIRS", "ArgoverseDataError", "CsvScenes",
+    "PrepareReport", "RawSequence", "SceneRecord", "cache_index", "iter_cached", "load_maps_present", "prepare",
+    "read_format_json", "read_manifest", "read_sequence", "scene_from_csv", "split_files", "write_manifest",
+]

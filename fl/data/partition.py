@@ -27,7 +27,7 @@ from typing import Any, Final, Literal
 import numpy as np
 from fltp.model import Scene, atomic_write_text, load_batch, save_scenes
 
-from .argoverse import (
+from .cache import (
     CACHE_FORMAT,
     DEFAULT_SHARD_SIZE,
     MANIFEST_NAME,
