@@ -165,9 +165,10 @@ def _lane_vectors(
             raise SceneError(f"scene {scene_id!r}: lane {i}: field 'centerline' must have shape [P >= 2, 2], got {line.shape}")
         if not TURN_NONE <= lane.turn_direction <= TURN_RIGHT:
             raise SceneError(f"scene {scene_id!r}: lane {i}: field 'turn_direction' must be 0, 1 or 2")
-        parts.append(torch.from_numpy(np.ascontiguousarray(line[:, :2], dtype=np.float32)))
+        parts.append(line[:, :2])
         counts.append(line.shape[0] - 1)
-    points = torch.matmul(torch.cat(parts) - origin, rotate_mat)
+    # float32 before the shift, as HiVT casts each centerline
+    points = torch.matmul(torch.from_numpy(np.concatenate(parts).astype(np.float32)) - origin, rotate_mat)
     # segment starts are every point but each lane's last; ends every point but each lane's first
     ends = torch.cumsum(torch.tensor(counts) + 1, 0)
     is_last = torch.zeros(points.shape[0], dtype=torch.bool)
