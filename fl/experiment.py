@@ -6,7 +6,7 @@ name = "ALFLTP-AU"          # label in reports (default: from the strategy)
 baseline = ""               # "", "local_only", "centralised" or "constant_velocity"
 
 [data]
-source = "sumo"             # synthetic | sumo | argoverse
+source = "sumo"             # synthetic | sumo | argoverse | av2
 dir = "runs/sim"            # sumo: a recording from 'fltp simulate'
 
 [model]
@@ -56,7 +56,9 @@ log = logging.getLogger(__name__)
 TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim")
 RUNTIMES = ("inprocess", "flower-simulation")
 BASELINES = ("", "local_only", "centralised", "constant_velocity")
-SOURCES = ("synthetic", "sumo", "argoverse", "sumo-online")
+SOURCES = ("synthetic", "sumo", "argoverse", "av2", "sumo-online")
+#: the sources read from a scene cache and a partition manifest (fltp argoverse|av2 prepare|partition)
+CACHED_SOURCES = ("argoverse", "av2")
 
 
 def _nearest(key: str, valid: Sequence[str]) -> str:
@@ -74,7 +76,7 @@ def _check_keys(table: Mapping[str, Any], valid: Sequence[str], where: str) -> N
 class DataConfig:
     """Where the clients' data and the validation set come from."""
 
-    #: synthetic | sumo (a recording) | argoverse | sumo-online (the live [cosim] fleet of 'fltp run')
+    #: synthetic | sumo (a recording) | argoverse (v1.1) | av2 (Argoverse 2) | sumo-online (the live [cosim] fleet of 'fltp run')
     source: str = "synthetic"
     # synthetic: generated scenes, client sizes drawn in [scenes_min, scenes_max]
     clients: int = 8
@@ -86,7 +88,7 @@ class DataConfig:
     dir: str = ""
     validation_fraction: float = 0.2
     min_scenes: int = 1  # clients with fewer scenes are left out
-    # argoverse: a partition manifest ('fltp argoverse partition') and the validation cache
+    # argoverse, av2: a partition manifest ('fltp argoverse|av2 partition') and the validation cache
     partition: str = ""
     cache: str = ""
     validation_cache: str = ""
@@ -99,8 +101,9 @@ class DataConfig:
             raise ValueError(f"[data] validation_fraction must be in [0, 1), got {self.validation_fraction}")
         if self.source == "sumo" and not self.dir:
             raise ValueError("[data] source = \"sumo\" needs dir = a recording folder (make one with 'fltp simulate ... --out DIR')")
-        if self.source == "argoverse" and not (self.partition and self.cache):
-            raise ValueError("[data] source = \"argoverse\" needs partition and cache (see 'fltp argoverse prepare|partition')")
+        if self.source in CACHED_SOURCES and not (self.partition and self.cache):
+            raise ValueError(f"[data] source = \"{self.source}\" needs partition and cache "
+                             f"(see 'fltp {self.source} prepare|partition')")
         if self.source == "synthetic":
             for name in ("clients", "scenes_min"):
                 if getattr(self, name) < 1:
@@ -273,8 +276,8 @@ def sumo_recording(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
 
 
 def argoverse_data(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
-    """An Argoverse partition (client -> scene ids) over the preprocessed shards; the
-    validation set from a cache of the val split."""
+    """An Argoverse (v1.1 or 2) partition (client -> scene ids) over the preprocessed shards;
+    the validation set from a cache of the val split."""
     from itertools import islice
 
     from fltp.fl.data import iter_cached, open_partition

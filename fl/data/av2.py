@@ -123,7 +123,10 @@ def read_scenario(path: str | Path) -> Scenario:
     tracks = table["track_id"].combine_chunks().dictionary_encode()
     codes = tracks.indices.to_numpy().astype(np.int64)
     first = np.unique(codes, return_index=True)[1]  # each track's first row, by code
-    num = lambda name: table[name].to_numpy(zero_copy_only=False)  # noqa: E731
+
+    def num(name: str) -> np.ndarray:
+        return table[name].to_numpy(zero_copy_only=False)
+
     return Scenario(
         scenario_id=str(_single(path, table, "scenario_id")),
         city=str(_single(path, table, "city")),

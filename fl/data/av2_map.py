@@ -25,22 +25,22 @@ HiVT's three lane attributes (:class:`fltp.model.Lane`) are filled as follows:
   (the embedding of that category stays at its "no control" row).
 
 The lane type has no slot in HiVT; it chooses which lanes become lane vectors
-(:meth:`LogMap.lanes_near`, all three types by default).
+(:meth:`LogMap.lane_rows_near`, all three types by default).
 """
 
 from __future__ import annotations
 
 import json
-from itertools import chain
-from operator import itemgetter
 from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
+from itertools import chain
+from operator import itemgetter
 from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
-from scipy.spatial import cKDTree
 from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, FltpError, Lane
+from scipy.spatial import cKDTree
 
 LANE_TYPES: Final = ("VEHICLE", "BIKE", "BUS")
 CENTERLINE_POINTS: Final = 10  # the av2 API's NUM_CENTERLINE_INTERP_PTS

@@ -9,7 +9,8 @@ one or two files. Every scheme is a pure function of the scene list and the seed
 
 The paper's split (``scheme="city"``): each city's training scenes shuffled and dealt into
 ``clients_per_city`` near-equal parts (sizes differ by at most one), so 50 PIT plus 50 MIA
-clients; client ids are ``{CITY}-{k:02d}``.
+clients; client ids are ``{CITY}-{k:02d}``. The cities are whatever the cache holds (v1.1's
+two, AV2's six); for unequal cities the clients can instead follow each city's share.
 """
 
 from __future__ import annotations
@@ -94,20 +95,51 @@ def _records_by_id(records: Sequence[SceneRecord]) -> tuple[list[str], dict[str,
     return ids, {r.scene_id: r.city for r in records}
 
 
-def partition_by_city(records: Sequence[SceneRecord], clients_per_city: int = 50, seed: int = 0) -> Partition:
-    """The paper's split: per city, the scenes shuffled and dealt into near-equal parts."""
+def proportional_counts(sizes: Mapping[str, int], total: int) -> dict[str, int]:
+    """``total`` clients spread over the cities in proportion to their scene counts, at least
+    one each (largest remainders; ties to the larger city, then by name)."""
+    if total < len(sizes):
+        raise ValueError(f"partition: {total} clients cannot cover {len(sizes)} cities with one client each")
+    n = sum(sizes.values())
+    quota = {c: total * k / n for c, k in sizes.items()}
+    counts = {c: max(1, int(q)) for c, q in quota.items()}
+    order = sorted(sizes, key=lambda c: (-(quota[c] - int(quota[c])), -sizes[c], c))
+    while sum(counts.values()) < total:
+        for c in order:
+            if sum(counts.values()) == total:
+                break
+            counts[c] += 1
+    while sum(counts.values()) > total:  # the one-client floor overshot: take from the largest quotas
+        c = max((c for c in counts if counts[c] > 1), key=lambda c: (counts[c] - quota[c], c))
+        counts[c] -= 1
+    return counts
+
+
+def partition_by_city(
+    records: Sequence[SceneRecord], clients_per_city: int = 50, seed: int = 0, num_clients: int | None = None
+) -> Partition:
+    """The paper's split: per city, the scenes shuffled and dealt into near-equal parts;
+    ``clients_per_city`` parts in every city, or, with ``num_clients``, that many clients in
+    all, spread over the cities in proportion to their scenes (:func:`proportional_counts`:
+    AV2's six cities are of unequal size)."""
     if clients_per_city < 1:
         raise ValueError(f"clients_per_city must be >= 1, got {clients_per_city}")
     ids, city_of = _records_by_id(records)
+    cities = sorted(set(city_of.values()))
+    sizes = Counter(city_of.values())
+    per_city = (proportional_counts({c: sizes[c] for c in cities}, num_clients) if num_clients is not None
+                else dict.fromkeys(cities, clients_per_city))
     clients = []
-    for k, city in enumerate(sorted(set(city_of.values()))):
+    for k, city in enumerate(cities):
         mine = np.array([i for i in ids if city_of[i] == city], dtype=object)
-        if len(mine) < clients_per_city:
-            raise ValueError(f"partition: {city} has {len(mine)} scenes, fewer than --clients-per-city {clients_per_city}")
+        if len(mine) < per_city[city]:
+            flag = "--num-clients" if num_clients is not None else "--clients-per-city"
+            raise ValueError(f"partition: {city} has {len(mine)} scenes, fewer than its {per_city[city]} clients ({flag})")
         rng = np.random.default_rng([seed, k])
-        for c, part in enumerate(np.array_split(mine[rng.permutation(len(mine))], clients_per_city)):
+        for c, part in enumerate(np.array_split(mine[rng.permutation(len(mine))], per_city[city])):
             clients.append(_client(f"{city}-{c:02d}", list(part), city_of))
-    return Partition("city", seed, {"clients_per_city": clients_per_city}, tuple(clients))
+    params = {"clients_per_city": clients_per_city} if num_clients is None else {"num_clients": num_clients, "proportional": True}
+    return Partition("city", seed, params, tuple(clients))
 
 
 def partition_iid(records: Sequence[SceneRecord], num_clients: int, seed: int = 0) -> Partition:
@@ -170,10 +202,12 @@ def make_partition(
     clients_per_city: int = 50,
     num_clients: int = 100,
     alpha: float = 0.5,
+    proportional: bool = False,
 ) -> Partition:
-    """One of the schemes by name (the CLI's entry point)."""
+    """One of the schemes by name (the CLI's entry point); ``proportional`` makes the city
+    scheme spread ``num_clients`` over the cities by their share of the scenes."""
     if scheme == "city":
-        return partition_by_city(records, clients_per_city, seed)
+        return partition_by_city(records, clients_per_city, seed, num_clients if proportional else None)
     if scheme == "iid":
         return partition_iid(records, num_clients, seed)
     if scheme == "dirichlet":

@@ -237,11 +237,14 @@ class Study:
                 continue
             path = self.out / "partitions" / run.cell.slug / f"seed{run.seed}.json"
             if path not in made and not path.is_file():
-                name, _, alpha = str(scheme).partition(":")
+                name, _, option = str(scheme).partition(":")
                 records = cache_index(data["cache"])
                 clients = int(data.get("clients", 100))
-                partition = make_partition(records, name, seed=run.seed, clients_per_city=max(1, clients // 2),  # type: ignore[arg-type]
-                                           num_clients=clients, alpha=float(alpha or 0.5))
+                cities = len({r.city for r in records})  # v1.1 has two, AV2 six
+                proportional = name == "city" and option == "proportional"
+                partition = make_partition(records, name, seed=run.seed, clients_per_city=max(1, clients // cities),  # type: ignore[arg-type]
+                                           num_clients=clients, alpha=float(option or 0.5) if name == "dirichlet" else 0.5,
+                                           proportional=proportional)
                 path.parent.mkdir(parents=True, exist_ok=True)
                 write_partition(path, partition)
             made.add(path)

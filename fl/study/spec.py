@@ -38,7 +38,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..experiment import BASELINES, TOP_KEYS, ExperimentConfig, config_from_dict
+from ..experiment import BASELINES, CACHED_SOURCES, TOP_KEYS, ExperimentConfig, config_from_dict
 
 STUDY_KEYS = ("seeds", "strategies", "factors", "reference", "rounds", "targets", "metric")
 STRATEGY_KEYS = ("label", "fl", "baseline", "baseline_client", "model")
@@ -363,9 +363,9 @@ def parse_spec(doc: Mapping[str, Any], where: str = "study spec") -> StudySpec:
                              f"{_nearest(metric, HEADLINE_METRICS)}")
     base = {k: v for k, v in doc.items() if k != "study"}
     factors = _factors(study.get("factors", {}))
-    if any(name == "partition" for name, _ in factors) and base.get("data", {}).get("source") != "argoverse":
+    if any(name == "partition" for name, _ in factors) and base.get("data", {}).get("source") not in CACHED_SOURCES:
         raise StudySpecError("[study.factors] partition: partitions are of Argoverse data; set [data] source = "
-                             "\"argoverse\" with cache and validation_cache")
+                             "\"argoverse\" or \"av2\" with cache and validation_cache")
     spec = StudySpec(
         base=base, strategies=entries, seeds=_seeds(study.get("seeds", 5)), factors=factors,
         reference=reference, metric=metric, rounds=tuple(rounds),
