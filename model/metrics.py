@@ -9,7 +9,8 @@ valid steps and both coordinates, and the empirical coverage of that mode's cent
 90% Laplace intervals (a calibrated model covers 50% and 90% of the truth).
 
 Steps where the target's future is padded are left out; a scene whose target has no valid
-future step does not count.
+future step does not count. :class:`ForecastMetrics` has the same displacement metrics as
+Argoverse 2 reports them (K = 6 and K = 1, over focal or all scored tracks).
 """
 
 from __future__ import annotations
@@ -66,9 +67,24 @@ def target_values(pred: Prediction, batch: SceneBatch) -> TargetValues:
     return TargetValues(nll=nll, au=au, valid=valid.any(dim=1))
 
 
+def best_fde_errors(loc: Tensor, prob: Tensor, targets: Tensor, valid: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+    """(ADE, FDE, probability) [S] of each agent's mode with the least final displacement.
+
+    ``loc`` [M, S, F, 2], ``prob`` [S, M] mode probabilities, ``targets`` [S, F, 2], ``valid``
+    [S, F] with a valid step in every row; "final" is each agent's last valid step.
+    """
+    rows = torch.arange(loc.shape[1], device=loc.device)
+    last = (valid * torch.arange(1, valid.shape[1] + 1, device=valid.device)).argmax(dim=1)
+    err = torch.linalg.vector_norm(loc - targets, dim=-1)  # [M, S, F]
+    fde_all = err[:, rows, last]  # [M, S]
+    best = fde_all.argmin(dim=0)
+    ade = (err[best, rows] * valid).sum(dim=1) / valid.sum(dim=1)
+    return ade, fde_all[best, rows], prob[rows, best]
+
+
 @dataclass
-class TargetMetrics:
-    """Accumulates target-agent metrics over batches; ``compute`` gives the means."""
+class _Sums:
+    """Metric sums and counts that add up across batches and clients; ``compute`` gives the means."""
 
     sums: dict[str, float] = field(default_factory=dict)
     counts: dict[str, float] = field(default_factory=dict)
@@ -76,6 +92,24 @@ class TargetMetrics:
     def _add(self, name: str, total: Tensor | float, count: Tensor | float) -> None:
         self.sums[name] = self.sums.get(name, 0.0) + float(total)
         self.counts[name] = self.counts.get(name, 0.0) + float(count)
+
+    def compute(self) -> dict[str, float]:
+        """Means of every metric seen so far (NaN where nothing was counted)."""
+        return {k: self.sums[k] / self.counts[k] if self.counts[k] else math.nan for k in self.sums}
+
+    def state(self) -> dict[str, dict[str, float]]:
+        return {"sums": dict(self.sums), "counts": dict(self.counts)}
+
+    def merge(self, other: _Sums) -> _Sums:
+        """Add another accumulator's sums and counts into this one (returns self)."""
+        for k in other.sums:
+            self._add(k, other.sums[k], other.counts[k])
+        return self
+
+
+@dataclass
+class TargetMetrics(_Sums):
+    """Accumulates target-agent metrics over batches; ``compute`` gives the means."""
 
     @torch.no_grad()
     def update(self, pred: Prediction, batch: SceneBatch) -> None:
@@ -86,14 +120,7 @@ class TargetMetrics:
         loc, scale, pi, targets, valid = loc[:, counted], scale[:, counted], pi[counted], targets[counted], valid[counted]
         scenes = torch.arange(loc.shape[1], device=loc.device)
         n = int(scenes.numel())
-        # final = last valid step of each target
-        last = (valid * torch.arange(1, valid.shape[1] + 1, device=valid.device)).argmax(dim=1)
-        err = torch.linalg.vector_norm(loc - targets, dim=-1)  # [F, S, 30]
-        fde_all = err[:, scenes, last]  # [F, S]
-        best_fde_mode = fde_all.argmin(dim=0)
-        fde = fde_all[best_fde_mode, scenes]
-        ade = (err[best_fde_mode, scenes] * valid).sum(dim=1) / valid.sum(dim=1)
-        prob = F.softmax(pi, dim=-1)[scenes, best_fde_mode]
+        ade, fde, prob = best_fde_errors(loc, F.softmax(pi, dim=-1), targets, valid)
         self._add("min_ade", ade.sum(), n)
         self._add("min_fde", fde.sum(), n)
         self._add("mr", (fde > MISS_THRESHOLD_M).sum(), n)
@@ -110,15 +137,52 @@ class TargetMetrics:
             inside = (b_err <= b_scale * factor) & elems
             self._add(name, inside.sum(), elems.sum())
 
-    def compute(self) -> dict[str, float]:
-        """Means of every metric seen so far (NaN where nothing was counted)."""
-        return {k: self.sums[k] / self.counts[k] if self.counts[k] else math.nan for k in self.sums}
 
-    def state(self) -> dict[str, dict[str, float]]:
-        return {"sums": dict(self.sums), "counts": dict(self.counts)}
+def scored_rows(batch: SceneBatch) -> Tensor:
+    """Global agent rows of every scene's scored tracks: AV2 scenes list them in
+    ``meta["scored_agents"]`` (focal included); other scenes score their target agent."""
+    rows = []
+    for s, meta in enumerate(batch.metas):
+        listed = meta.get("scored_agents")
+        local = [int(r) for r in listed.split()] if listed is not None else [int(batch.agent_index[s] - batch.agent_ptr[s])]
+        rows += [int(batch.agent_ptr[s]) + r for r in local]
+    return torch.tensor(rows, dtype=torch.int64, device=batch.device)
 
-    def merge(self, other: TargetMetrics) -> TargetMetrics:
-        """Add another accumulator's sums and counts into this one (returns self)."""
-        for k in other.sums:
-            self._add(k, other.sums[k], other.counts[k])
-        return self
+
+@dataclass
+class ForecastMetrics(_Sums):
+    """Argoverse 2's forecasting metrics: minADE, minFDE and the miss rate (FDE > 2 m) at
+    K = all modes (6) and K = 1 (the most likely mode), and brier-minFDE (minFDE plus
+    (1 - p)^2 of that mode) at K = all, named ``min_ade_6``, ``min_fde_1`` and so on.
+
+    As in AV2's evaluation the best of K modes is the one with the least final displacement,
+    and minADE is that mode's ADE. ``agents="focal"`` scores each scene's target agent (the
+    single-agent challenge), ``"scored"`` every scored track (:func:`scored_rows`); an agent
+    without a valid future step is not counted.
+    """
+
+    agents: str = "focal"
+
+    def __post_init__(self) -> None:
+        if self.agents not in ("focal", "scored"):
+            raise ValueError(f"ForecastMetrics: agents must be 'focal' or 'scored', got {self.agents!r}")
+
+    @torch.no_grad()
+    def update(self, pred: Prediction, batch: SceneBatch) -> None:
+        rows = batch.agent_index if self.agents == "focal" else scored_rows(batch)
+        valid = ~batch.padding_mask[rows, batch.historical_steps :]  # [A, F]
+        rows, valid = rows[valid.any(dim=1)], valid[valid.any(dim=1)]
+        if not rows.numel():
+            return
+        loc, targets = pred.loc[:, rows], batch.local_future_targets()[rows]  # [M, A, F, 2], [A, F, 2]
+        prob = F.softmax(pred.pi[rows], dim=-1)  # [A, M]
+        n, k = int(rows.numel()), int(loc.shape[0])
+        ade, fde, p = best_fde_errors(loc, prob, targets, valid)
+        top = prob.argmax(dim=1)
+        ade1, fde1, _ = best_fde_errors(loc[top, torch.arange(n, device=loc.device)].unsqueeze(0),
+                                         torch.ones(n, 1, device=loc.device), targets, valid)
+        for kk, a, f in ((k, ade, fde), (1, ade1, fde1)):
+            self._add(f"min_ade_{kk}", a.sum(), n)
+            self._add(f"min_fde_{kk}", f.sum(), n)
+            self._add(f"mr_{kk}", (f > MISS_THRESHOLD_M).sum(), n)
+        self._add(f"brier_min_fde_{k}", (fde + (1.0 - p) ** 2).sum(), n)
