@@ -296,17 +296,29 @@ def test_two_round_fltp_run_on_a_city_partition(av2_root, tmp_path):
 def test_parsing_and_centerlines_match_the_av2_api(tmp_path):
     serialization = pytest.importorskip("av2.datasets.motion_forecasting.scenario_serialization")
     map_api = pytest.importorskip("av2.map.map_api")
-    folder = _tiny(tmp_path)
-    parquet, map_json = scenario_paths(folder)
-    theirs = serialization.load_argoverse_scenario_parquet(parquet)
-    ours = read_scenario(parquet)
-    assert theirs.focal_track_id == ours.focal_track_id and theirs.city_name == ours.city
-    assert sorted(t.track_id for t in theirs.tracks) == sorted(ours.track_ids)
-    official = map_api.ArgoverseStaticMap.from_json(map_json)
-    mine = read_log_map(map_json)
-    for lane_id, line in zip(mine.lane_ids.tolist(), mine.centerlines):
-        assert np.allclose(official.get_lane_segment_centerline(lane_id)[:, :2], line, atol=1e-9)
-    assert sorted(official.vector_pedestrian_crossings) == [9000]
+    root = make_dataset(tmp_path, [("miami", 1)], "val", seed=5)  # 50 tracks, 150 segments, bends included
+    for folder in [_tiny(tmp_path), *sorted((root / "val").iterdir())]:
+        parquet, map_json = scenario_paths(folder)
+        theirs = serialization.load_argoverse_scenario_parquet(parquet)
+        ours = read_scenario(parquet)
+        assert (theirs.scenario_id, theirs.focal_track_id, theirs.city_name) == (ours.scenario_id, ours.focal_track_id, ours.city)
+        for track in theirs.tracks:
+            rows = ours.track_codes == ours.track_ids.index(track.track_id)
+            assert ours.object_types[ours.track_ids.index(track.track_id)] == track.object_type.value
+            assert ours.categories[ours.track_ids.index(track.track_id)] == track.category.value
+            assert ours.timesteps[rows].tolist() == [s.timestep for s in track.object_states]
+            assert np.array_equal(ours.xy[rows], np.array([s.position for s in track.object_states]))
+            assert np.array_equal(ours.heading[rows], [s.heading for s in track.object_states])
+        official = map_api.ArgoverseStaticMap.from_json(map_json)
+        mine = read_log_map(map_json)
+        assert sorted(official.vector_lane_segments) == sorted(mine.lane_ids.tolist())
+        for k, lane_id in enumerate(mine.lane_ids.tolist()):
+            seg = official.vector_lane_segments[lane_id]
+            assert np.allclose(official.get_lane_segment_centerline(lane_id)[:, :2], mine.centerlines[k], atol=1e-9)
+            assert (seg.is_intersection, seg.lane_type.value) == (bool(mine.is_intersection[k]), mine.lane_types[k])
+            assert (tuple(seg.successors), tuple(seg.predecessors)) == (mine.successors[k], mine.predecessors[k])
+            assert (seg.right_neighbor_id or -1, seg.left_neighbor_id or -1) == (mine.right_neighbors[k], mine.left_neighbors[k])
+        assert len(official.vector_pedestrian_crossings) == len(mine.crossings)
 
 
 def test_segments_with_many_points_resample_like_the_reference(tmp_path):
