@@ -83,8 +83,33 @@ def _as_tensor(scene_id: str, name: str, value: Any) -> Tensor:
     return value
 
 
+class _Sizes:
+    """The sizes a scene and a batch read off their tensors: agents, lane vectors, and the
+    observed (H, from ``bos_mask``) and future (T - H) steps."""
+
+    positions: Tensor
+    bos_mask: Tensor
+    lane_positions: Tensor
+
+    @property
+    def num_agents(self) -> int:
+        return int(self.positions.shape[0])
+
+    @property
+    def num_lanes(self) -> int:
+        return int(self.lane_positions.shape[0])
+
+    @property
+    def historical_steps(self) -> int:
+        return int(self.bos_mask.shape[1])
+
+    @property
+    def future_steps(self) -> int:
+        return int(self.positions.shape[1]) - self.historical_steps
+
+
 @dataclass(frozen=True, eq=False)
-class Scene:
+class Scene(_Sizes):
     """One driving scene in HiVT's AV-centred frame. Validated on construction."""
 
     scene_id: str
@@ -165,22 +190,6 @@ class Scene:
                 raise SceneError(f"scene {sid!r}: field 'lane_actor_index' row 1 indexes agents outside [0, {n})")
         object.__setattr__(self, "meta", {str(k): str(v) for k, v in dict(self.meta).items()})
 
-    @property
-    def num_agents(self) -> int:
-        return int(self.positions.shape[0])
-
-    @property
-    def num_lanes(self) -> int:
-        return int(self.lane_positions.shape[0])
-
-    @property
-    def historical_steps(self) -> int:
-        return int(self.bos_mask.shape[1])
-
-    @property
-    def future_steps(self) -> int:
-        return int(self.positions.shape[1]) - self.historical_steps
-
     def with_(self, **changes: Any) -> Scene:
         """A copy with some fields replaced (validated again)."""
         return replace(self, **changes)
@@ -191,7 +200,7 @@ def _fmt(shape: tuple[int | str, ...]) -> str:
 
 
 @dataclass(frozen=True, eq=False)
-class SceneBatch:
+class SceneBatch(_Sizes):
     """Many scenes packed into one: agents, lanes and edges concatenated, indices offset.
 
     ``agent_ptr[s]:agent_ptr[s + 1]`` are scene ``s``'s agent rows (likewise ``lane_ptr``);
@@ -224,22 +233,6 @@ class SceneBatch:
     @property
     def num_scenes(self) -> int:
         return len(self.scene_ids)
-
-    @property
-    def num_agents(self) -> int:
-        return int(self.positions.shape[0])
-
-    @property
-    def num_lanes(self) -> int:
-        return int(self.lane_positions.shape[0])
-
-    @property
-    def historical_steps(self) -> int:
-        return int(self.bos_mask.shape[1])
-
-    @property
-    def future_steps(self) -> int:
-        return int(self.positions.shape[1]) - self.historical_steps
 
     @property
     def device(self) -> torch.device:

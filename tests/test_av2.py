@@ -15,7 +15,8 @@ from av2_fixtures import FixtureTrack, make_dataset, straight_segment, write_sce
 from fltp.fl.data import Av2DataError, cache_index, iter_cached, make_partition, read_log_map, read_scenario
 from fltp.fl.data.av2 import prepare, scenario_paths, scene_from_scenario
 from fltp.fl.data.av2_map import centerlines_from_boundaries, turn_directions
-from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, ForecastMetrics, SceneError, collate, synthetic_scenes
+from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, ForecastMetrics, SceneError, TargetMetrics, collate, synthetic_scenes
+from fltp.model.constant_velocity import ConstantVelocity
 from fltp.model.hivt import HiVT, HiVTConfig
 from fltp.model.outputs import Prediction
 
@@ -153,6 +154,13 @@ def test_hivt_runs_on_av2_scenes_and_refuses_other_step_counts(tmp_path):
         HiVT(HiVTConfig.preset("hivt64", **small))(batch)
     with pytest.raises(SceneError, match="has 20 observed . 30 future steps"):
         collate([scene, synthetic_scenes(1, seed=1)[0]])
+    cv = ConstantVelocity()(batch)
+    assert cv.loc.shape == (6, 8, 60, 2)
+    metrics = TargetMetrics()
+    metrics.update(cv, batch)  # the focal track drives at 5 m/s along its heading: a 0 m error mode exists
+    assert metrics.compute()["min_fde"] < 1e-3
+    with pytest.raises(SceneError, match="'bos_mask' holds 110 observed steps; it needs at least 2 and fewer than the 110"):
+        scene.with_(bos_mask=torch.zeros(scene.num_agents, 110, dtype=torch.bool))
 
 
 # ---------------------------------------------------------------- metrics
