@@ -12,10 +12,26 @@ import pyarrow.parquet as pq
 import pytest
 import torch
 from av2_fixtures import FixtureTrack, make_dataset, straight_segment, write_scenario
-from fltp.fl.data import Av2DataError, cache_index, iter_cached, make_partition, read_log_map, read_scenario
+from fltp.fl.data import (
+    Av2DataError,
+    cache_index,
+    iter_cached,
+    make_partition,
+    read_log_map,
+    read_scenario,
+)
 from fltp.fl.data.av2 import prepare, scenario_paths, scene_from_scenario
 from fltp.fl.data.av2_map import centerlines_from_boundaries, turn_directions
-from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, ForecastMetrics, SceneError, TargetMetrics, collate, synthetic_scenes
+from fltp.model import (
+    TURN_LEFT,
+    TURN_NONE,
+    TURN_RIGHT,
+    ForecastMetrics,
+    SceneError,
+    TargetMetrics,
+    collate,
+    synthetic_scenes,
+)
 from fltp.model.constant_velocity import ConstantVelocity
 from fltp.model.hivt import HiVT, HiVTConfig
 from fltp.model.outputs import Prediction
@@ -146,7 +162,7 @@ def test_test_split_has_no_future(tmp_path):
 def test_hivt_runs_on_av2_scenes_and_refuses_other_step_counts(tmp_path):
     scene = scene_from_scenario(_tiny(tmp_path))
     batch = collate([scene, scene.with_(scene_id="b")])
-    small = dict(embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1)
+    small = {"embed_dim": 16, "num_heads": 2, "num_temporal_layers": 1, "num_global_layers": 1}
     model = HiVT(HiVTConfig.preset("hivt64-av2", **small)).eval()
     pred = model(batch)
     assert pred.loc.shape == (6, 8, 60, 2)

@@ -22,9 +22,6 @@ or, one client at a time from a cache with one shard set per client::
 
 from . import av2
 from .argoverse import ArgoverseDataError, prepare, read_sequence, scene_from_csv, split_files
-from .av2 import Av2DataError, read_scenario, scene_from_scenario
-from .av2_map import Av2MapError, LogMap, read_log_map
-from .cache import PrepareReport, SceneRecord, SourceDataError, cache_index, iter_cached, read_manifest
 from .argoverse_map import (
     CITY_IDS,
     CityMap,
@@ -33,6 +30,16 @@ from .argoverse_map import (
     load_city_map,
     load_maps,
     read_vector_map,
+)
+from .av2 import Av2DataError, read_scenario, scene_from_scenario
+from .av2_map import Av2MapError, LogMap, read_log_map
+from .cache import (
+    PrepareReport,
+    SceneRecord,
+    SourceDataError,
+    cache_index,
+    iter_cached,
+    read_manifest,
 )
 from .partition import (
     ClientData,
