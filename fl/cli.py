@@ -43,7 +43,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="fltp",
         description="Federated trajectory prediction for connected autonomous vehicles: "
-        "HiVT trained with FLTP/ALFLTP on SUMO fleets or Argoverse v1.1.",
+        "HiVT trained with FLTP/ALFLTP on SUMO fleets, Argoverse v1.1 or Argoverse 2.",
         epilog="Run 'fltp COMMAND --help' for a command's options and examples.",
     )
     parser.add_argument("--version", action="version", version=f"fltp {_version()}")

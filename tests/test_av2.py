@@ -358,3 +358,25 @@ def test_segments_with_many_points_resample_like_the_reference(tmp_path):
 
     (line,) = centerlines_from_boundaries([left], [right])
     assert np.allclose(line, ((reference(left, 10) + reference(right, 10)) / 2)[:, :2])
+
+
+def test_a_study_takes_av2_caches_and_proportional_city_partitions(av2_root, tmp_path):
+    import tomllib
+
+    from fltp.fl.study import Study, parse_spec
+
+    prepare(av2_root, "train", tmp_path / "train", workers=1, progress=False)
+    text = (
+        f'[data]\nsource = "av2"\nclients = 4\ncache = "{tmp_path / "train"}"\n\n'
+        '[model]\npreset = "hivt64-av2"\nembed_dim = 16\nnum_heads = 2\nnum_temporal_layers = 1\nnum_global_layers = 1\n\n'
+        '[fl]\nrounds = 1\nf1 = 0.5\nf2 = 1.0\n\n'
+        '[study]\nseeds = 1\nstrategies = ["fltp"]\n\n[study.factors]\npartition = ["city:proportional", "city", "iid"]\n'
+    )
+    study = Study(parse_spec(tomllib.loads(text)), text, tmp_path / "study")
+    study.make_partitions()
+    made = {p.parent.name: json.loads(p.read_text()) for p in (tmp_path / "study" / "partitions").rglob("*.json")}
+    assert sorted(made) == ["partition-city", "partition-city-proportional", "partition-iid"]
+    # 4 clients: by share (austin 4 of 8 scenes) or 4 // 3 cities = 1 each
+    assert [c["id"] for c in made["partition-city-proportional"]["clients"]] == ["austin-00", "austin-01", "miami-00", "washington-dc-00"]
+    assert [c["id"] for c in made["partition-city"]["clients"]] == ["austin-00", "miami-00", "washington-dc-00"]
+    assert all(run.doc["data"]["source"] == "av2" for run in study.runs)

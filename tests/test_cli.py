@@ -28,7 +28,7 @@ def test_version_and_help(capsys):
     with pytest.raises(SystemExit):
         main(["--help"])
     out = capsys.readouterr().out
-    for command in ("train", "run", "demo", "report", "evaluate", "simulate", "scenarios", "argoverse", "model"):
+    for command in ("train", "run", "demo", "report", "evaluate", "simulate", "scenarios", "argoverse", "av2", "model"):
         assert command in out
 
 

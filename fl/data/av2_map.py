@@ -31,7 +31,7 @@ The lane type has no slot in HiVT; it chooses which lanes become lane vectors
 from __future__ import annotations
 
 import json
-from collections.abc import Collection, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import chain
 from operator import itemgetter
@@ -104,21 +104,21 @@ def _fail(path: Path, what: str) -> Av2MapError:
     return Av2MapError(f"{path}: {what}; re-extract the scenario folder from the AV2 archive or remove it")
 
 
-def _polylines(path: Path, where: Sequence[str], values: Sequence[Any]) -> list[np.ndarray]:
-    """The ``{x, y, z}`` point lists as [P, 3] arrays, parsed in one pass; ``where`` names each."""
+def _polylines(path: Path, where: Callable[[int], str], values: Sequence[Any]) -> list[np.ndarray]:
+    """The ``{x, y, z}`` point lists as [P, 3] arrays, parsed in one pass; ``where(k)`` names
+    the k-th in an error."""
     try:
         counts = [len(v) for v in values]
         flat = np.fromiter(chain.from_iterable(map(_XYZ, chain.from_iterable(values))), np.float64,
                            3 * sum(counts)).reshape(-1, 3)
     except (TypeError, KeyError, ValueError) as exc:
-        bad = next((w for w, v in zip(where, values) if not _is_points(v)), where[0] if where else "a polyline")
-        raise _fail(path, f"{bad} must be a list of {{x, y, z}} points ({type(exc).__name__}: {exc})") from None
-    owner = np.repeat(np.arange(len(values)), counts)
-    bad_rows = owner[~np.isfinite(flat).all(axis=1)]
-    empty = [k for k, c in enumerate(counts) if c < 1]
-    if empty or bad_rows.size:
-        k = empty[0] if empty else int(bad_rows[0])
-        raise _fail(path, f"{where[k]} is empty or holds NaN or infinite coordinates")
+        bad = next((k for k, v in enumerate(values) if not _is_points(v)), 0)
+        raise _fail(path, f"{where(bad)} must be a list of {{x, y, z}} points ({type(exc).__name__}: {exc})") from None
+    finite = np.isfinite(flat).all(axis=1)
+    if min(counts) < 1 or not finite.all():
+        empty = [k for k, c in enumerate(counts) if c < 1]
+        k = empty[0] if empty else int(np.repeat(np.arange(len(values)), counts)[~finite][0])
+        raise _fail(path, f"{where(k)} is empty or holds NaN or infinite coordinates")
     return _split(flat, counts)
 
 
@@ -225,14 +225,14 @@ def read_log_map(path: str | Path) -> LogMap:
             raise _fail(path, f"lane segment {sid}: field 'lane_type' is {seg['lane_type']!r}, expected one of {', '.join(LANE_TYPES)}")
     sides = [f"{side}_lane_boundary" for side in ("left", "right")]
     lines = _polylines(
-        path, [f"lane segment {s['id']}: field {side!r}" for s in segments for side in sides],
+        path, lambda k: f"lane segment {segments[k // 2]['id']}: field {sides[k % 2]!r}",
         [s[side] for s in segments for side in sides],
-    )
+    ) if segments else []
     lefts, rights = lines[0::2], lines[1::2]
     centerlines = centerlines_from_boundaries(lefts, rights) if segments else []
     walks = list((doc.get("pedestrian_crossings") or {}).values())
     edges = _polylines(
-        path, [f"pedestrian crossing {c.get('id', '?')}: field {e!r}" for c in walks for e in ("edge1", "edge2")],
+        path, lambda k: f"pedestrian crossing {walks[k // 2].get('id', '?')}: field {('edge1', 'edge2')[k % 2]!r}",
         [c.get(e) for c in walks for e in ("edge1", "edge2")],
     ) if walks else []
     crossings = tuple(zip(edges[0::2], edges[1::2]))

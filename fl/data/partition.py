@@ -133,8 +133,9 @@ def partition_by_city(
     for k, city in enumerate(cities):
         mine = np.array([i for i in ids if city_of[i] == city], dtype=object)
         if len(mine) < per_city[city]:
-            flag = "--num-clients" if num_clients is not None else "--clients-per-city"
-            raise ValueError(f"partition: {city} has {len(mine)} scenes, fewer than its {per_city[city]} clients ({flag})")
+            wanted = (f"its {per_city[city]} of --num-clients {num_clients} (proportional)" if num_clients is not None
+                      else f"--clients-per-city {clients_per_city}")
+            raise ValueError(f"partition: {city} has {len(mine)} scenes, fewer than {wanted}")
         rng = np.random.default_rng([seed, k])
         for c, part in enumerate(np.array_split(mine[rng.permutation(len(mine))], per_city[city])):
             clients.append(_client(f"{city}-{c:02d}", list(part), city_of))
