@@ -3,9 +3,11 @@
 
 Writes scenarios (tests/av2_fixtures.py: ~50 tracks over 110 steps and ~150 lane segments
 of 3-11 boundary points each, six cities), then times ``fltp.fl.data.av2.prepare`` on one
-worker and one thread (``scenes_per_s_per_core``: parquet, map JSON, centerlines, lane
-query and scene, shard writing included) and the stages of one scene. The machine's load
-average is recorded beside the figures: compare them only from runs on an idle machine.
+worker and one thread (``scenes_per_s_per_core``, wall time: parquet, map JSON,
+centerlines, lane query and scene, shard writing included; ``scenes_per_cpu_s``, the same
+over the process's CPU time, which a busy machine inflates less) and the stages of one
+scene. The load average is recorded beside the figures: compare wall times only from runs
+on an idle machine.
 
     tools/bench_av2.py --scenes 300 --json OUT.json
 """
@@ -81,7 +83,9 @@ def main(argv: list[str] | None = None) -> int:
         stages = stage_times(folders[: min(100, len(folders))])
         shutil.rmtree(work / "cache", ignore_errors=True)  # time a whole run, not a resumed one
         load_before = os.getloadavg()[0]
+        cpu0 = time.process_time()
         report = prepare(root, "train", work / "cache", workers=1, shard_size=100, progress=False)
+        cpu_s = time.process_time() - cpu0
         result = {
             "benchmark": "av2_prepare",
             "scenes": report.scenes,
@@ -94,6 +98,8 @@ def main(argv: list[str] | None = None) -> int:
             "generate_s": round(t_gen, 2),
             "serial_s": round(report.seconds, 3),
             "scenes_per_s_per_core": round(report.scenes_per_s, 1),
+            "cpu_s": round(cpu_s, 3),  # this process's CPU time: what a core of its own would take
+            "scenes_per_cpu_s": round(report.scenes / cpu_s, 1),
             "target_scenes_per_s_per_core": 100,
             "stages": stages,
             "cache_mb": round(sum(p.stat().st_size for p in (work / "cache").glob("*.npz")) / 2**20, 2),
