@@ -362,7 +362,6 @@ def test_segments_with_many_points_resample_like_the_reference(tmp_path):
 
 def test_a_study_takes_av2_caches_and_proportional_city_partitions(av2_root, tmp_path):
     import tomllib
-
     from fltp.fl.study import Study, parse_spec
 
     prepare(av2_root, "train", tmp_path / "train", workers=1, progress=False)
