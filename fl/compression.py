@@ -85,16 +85,21 @@ class UploadCodec:
         self.fraction = topk_fraction
         self.residuals: dict[str, OrderedDict[str, Tensor]] = {}
 
-    def wire_bytes(self, reference: StateDict) -> int:
-        """Bytes one upload costs against the global model ``reference``."""
-        return encoded_bytes(self.kind, [reference[n].numel() for n in learned_names(reference)], self.fraction)
+    def wire_bytes(self, reference: StateDict, names: Sequence[str] | None = None) -> int:
+        """Bytes one upload costs against the global model ``reference`` (``names``: its
+        :func:`~fltp.fl.aggregation.learned_names`, where the caller has them)."""
+        names = learned_names(reference) if names is None else names
+        return encoded_bytes(self.kind, [reference[n].numel() for n in names], self.fraction)
 
-    def transmit(self, client_id: str, reference: StateDict, weights: StateDict) -> OrderedDict[str, Tensor]:
-        """The weights the server reconstructs from ``client_id``'s compressed update."""
+    def transmit(
+        self, client_id: str, reference: StateDict, weights: StateDict, names: Sequence[str] | None = None
+    ) -> OrderedDict[str, Tensor]:
+        """The weights the server reconstructs from ``client_id``'s compressed update
+        (``names`` as for :meth:`wire_bytes`)."""
         out: OrderedDict[str, Tensor] = OrderedDict((n, t.clone()) for n, t in reference.items())
         memory = self.residuals.get(client_id, {}) if self.kind == "topk" else {}
         kept: OrderedDict[str, Tensor] = OrderedDict()
-        for n in learned_names(reference):
+        for n in learned_names(reference) if names is None else names:
             ref = reference[n].double()
             delta = weights[n].double() - ref
             if n in memory:

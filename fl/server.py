@@ -261,8 +261,8 @@ class FederatedServer:
             for cid in self._answering(selected, round_num, failures, "train")
         ]
         bytes_sent += self.model_bytes * len(tasks_t)
-        coded_bytes = self.codec.wire_bytes(self.weights) if self.codec else 0
-        names = learned_names(self.weights)
+        names = learned_names(self.weights)  # once a round: the codec and the clipping share them
+        coded_bytes = self.codec.wire_bytes(self.weights, names) if self.codec else 0
         norms: list[float] = []
         mean = WeightedMean()
         returned: list[str] = []
@@ -286,7 +286,8 @@ class FederatedServer:
                 failures[reply.client_id] = reason
                 log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reason)
                 continue
-            update = self.codec.transmit(reply.client_id, self.weights, reply.weights) if self.codec else reply.weights
+            update = (self.codec.transmit(reply.client_id, self.weights, reply.weights, names) if self.codec
+                      else reply.weights)
             if self.dp is not None:
                 update, norm = clip_update(self.weights, update, self.dp.clip, names)
                 norms.append(norm)
