@@ -59,14 +59,14 @@ def constant_velocity_prediction(
     speed = torch.linalg.vector_norm(local, dim=-1)  # [N]
     heading = torch.tensor([1.0, 0.0], dtype=local.dtype, device=local.device).expand_as(local)
     direction = torch.where((speed > STANDING_SPEED).unsqueeze(-1), local / speed.clamp(min=1e-6).unsqueeze(-1), heading)
-    t = torch.arange(1, batch.future_steps + 1, dtype=local.dtype, device=local.device) * STEP_SECONDS  # [H]
+    t = torch.arange(1, batch.future_steps + 1, dtype=local.dtype, device=local.device) * STEP_SECONDS  # [Tf]
     acc = torch.tensor(list(accelerations), dtype=local.dtype, device=local.device)  # [F]
     # travelled distance under constant acceleration, frozen once the speed reaches zero
     braking = (acc < 0)[:, None]
     stop = torch.where(braking, speed[None, :] / (-acc[:, None]).clamp(min=1e-6), torch.tensor(float("inf")))  # [F, N]
-    tt = torch.minimum(t[None, None, :], stop[..., None])  # [F, N, H]
+    tt = torch.minimum(t[None, None, :], stop[..., None])  # [F, N, Tf]
     dist = speed[None, :, None] * tt + 0.5 * acc[:, None, None] * tt**2
-    loc = dist.clamp(min=0.0).unsqueeze(-1) * direction[None, :, None, :]  # [F, N, H, 2]
+    loc = dist.clamp(min=0.0).unsqueeze(-1) * direction[None, :, None, :]  # [F, N, Tf, 2]
     scale = (SCALE_BASE + SCALE_GROWTH * t).view(1, 1, -1, 1).expand_as(loc).contiguous()
     pi = torch.zeros(batch.num_agents, len(accelerations), dtype=local.dtype, device=local.device)
     return Prediction(loc=loc, scale=scale, pi=pi)

@@ -53,7 +53,7 @@ class MLPDecoder(nn.Module):
         self.apply(init_weights)
 
     def forward(self, local_embed: Tensor, global_embed: Tensor) -> tuple[Tensor, Tensor, Tensor]:
-        """local_embed [N, D], global_embed [F, N, D] -> loc [F, N, H, 2], scale [F, N, H, 2],
+        """local_embed [N, D], global_embed [F, N, D] -> loc [F, N, Tf, 2], scale [F, N, Tf, 2],
         pi [N, F]."""
         f, n, _ = global_embed.shape
         hl, hg = self.hidden_size, self.input_size

@@ -189,6 +189,6 @@ class HiVT(nn.Module):
             pair_src=pair_src,
             pair_dst=pair_dst,
         )  # [F, N, D]
-        loc, scale, pi = self.decoder(local_embed, global_embed)  # [F, N, H, 2] x2, [N, F]
+        loc, scale, pi = self.decoder(local_embed, global_embed)  # [F, N, Tf, 2] x2, [N, F]
         # fp32 out of any autocast region: losses, metrics and the AU are computed in fp32
         return Prediction(loc=loc.float(), scale=scale.float(), pi=pi.float())

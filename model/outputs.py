@@ -15,8 +15,8 @@ class Prediction:
     """F modes of a Laplace mixture per agent, in each agent's own frame (origin at its current
     position, heading along +x), as the official HiVT outputs them."""
 
-    loc: Tensor  # [F, N, H, 2] Laplace locations over the H future steps
-    scale: Tensor  # [F, N, H, 2] Laplace scales b > 0: the aleatoric uncertainty
+    loc: Tensor  # [F, N, Tf, 2] Laplace locations: F modes, Tf future steps
+    scale: Tensor  # [F, N, Tf, 2] Laplace scales b > 0: the aleatoric uncertainty
     pi: Tensor  # [N, F] mode logits
 
     @property
@@ -24,7 +24,7 @@ class Prediction:
         return int(self.loc.shape[0])
 
     def in_av_frame(self, batch: SceneBatch) -> Tensor:
-        """[F, N, H, 2] predicted positions in the scene's AV frame, for plots and maps."""
+        """[F, N, Tf, 2] predicted positions in the scene's AV frame, for plots and maps."""
         rot = batch.agent_rotations()  # v_local = v_av @ R, so v_av = v_local @ R^T
         current = batch.positions[:, batch.historical_steps - 1]
         return torch.einsum("fnti,nji->fntj", self.loc, rot) + current[None, :, None, :]
