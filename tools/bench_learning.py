@@ -8,24 +8,71 @@ constant-velocity baseline and trained on, with the recipe of ``fltp.fl.recipe``
 * ``fltp``: FLTP, floor(f1 C) egos per round;
 * ``local_only``: the first training ego alone ("Client 0 w/o FL") for as many rounds.
 
-Every number is the validation set's target-agent metric of the final model. Targets:
-centralised minFDE <= 0.6 x constant velocity's, FLTP <= 0.75 x.
+Every number is the validation set's target-agent metric of the final model. Each trained
+run repeats for every seed of ``--seeds`` (the initial model, the shuffling, the dropout
+masks and FLTP's draws; the recording stays the same): a single seed moves minFDE by up to a
+third, so ``{run}_min_fde`` is the median over the seeds, with the seeds' values and range
+beside it. The runs go ``--workers`` at a time, in processes sharing the cores. Targets, on
+the medians: centralised minFDE <= 0.6 x constant velocity's, FLTP <= 0.75 x.
 
-Usage: ``python tools/bench_learning.py --json OUT.json [--recording DIR] [--out DIR]``
+Usage: ``python tools/bench_learning.py --json OUT.json [--seeds 0,1,2] [--recording DIR] [--out DIR]``
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import statistics
 import sys
 import tempfile
 import time
 from pathlib import Path
-
-import torch
+from typing import Any
 
 METRICS = ("min_ade", "min_fde", "mr", "brier_min_fde")
+TARGETS = {"centralised": 0.6, "fltp": 0.75}
+
+
+def data_config(recording: Path) -> dict[str, Any]:
+    return {"source": "sumo", "dir": str(recording), "seed": 0, "validation_fraction": 0.2, "min_scenes": 4}
+
+
+def train(task: dict[str, Any]) -> dict[str, Any]:
+    """One (run, seed) in a worker: the run's final validation metrics and its seconds."""
+    from fltp.fl.experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
+
+    clients, validation = sumo_recording(DataConfig(**task["config"]["data"]))
+    config = config_from_dict(task["config"], where="bench_learning")
+    t = time.perf_counter()
+    result = run_experiment(config, task["out"], clients=clients, validation=validation)
+    seconds = time.perf_counter() - t
+    metrics = {m: result.final_metrics.get(m) for m in METRICS}
+    print(f"{task['key']} seed {task['seed']}: minFDE {metrics['min_fde']:.3f} m in {seconds:.0f} s", flush=True)
+    return {"key": task["key"], "seed": task["seed"], "seconds": seconds, **metrics}
+
+
+def run_plans(args: argparse.Namespace) -> dict[str, tuple[str, dict[str, Any]]]:
+    """run key -> (baseline, [fl] fields)."""
+    return {
+        "cv": ("constant_velocity", {"rounds": 1}),
+        "centralised": ("centralised", {"rounds": args.central_rounds, "epochs": args.central_epochs}),
+        "fltp": ("", {"strategy": "fltp", "rounds": args.rounds, "epochs": args.epochs, "f1": args.f1}),
+        "local_only": ("local_only", {"rounds": args.rounds, "epochs": args.epochs}),
+    }
+
+
+def summarise(results: list[dict[str, Any]], key: str) -> dict[str, Any]:
+    """Median, per-seed values and range of one run's metrics."""
+    mine = sorted((r for r in results if r["key"] == key), key=lambda r: r["seed"])
+    out: dict[str, Any] = {f"{key}_seconds": sum(r["seconds"] for r in mine)}
+    for m in METRICS:
+        values = [r[m] for r in mine]
+        out[f"{key}_{m}"] = statistics.median(values)
+        if key != "cv":
+            out[f"{key}_{m}_by_seed"] = values
+            out[f"{key}_{m}_range"] = [min(values), max(values)]
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -36,83 +83,99 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--egos", type=int, default=20)
     p.add_argument("--duration", type=float, default=600.0)
     p.add_argument("--stride", type=float, default=1.0)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--record-seed", type=int, default=0, help="the recording's seed")
+    p.add_argument("--seeds", default="0", help="comma-separated training seeds; medians over them are reported")
     p.add_argument("--central-rounds", type=int, default=6, help="centralised rounds (E epochs over the pool each)")
     p.add_argument("--central-epochs", type=int, default=1)
     p.add_argument("--rounds", type=int, default=60, help="FLTP and local-only rounds")
     p.add_argument("--epochs", type=int, default=4, help="FLTP and local-only local epochs E")
     p.add_argument("--f1", type=float, default=0.025, help="FLTP's client fraction (0.025: 2 of 80 egos per round)")
-    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--workers", type=int, default=2, help="runs at once, each with cores / workers torch threads")
     p.add_argument("--runs", default="cv,centralised,fltp,local_only",
                    help="comma-separated subset of cv,centralised,fltp,local_only (cv is always scored)")
     args = p.parse_args(argv)
-    torch.set_num_threads(args.threads)
+    plans = run_plans(args)
+    wanted = {"cv", *args.runs.split(",")}
+    unknown = wanted - set(plans)
+    if unknown:
+        p.error(f"--runs: unknown {', '.join(sorted(unknown))} (choose from {', '.join(plans)})")
+    try:
+        seeds = sorted({int(s) for s in args.seeds.split(",")})
+    except ValueError:
+        p.error(f"--seeds {args.seeds!r}: give whole numbers separated by commas, e.g. 0,1,2")
+
+    import torch
 
     from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import FleetConfig
-    from fltp.fl.experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
     from fltp.fl.recipe import FAST_TRAINING, SMALL_MODEL
     from fltp.fl.run_dir import cpu_model
+    from fltp.fl.study.runner import make_executor
 
     with tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
         t0 = time.perf_counter()
-        fleet = FleetConfig(scenario="grid", egos=args.egos, stride=args.stride, seed=args.seed)
+        fleet = FleetConfig(scenario="grid", egos=args.egos, stride=args.stride, seed=args.record_seed)
         recording = args.recording or record_fleet(out / "recording", fleet, args.duration, progress=True)
         record_seconds = time.perf_counter() - t0
-        data = {"source": "sumo", "dir": str(recording), "seed": args.seed, "validation_fraction": 0.2, "min_scenes": 4}
-        clients, validation = sumo_recording(DataConfig(**data))
-        fl_common = {**FAST_TRAINING, "seed": args.seed, "progress": True}
-        runs = {
-            "cv": ("constant_velocity", {"rounds": 1}),
-            "centralised": ("centralised", {"rounds": args.central_rounds, "epochs": args.central_epochs}),
-            "fltp": ("", {"strategy": "fltp", "rounds": args.rounds, "epochs": args.epochs, "f1": args.f1}),
-            "local_only": ("local_only", {"rounds": args.rounds, "epochs": args.epochs}),
-        }
-        wanted = {"cv", *args.runs.split(",")}
-        unknown = wanted - set(runs)
-        if unknown:
-            p.error(f"--runs: unknown {', '.join(sorted(unknown))} (choose from {', '.join(runs)})")
-        results: dict[str, object] = {}
-        for key, (baseline, fl) in runs.items():
-            if key not in wanted:
-                continue
-            config = config_from_dict({"name": key, "baseline": baseline, "data": data, "model": dict(SMALL_MODEL),
-                                       "fl": {**fl_common, **fl, "eval_every": fl["rounds"]}}, where="bench_learning")
-            t = time.perf_counter()
-            result = run_experiment(config, out / "runs" / key, clients=clients, validation=validation)
-            results[f"{key}_seconds"] = time.perf_counter() - t
-            for m in METRICS:
-                results[f"{key}_{m}"] = result.final_metrics.get(m)
-            print(f"{key}: minFDE {results[f'{key}_min_fde']:.3f} m in {results[f'{key}_seconds']:.0f} s", flush=True)
-    cv = results["cv_min_fde"]
-    summary = {
-        **results,
-        **{f"{k}_over_cv_min_fde": results[f"{k}_min_fde"] / cv for k in ("centralised", "fltp", "local_only")
-           if f"{k}_min_fde" in results},
-        "target_centralised_over_cv": 0.6,
-        "target_fltp_over_cv": 0.75,
+        data = data_config(recording)
+        tasks = []
+        for key, (baseline, fl) in plans.items():
+            for seed in seeds if key != "cv" else seeds[:1]:
+                if key in wanted:
+                    config = {"name": key, "baseline": baseline, "data": data, "model": dict(SMALL_MODEL),
+                              "fl": {**FAST_TRAINING, "seed": seed, "progress": False, **fl, "eval_every": fl["rounds"]}}
+                    tasks.append({"key": key, "seed": seed, "config": config, "out": str(out / "runs" / f"{key}_s{seed}")})
+        tasks.sort(key=lambda t: t["key"] == "cv")  # the long runs first, the trivial one last
+        executor = make_executor("local", args.workers)
+        t1 = time.perf_counter()
+        results = list(executor.map(train, tasks))
+        train_wall = time.perf_counter() - t1
+        training_egos, validation_scenes, training_scenes = describe(data)
+    summary: dict[str, Any] = {}
+    for key in plans:
+        if key in wanted:
+            summary.update(summarise(results, key))
+    cv = summary["cv_min_fde"]
+    for key in ("centralised", "fltp", "local_only"):
+        if key in wanted:
+            summary[f"{key}_over_cv_min_fde"] = summary[f"{key}_min_fde"] / cv
+            summary[f"{key}_over_cv_min_fde_range"] = [v / cv for v in summary[f"{key}_min_fde_range"]]
+    for key, target in TARGETS.items():
+        summary[f"target_{key}_over_cv"] = target
+        if key in wanted:
+            summary[f"{key}_target_met"] = summary[f"{key}_over_cv_min_fde"] <= target
+    summary.update({
+        "seeds": seeds,
+        "workers": args.workers,
         "record_seconds": record_seconds,
+        "train_wall_seconds": train_wall,
         "total_seconds": time.perf_counter() - t0,
-        "training_egos": len(clients),
-        "training_scenes": sum(c.num_scenes for c in clients),
-        "validation_scenes": len(validation),
+        "training_egos": training_egos,
+        "training_scenes": training_scenes,
+        "validation_scenes": validation_scenes,
         "recording": {"scenario": "grid", "egos": args.egos, "duration": args.duration, "stride": args.stride,
-                      "seed": args.seed, "reused": bool(args.recording)},
+                      "seed": args.record_seed, "reused": bool(args.recording)},
         "fl": {"rounds": args.rounds, "epochs": args.epochs, "f1": args.f1, "central_rounds": args.central_rounds,
                "central_epochs": args.central_epochs, **FAST_TRAINING},
         "model": SMALL_MODEL,
         "cpu": cpu_model(),
-        "torch_threads": torch.get_num_threads(),
+        "cores": os.cpu_count(),
+        "torch_threads_per_run": max(1, (os.cpu_count() or 1) // max(1, args.workers)),
         "torch": torch.__version__,
-    }
-    for key, target in (("centralised", 0.6), ("fltp", 0.75)):
-        if f"{key}_over_cv_min_fde" in summary:
-            summary[f"{key}_target_met"] = summary[f"{key}_over_cv_min_fde"] <= target
+    })
     args.json.parent.mkdir(parents=True, exist_ok=True)
     args.json.write_text(json.dumps(summary, indent=2) + "\n")
     print(json.dumps(summary, indent=2))
     return 0
+
+
+def describe(data: dict[str, Any]) -> tuple[int, int, int]:
+    """(training egos, validation scenes, training scenes) of the recording."""
+    from fltp.fl.experiment import DataConfig, sumo_recording
+
+    clients, validation = sumo_recording(DataConfig(**data))
+    return len(clients), len(validation), sum(c.num_scenes for c in clients)
 
 
 if __name__ == "__main__":
