@@ -17,6 +17,7 @@ from typing import Literal, Union
 from torch import Tensor, nn
 
 from .clients import ClientData
+from .compression import EncodedUpdate
 from .local_update import (
     ClientTimeout,
     ClientValues,
@@ -40,6 +41,8 @@ class TrainTask:
     seed: int  # torch seed of this client-round
     update: LocalUpdateConfig
     timeout: float | None = None  # seconds; None = no limit
+    compression: str = "none"  # how the client encodes its update (fltp.fl.compression)
+    topk_fraction: float = 0.01
 
 
 @dataclass(frozen=True)
@@ -60,7 +63,7 @@ class QueryTask:
 @dataclass(frozen=True)
 class TrainReply:
     client_id: str
-    weights: OrderedDict[str, Tensor]
+    weights: OrderedDict[str, Tensor] | EncodedUpdate  # encoded where the task asked for compression
     num_scenes: int
     stats: TrainStats
 

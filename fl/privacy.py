@@ -107,10 +107,12 @@ def update_norm(reference: StateDict, weights: StateDict, names: Sequence[str]) 
     return math.sqrt(total)
 
 
-def clip_update(reference: StateDict, weights: StateDict, clip: float, names: Sequence[str]) -> tuple[OrderedDict[str, Tensor], float]:
-    """``reference + Δ · min(1, clip / ||Δ||)`` and ||Δ||; tensors outside ``names`` are the
+def clip_update(
+    reference: StateDict, weights: StateDict, clip: float, names: Sequence[str], norm: float,
+) -> OrderedDict[str, Tensor]:
+    """``reference + Δ · min(1, clip / ||Δ||)``, given ``norm`` = ||Δ|| (:func:`update_norm`:
+    the caller records it, so it is not computed twice); tensors outside ``names`` are the
     reference's."""
-    norm = update_norm(reference, weights, names)
     scale = min(1.0, clip / norm) if norm > 0 else 1.0
     chosen = set(names)
     out: OrderedDict[str, Tensor] = OrderedDict()
@@ -120,7 +122,7 @@ def clip_update(reference: StateDict, weights: StateDict, clip: float, names: Se
             out[n] = (ref.double() + delta * scale).to(ref.dtype)
         else:
             out[n] = ref.clone()
-    return out, norm
+    return out
 
 
 def add_noise(weights: StateDict, names: Sequence[str], std: float, seed: int) -> OrderedDict[str, Tensor]:

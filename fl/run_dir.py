@@ -57,8 +57,20 @@ COLUMNS = (
     "round", "strategy", "num_available", "candidates", "candidate_values", "selected", "selected_sizes",
     "returned", "failures", "train_reg", "train_cls", "train_loss", "train_steps",
     *(f"val_{k}" for k in METRIC_KEYS),
-    "download_bytes", "upload_bytes", "bytes_sent", "bytes_received", "client_seconds", "query_seconds", "seconds",
+    "download_bytes", "upload_bytes", "client_seconds", "query_seconds", "seconds",
 )
+#: byte columns of runs made before the current names (old name -> current name); runs
+#: that wrote both pairs held the same numbers in each
+OLD_BYTE_COLUMNS = {"bytes_sent": "download_bytes", "bytes_received": "upload_bytes"}
+
+
+def current_row(row: Mapping[str, Any]) -> dict[str, Any]:
+    """A round's row under the current column names (a resumed older run keeps one pair)."""
+    out = {k: v for k, v in row.items() if k not in OLD_BYTE_COLUMNS}
+    for old, new in OLD_BYTE_COLUMNS.items():
+        if old in row and new not in row:
+            out[new] = row[old]
+    return out
 
 
 def checkpoint_path(run_dir: str | os.PathLike[str]) -> Path:
@@ -84,10 +96,15 @@ def write_rounds(run_dir: str | os.PathLike[str], rows: Sequence[Mapping[str, An
 
 
 def read_rounds(run_dir: str | os.PathLike[str]):
-    """``rounds.csv`` as a pandas DataFrame with the JSON columns decoded."""
+    """``rounds.csv`` as a pandas DataFrame with the JSON columns decoded (and an older
+    run's byte columns under the current names)."""
     import pandas as pd
 
     df = pd.read_csv(Path(run_dir) / ROUNDS_FILE)
+    for old, new in OLD_BYTE_COLUMNS.items():  # an older run's file: its rows fill the current column
+        if old in df:
+            df[new] = df[new].fillna(df[old]) if new in df else df[old]
+            df = df.drop(columns=old)
     for col in JSON_COLUMNS:
         if col in df:
             df[col] = df[col].map(lambda s: json.loads(s) if isinstance(s, str) and s else [])

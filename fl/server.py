@@ -7,10 +7,11 @@ One round (Algorithms 1 and 2):
    Power-of-Choice); the runtime delivers the value queries;
 3. ``strategy.select_train`` names the clients to train; the runtime delivers the train
    tasks, each seeded from (seed, round, client);
-4. the replies that pass :func:`~fltp.fl.aggregation.check_update` are decoded as the
-   ``[fl] compression`` sent them (:mod:`fltp.fl.compression`), clipped under
-   ``[fl.privacy]`` and averaged with weights K_c, and the average is noised
-   (:mod:`fltp.fl.privacy`); a round where none passes keeps the previous global model;
+4. the replies, encoded by the clients as ``[fl] compression`` asks
+   (:mod:`fltp.fl.compression`), are decoded; those that pass
+   :func:`~fltp.fl.aggregation.check_update` are clipped under ``[fl.privacy]`` and
+   averaged with weights K_c, and the average is noised (:mod:`fltp.fl.privacy`); a round
+   where none passes keeps the previous global model;
 5. every ``eval_every`` rounds the global model is evaluated on the validation set;
 6. the round is appended to ``rounds.csv`` and an atomic checkpoint is written (global
    weights, strategy state, RNG states, the round log), so a killed run resumes where it
@@ -39,11 +40,11 @@ from torch import Tensor, nn
 
 from .aggregation import WeightedMean, check_update, learned_names, state_bytes
 from .clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, fingerprint
-from .compression import UploadCodec
+from .compression import EncodedUpdate, decode_update
 from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
 from .local_update import TrainStats, batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
-from .privacy import DPFedAvg, amplification, clip_update
+from .privacy import DPFedAvg, amplification, clip_update, update_norm
 from .rng import (
     client_draw,
     client_seed,
@@ -56,6 +57,7 @@ from .run_dir import (
     RUN_FORMAT,
     RunDirError,
     checkpoint_path,
+    current_row,
     load_checkpoint,
     package_versions,
     read_manifest,
@@ -179,7 +181,8 @@ class FederatedServer:
         self.round1_infos: list[Any] | None = None
         self.dp = DPFedAvg(config.privacy, config.seed) if config.privacy.enabled else None
         self.privacy_rule: str | None = None  # which amplification rule the accountant used
-        self.codec = UploadCodec(config.compression, config.topk_fraction) if config.compression != "none" else None
+        if hasattr(runtime, "load_client_state"):  # a runtime that plays the clients starts them afresh
+            runtime.load_client_state({})
 
     # --- evaluation ---
 
@@ -257,12 +260,12 @@ class FederatedServer:
         selected = self.strategy.select_train(round_num, infos, round_rng(cfg.seed, round_num, "train"), values)
         self._check_ids(selected, sizes, "select_train")
         tasks_t = [
-            TrainTask(round_num, cid, sizes[cid], client_seed(cfg.seed, round_num, cid), cfg.local_update(round_num), timeout)
+            TrainTask(round_num, cid, sizes[cid], client_seed(cfg.seed, round_num, cid), cfg.local_update(round_num), timeout,
+                      compression=cfg.compression, topk_fraction=cfg.topk_fraction)
             for cid in self._answering(selected, round_num, failures, "train")
         ]
         bytes_sent += self.model_bytes * len(tasks_t)
-        names = learned_names(self.weights)  # once a round: the codec and the clipping share them
-        coded_bytes = self.codec.wire_bytes(self.weights, names) if self.codec else 0
+        names = learned_names(self.weights)  # once a round, for the clipping
         norms: list[float] = []
         mean = WeightedMean()
         returned: list[str] = []
@@ -277,20 +280,20 @@ class FederatedServer:
             if not isinstance(reply, TrainReply) or reply.client_id not in selected or reply.client_id in returned:
                 log.warning("round %d: dropping an unexpected train reply %r", round_num, type(reply).__name__)
                 continue
-            if isinstance(reply.weights, Mapping):
-                bytes_received += coded_bytes or state_bytes(reply.weights)
-            reason = check_update(self.weights, reply.weights)
+            update, reason, received = self._decode(reply)
+            bytes_received += received
+            if reason is None:
+                reason = check_update(self.weights, update)
             if reason is None and not 0 < reply.num_scenes <= sizes[reply.client_id]:
                 reason = f"shape: reported {reply.num_scenes} scenes, selected with {sizes[reply.client_id]}"
             if reason is not None:
                 failures[reply.client_id] = reason
                 log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reason)
                 continue
-            update = (self.codec.transmit(reply.client_id, self.weights, reply.weights, names) if self.codec
-                      else reply.weights)
             if self.dp is not None:
-                update, norm = clip_update(self.weights, update, self.dp.clip, names)
+                norm = update_norm(self.weights, update, names)
                 norms.append(norm)
+                update = clip_update(self.weights, update, self.dp.clip, names, norm)
             mean.add(update, reply.num_scenes)
             returned.append(reply.client_id)
             regs.append(reply.stats.reg)
@@ -335,8 +338,6 @@ class FederatedServer:
             **privacy,
             "download_bytes": bytes_sent,
             "upload_bytes": bytes_received,
-            "bytes_sent": bytes_sent,  # the same counts under the names older runs and studies read
-            "bytes_received": bytes_received,
             "client_seconds": client_seconds,
             "query_seconds": query_seconds,
             "seconds": time.perf_counter() - t0,
@@ -344,6 +345,23 @@ class FederatedServer:
         self.round = round_num
         self.history.append(row)
         return row
+
+    def _decode(self, reply: TrainReply) -> tuple[Any, str | None, int]:
+        """A train reply's weights as the server reads them, why they cannot be used (or
+        None), and the bytes its upload cost: the encoded payload, or the full weights."""
+        kind = self.config.compression
+        if isinstance(reply.weights, EncodedUpdate):
+            if reply.weights.kind != kind:
+                return None, f"shape: a {reply.weights.kind} update where [fl] compression is {kind}", reply.weights.nbytes
+            try:
+                return decode_update(reply.weights, self.weights, self.config.topk_fraction), None, reply.weights.nbytes
+            except ValueError as exc:
+                return None, f"shape: {exc}", reply.weights.nbytes
+        if not isinstance(reply.weights, Mapping):
+            return None, f"shape: weights must be a mapping of tensors, got {type(reply.weights).__name__}", 0
+        if kind != "none":
+            return None, f"shape: full weights where [fl] compression is {kind}", state_bytes(reply.weights)
+        return reply.weights, None, state_bytes(reply.weights)
 
     def _answering(self, ids: Sequence[str], round_num: int, failures: dict[str, str], phase: str) -> list[str]:
         """The clients of ``ids`` that answer this round; the others (``[fl] unresponsive``)
@@ -376,7 +394,8 @@ class FederatedServer:
             # a pool that changes over rounds (a SUMO fleet) may keep its own state
             "pool": self.pool.state_dict() if hasattr(self.pool, "state_dict") else None,
             "privacy": self.dp.state_dict() if self.dp is not None else None,
-            "compression": self.codec.state_dict() if self.codec is not None else None,
+            # what the clients keep between rounds, where the runtime plays them (in-process)
+            "clients": self.runtime.client_state() if hasattr(self.runtime, "client_state") else None,
         }
 
     def load_state(self, state: Mapping[str, Any]) -> None:
@@ -386,14 +405,22 @@ class FederatedServer:
         self.weights = OrderedDict(state["weights"])
         self.strategy.load_state_dict(state["strategy"])
         set_global_rng_state(state.get("rng", {}))
-        self.history = list(state["history"])
+        self.history = [current_row(r) for r in state["history"]]
         self.round = int(state["round"])
         if state.get("pool") is not None and hasattr(self.pool, "load_state_dict"):
             self.pool.load_state_dict(state["pool"])
         if self.dp is not None:
             self.dp.load_state_dict(state["privacy"])
-        if self.codec is not None:
-            self.codec.load_state_dict(state["compression"])
+        if hasattr(self.runtime, "load_client_state"):
+            self.runtime.load_client_state(_client_state(state))
+
+
+def _client_state(state: Mapping[str, Any]) -> Mapping[str, Any]:
+    """The clients' memory in a checkpoint; one written before the clients kept it holds
+    the top-k residuals under the server's ``compression`` entry."""
+    if state.get("clients") is not None:
+        return state["clients"]
+    return state.get("compression") or {}
 
 
 def _precision_record(requested: str, device: torch.device) -> dict[str, str]:

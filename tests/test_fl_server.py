@@ -48,7 +48,7 @@ def test_run_records_rounds_manifest_and_checkpoint(fleet, tmp_path):
     assert r2["selected"] == [c for _, c in top]  # highest NLL
     assert r2["selected_sizes"] == [3 + int(c[1:]) for c in r2["selected"]]
     assert math.isnan(r1["val_nll"]) and not math.isnan(r2["val_nll"]) and not math.isnan(rounds.iloc[3]["val_nll"])
-    assert (rounds["bytes_sent"].iloc[1:] > 0).all() and (rounds["seconds"].iloc[1:] > 0).all()
+    assert (rounds["download_bytes"].iloc[1:] > 0).all() and (rounds["seconds"].iloc[1:] > 0).all()
     assert rounds["train_reg"].iloc[1:].notna().all()
     m = read_manifest(tmp_path / "run")
     assert m["config"]["strategy"] == "alfltp-nll" and m["seeds"]["seed"] == 11

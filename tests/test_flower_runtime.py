@@ -27,20 +27,25 @@ from fltp.fl import (
     read_rounds,
     run_federated,
 )
-from fltp.fl.flower_app.client_app import make_client_app
+from fltp.fl.compression import PAYLOAD, encode_update
+from fltp.fl.flower_app.client_app import RESIDUAL_KEY, make_client_app
 from fltp.fl.flower_app.data import client_from_config, synthetic_clients
 from fltp.fl.flower_app.models import build_model, model_factory, model_spec
 from fltp.fl.flower_app.server_app import settings_from_run_config
 from fltp.fl.runtimes.flower import (
+    LAYOUT_KEY,
+    TRAIN,
     FlowerRuntime,
     NodeInfo,
     WireError,
+    payload_bytes,
     query_task_from,
     record_weights,
     reply_config,
     reply_from,
     task_config,
     train_task_from,
+    update_record,
     weights_record,
 )
 from fltp.model import save_scenes, synthetic_scenes
@@ -58,6 +63,8 @@ def test_tasks_and_replies_round_trip():
     t = TrainTask(4, "PIT-03", 17, 2**63 - 1, update, 12.5)
     assert train_task_from(task_config(t)) == t
     assert train_task_from(task_config(replace(t, timeout=None))).timeout is None
+    coded = replace(t, compression="topk", topk_fraction=0.05)
+    assert train_task_from(task_config(coded)) == coded
     q = QueryTask(4, "c1", 9, 8, "cpu", None, mc_passes=5, seed=2**63 - 1)
     assert query_task_from(task_config(q)) == q
     older = {k: v for k, v in task_config(q).items() if k not in ("mc-passes", "seed")}  # a server before MC dropout
@@ -79,6 +86,11 @@ def test_tasks_and_replies_round_trip():
     assert vr.values.epistemic == 0.25
     older = {k: v for k, v in reply_config(vr).items() if k != "epistemic"}
     assert math.isnan(reply_from(older).values.epistemic)
+    enc, _ = encode_update("int8", w, OrderedDict((k, v + 1) if v.is_floating_point() else (k, v) for k, v in w.items()))
+    back = reply_from(reply_config(TrainReply("c1", enc, 5, stats)), update=update_record(enc))
+    assert back.weights.kind == "int8" and all(torch.equal(back.weights.arrays[a], enc.arrays[a]) for a in enc.arrays)
+    with pytest.raises(WireError, match="no update"):
+        reply_from(reply_config(TrainReply("c1", enc, 5, stats)), weights_record(w))
     f = Failure("c1", "timeout", "slow", 3.0)
     assert reply_from(reply_config(f)) == f
     with pytest.raises(WireError, match="no weights"):
@@ -104,8 +116,10 @@ def _task_identity():
 
 
 class LoopbackGrid:
-    """Nodes that run a ClientApp here when pulled. ``silent`` nodes never answer; ``broken``
-    nodes answer with a Flower error; ``gone`` nodes are dropped from ``push_messages``."""
+    """Nodes that run a ClientApp here when pulled, each keeping its context from one
+    message to the next (as a SuperNode does within a run). ``silent`` nodes never answer;
+    ``broken`` nodes answer with a Flower error; ``gone`` nodes are dropped from
+    ``push_messages``. ``delivered`` and ``replies`` keep the messages that went each way."""
 
     def __init__(self, node_configs, client_app=None, silent=(), broken=(), gone=(), run_config=None):
         self.app = client_app or make_client_app()
@@ -114,6 +128,12 @@ class LoopbackGrid:
         self.run_config = dict(run_config or {})
         self.inbox: dict[str, Message] = {}
         self.pushed = 0
+        self.contexts = {
+            node: Context(run_id=1, node_id=node, node_config=cfg, state=RecordDict(), run_config=self.run_config)
+            for node, cfg in self.nodes.items()
+        }
+        self.delivered: list[Message] = []
+        self.replies: list[Message] = []
 
     def get_node_ids(self):
         return list(self.nodes)
@@ -141,10 +161,10 @@ class LoopbackGrid:
             if node in self.broken:
                 out.append(Message(Error(code=5, reason="node went offline"), reply_to=m))
                 continue
-            ctx = Context(run_id=1, node_id=node, node_config=self.nodes[node], state=RecordDict(),
-                          run_config=self.run_config)
-            reply = self.app(m, ctx)
+            self.delivered.append(m)
+            reply = self.app(m, self.contexts[node])
             reply.metadata.__dict__["_message_id"] = uuid.uuid4().hex
+            self.replies.append(reply)
             out.append(reply)
         return out
 
@@ -200,6 +220,36 @@ def test_dp_and_compressed_run_on_flower_equals_inprocess(tmp_path):
     cols = ["selected", "epsilon", "dp_q", "dp_clip", "dp_noise_std", "upload_bytes", "download_bytes"]
     assert read_rounds(tmp_path / "ref")[cols].equals(read_rounds(tmp_path / "flower")[cols])
     assert _same(ref.weights, got.weights)
+
+
+@pytest.mark.parametrize("kind", ["int8", "topk"])
+def test_compressed_replies_carry_the_payload_and_the_byte_counts_are_its_size(tmp_path, kind):
+    """The ClientApp encodes (keeping top-k residuals in its context.state), the message
+    carries only the payload, the server decodes: the same weights as in-process, and
+    rounds.csv's byte counts are the arrays the messages carried."""
+    cfg = CFG.with_(strategy="fltp", f1=1.0, compression=kind, topk_fraction=0.05)
+    ref = run_federated(cfg, synthetic_clients(4, 3, 20), None, tmp_path / "ref", model_factory(TINY))
+    grid = LoopbackGrid(_nodes(4))
+    runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001)
+    got = run_federated(cfg, runtime.pool(), None, tmp_path / "flower", model_factory(TINY), runtime=runtime)
+    assert _same(ref.weights, got.weights)
+    rounds = read_rounds(tmp_path / "flower").set_index("round")
+    assert rounds[["upload_bytes", "download_bytes"]].equals(read_rounds(tmp_path / "ref").set_index("round")[
+        ["upload_bytes", "download_bytes"]])
+    replies = [m for m in grid.replies if m.metadata.message_type == TRAIN]
+    tasks = [m for m in grid.delivered if m.metadata.message_type == TRAIN]
+    assert replies and all("weights" not in m.content and set(m.content["update"]) == set(PAYLOAD[kind])
+                           for m in replies)
+    layout = int(tasks[0].content["arrays"][LAYOUT_KEY].numpy().nbytes)
+    for r, row in rounds.iterrows():
+        up = sum(payload_bytes(m.content["update"])[0] for m in replies if m.metadata.group_id == str(r))
+        down = sum(payload_bytes(m.content["arrays"])[0] - layout for m in tasks if m.metadata.group_id == str(r))
+        assert (row["upload_bytes"], row["download_bytes"]) == (up, down)
+    assert runtime.stats.array_bytes_received == rounds["upload_bytes"].sum()
+    assert runtime.stats.array_bytes_sent == rounds["download_bytes"].sum() + layout * len(tasks)
+    assert 0 < runtime.stats.wire_bytes_received - runtime.stats.array_bytes_received <= 128 * 2 * len(replies)
+    kept = [RESIDUAL_KEY in c.state for c in grid.contexts.values()]
+    assert all(kept) if kind == "topk" else not any(kept)
 
 
 @pytest.mark.parametrize("strategy", ["epistemic", "oort"])

@@ -26,11 +26,12 @@ MODEL = model_spec("hivt", embed_dim=16, num_heads=2, num_temporal_layers=1, num
 CLIENTS, SCENES, DATA_SEED, VAL = 4, 2, 40, 3
 
 
-def test_simulation_selects_and_ends_like_inprocess(tmp_path):
+def _simulate_and_run_inprocess(tmp_path, cfg):
+    """The simulated run (in a child process) and the in-process one; the final weights of both."""
     weights = tmp_path / "flower.pt"
     cmd = [
         python(), "-m", "fltp.fl.flower_app.simulation", "--clients", str(CLIENTS), "--scenes", str(SCENES),
-        "--data-seed", str(DATA_SEED), "--config", json.dumps(CFG.to_dict()), "--model", MODEL,
+        "--data-seed", str(DATA_SEED), "--config", json.dumps(cfg.to_dict()), "--model", MODEL,
         "--validation", str(VAL), "--run-dir", str(tmp_path / "flower"), "--weights", str(weights),
     ]
     log = tmp_path / "simulation.log"
@@ -42,19 +43,41 @@ def test_simulation_selects_and_ends_like_inprocess(tmp_path):
     try:
         clients = synthetic_clients(CLIENTS, SCENES, DATA_SEED)
         val = synthetic_scenes(VAL, seed=999, **SYNTHETIC_KWARGS)
-        ref = run_federated(CFG, clients, val, tmp_path / "inprocess", model_factory(MODEL))
+        ref = run_federated(cfg, clients, val, tmp_path / "inprocess", model_factory(MODEL))
     finally:
         torch.set_num_threads(threads)
+    return torch.load(weights, weights_only=True), ref.weights
+
+
+def _close(got, ref):
+    assert got.keys() == ref.keys()
+    for k, v in ref.items():
+        assert got[k].dtype == v.dtype and got[k].shape == v.shape, k
+        torch.testing.assert_close(got[k], v, rtol=1e-4, atol=1e-5, msg=k)
+
+
+def test_simulation_selects_and_ends_like_inprocess(tmp_path):
+    got, ref = _simulate_and_run_inprocess(tmp_path, CFG)
 
     cols = ["round", "candidates", "selected", "selected_sizes", "returned", "failures"]
     a, b = read_rounds(tmp_path / "inprocess")[cols], read_rounds(tmp_path / "flower")[cols]
     assert a.equals(b), f"in-process:\n{a}\nFlower:\n{b}"
     assert any(len(c) for c in b["candidates"])  # the value phase ran over Flower too
-    got = torch.load(weights, weights_only=True)
-    assert got.keys() == ref.weights.keys()
-    for k, v in ref.weights.items():
-        assert got[k].dtype == v.dtype and got[k].shape == v.shape, k
-        torch.testing.assert_close(got[k], v, rtol=1e-4, atol=1e-5, msg=k)
+    _close(got, ref)
     manifest = json.loads((tmp_path / "flower" / "manifest.json").read_text())
     assert manifest["runtime"]["name"] == "flower" and len(manifest["runtime"]["clients"]) == CLIENTS
     assert manifest["data"]["fingerprint"] == json.loads((tmp_path / "inprocess" / "manifest.json").read_text())["data"]["fingerprint"]
+
+
+def test_simulated_topk_clients_keep_their_residuals_and_send_only_the_payload(tmp_path):
+    """Top-k with error feedback over Ray: each simulated ClientApp keeps its residual in
+    context.state between rounds, so the weights are the in-process run's (within the
+    tolerance above); the train replies carried exactly the bytes rounds.csv counts."""
+    cfg = CFG.with_(strategy="fltp", f1=1.0, compression="topk", topk_fraction=0.05)
+    got, ref = _simulate_and_run_inprocess(tmp_path, cfg)
+    _close(got, ref)
+    cols = ["round", "selected", "upload_bytes", "download_bytes"]
+    a, b = read_rounds(tmp_path / "inprocess")[cols], read_rounds(tmp_path / "flower")[cols]
+    assert a.equals(b), f"in-process:\n{a}\nFlower:\n{b}"
+    messages = json.loads((tmp_path / "flower" / "manifest.json").read_text())["runtime"]["messages"]
+    assert messages["array_bytes_received"] == b["upload_bytes"].sum() > 0  # fltp: train replies only carry arrays

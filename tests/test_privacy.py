@@ -47,8 +47,7 @@ def test_clipping_bounds_every_trained_update(fleet):
         trained = local_update(tiny_model(), w0, scenes, CFG.local_update(), seed=i).weights
         raw = update_norm(w0, trained, names)
         for clip in (raw / 3, raw * 2):
-            clipped, norm = clip_update(w0, trained, clip, names)
-            assert norm == pytest.approx(raw)
+            clipped = clip_update(w0, trained, clip, names, raw)
             assert update_norm(w0, clipped, names) <= min(raw, clip) * (1 + 1e-5)
             assert update_norm(w0, clipped, names) == pytest.approx(min(raw, clip), rel=1e-4)
 

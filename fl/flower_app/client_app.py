@@ -7,6 +7,12 @@ client this node serves and its size K_c; ``query.values`` runs
 :func:`~fltp.fl.runtimes.call_client`, so an exception or a blown time budget comes back
 as a :class:`~fltp.fl.messages.Failure` exactly as in-process.
 
+A train task that asks for compression gets the update encoded here, on the client
+(:func:`~fltp.fl.compression.encode_reply`); the top-k residual the client keeps for its
+next round lives in the ClientApp's ``context.state`` (record ``fltp.residual``), which the
+SuperNode, or the simulation, hands to the next message of the same run. A new run (a
+resumed one included) starts with none.
+
 The node's data comes from its node config (:mod:`.data`); the model from the
 description the server sends with each task (:mod:`.models`). ``torch-threads`` in the
 node config (default 1; 0 leaves torch alone) sets torch's threads: simulation runs one
@@ -22,6 +28,7 @@ from typing import Any
 
 import torch
 from fltp.fl.clients import ClientData
+from fltp.fl.compression import EncodedUpdate, Residual, encode_reply
 from fltp.fl.messages import Failure, TrainReply, handle_query, handle_train
 from fltp.fl.runtimes import call_client
 from fltp.fl.runtimes.flower import (
@@ -30,6 +37,7 @@ from fltp.fl.runtimes.flower import (
     record_weights,
     reply_config,
     train_task_from,
+    update_record,
     weights_record,
 )
 from flwr.app import ConfigRecord, Context, Message, RecordDict
@@ -44,6 +52,8 @@ DataFn = Callable[[Context], tuple[ClientData, "int | None", str]]
 _MODELS: dict[str, nn.Module] = {}  # per process: model description -> working copy
 _CLIENTS: dict[str, tuple[ClientData, int | None, str]] = {}  # per process: node config -> client
 _THREADS: list[int] = []
+#: the context.state record that holds this client's top-k residual
+RESIDUAL_KEY = "fltp.residual"
 
 
 def _versions() -> dict[str, str]:
@@ -86,8 +96,28 @@ def _model(description: str, factory: Callable[[], nn.Module] | None) -> nn.Modu
 def _reply(msg: Message, reply: Any) -> Message:
     content = RecordDict({"reply": ConfigRecord(reply_config(reply))})
     if isinstance(reply, TrainReply):
-        content["weights"] = weights_record(reply.weights)
+        if isinstance(reply.weights, EncodedUpdate):
+            content["update"] = update_record(reply.weights)
+        else:
+            content["weights"] = weights_record(reply.weights)
     return Message(content, reply_to=msg)
+
+
+def _residual(context: Context) -> Residual | None:
+    record = context.state.get(RESIDUAL_KEY)
+    return None if record is None else record_weights(record)
+
+
+def _keep_residual(context: Context, residual: Residual | None) -> None:
+    if residual is not None:
+        context.state[RESIDUAL_KEY] = weights_record(residual)
+
+
+def _encoded(reply: Any, weights: Any, task: Any, context: Context) -> Any:
+    """The reply as this client sends it, keeping its residual in ``context.state``."""
+    reply, kept = encode_reply(reply, weights, task, _residual(context))
+    _keep_residual(context, kept)
+    return reply
 
 
 def _run_task(
@@ -105,8 +135,9 @@ def _run_task(
         weights = record_weights(msg.content["arrays"])
     except Exception as exc:  # noqa: BLE001 - reported as the client's failure, not a crashed ClientApp
         return _reply(msg, Failure(task.client_id, "error", f"{type(exc).__name__}: {exc}", time.monotonic() - t0))
-    fn = handle_train if kind == "train" else handle_query
-    return _reply(msg, call_client(fn, model, weights, client, task))
+    if kind != "train":
+        return _reply(msg, call_client(handle_query, model, weights, client, task))
+    return _reply(msg, _encoded(call_client(handle_train, model, weights, client, task), weights, task, context))
 
 
 def make_client_app(

@@ -12,7 +12,11 @@ go to a SuperNode, each answered by the ClientApp in :mod:`fltp.fl.flower_app.cl
 
 On the wire a task is a ``ConfigRecord`` ("task") plus the global weights as an
 ``ArrayRecord`` ("arrays", shared by every message of a phase, so a SuperLink stores
-them once); a reply is a ``ConfigRecord`` ("reply") plus, for training, the new weights.
+them once); a reply is a ``ConfigRecord`` ("reply") plus, for training, the new weights
+("weights") or, where the task asks for compression, the client's encoded update
+("update": the codec's payload arrays as they are, :mod:`fltp.fl.compression`). The
+ClientApp keeps its top-k residual in its ``context.state``, which the SuperNode (or the
+simulation) carries from one message of a run to the next.
 Seeds are 63-bit and fit Flower's signed 64-bit integers; node ids never enter a record.
 
 Failures: a message the Grid does not accept (an unknown or departed node is dropped
@@ -36,6 +40,7 @@ import numpy as np
 import torch
 
 from ..clients import ClientData
+from ..compression import PAYLOAD, EncodedUpdate
 from ..local_update import ClientValues, LocalUpdateConfig, StateDict, TrainStats
 from ..messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
 
@@ -47,7 +52,7 @@ VALUES = "query.values"
 TRAIN = "train"
 
 #: the version of the record layout below; a node that speaks another is left out
-WIRE_FORMAT = "fltp-flower-v2"  # v2: weights packed into one array per dtype
+WIRE_FORMAT = "fltp-flower-v3"  # v2: weights packed into one array per dtype; v3: encoded updates
 
 #: seconds a reply may take past its task's own limit (transfer, queueing)
 DEFAULT_GRACE = 30.0
@@ -101,6 +106,33 @@ def record_weights(record: Any) -> OrderedDict[str, torch.Tensor]:
     return out
 
 
+def update_record(update: EncodedUpdate) -> Any:
+    """An encoded update as an ``ArrayRecord``: its payload arrays, one Array each."""
+    from flwr.app import Array, ArrayRecord
+
+    record = ArrayRecord()
+    for name, tensor in update.arrays.items():
+        record[name] = Array(tensor.detach().cpu().numpy())
+    return record
+
+
+def record_update(kind: str, record: Any) -> EncodedUpdate:
+    """The :class:`EncodedUpdate` of code ``kind`` that :func:`update_record` packed."""
+    if kind not in PAYLOAD:
+        raise WireError(f"unknown update code {kind!r}")
+    missing = [a for a in PAYLOAD[kind] if a not in record]
+    if missing:
+        raise WireError(f"a {kind} update without its {', '.join(missing)} array(s)")
+    return EncodedUpdate(kind, {a: torch.from_numpy(np.array(record[a].numpy(), copy=True)) for a in PAYLOAD[kind]})
+
+
+def payload_bytes(record: Any) -> tuple[int, int]:
+    """(bytes of an ``ArrayRecord``'s arrays, bytes of their serialized form on the wire:
+    NumPy's .npy, a header of about 128 bytes an array)."""
+    arrays = [record[k] for k in record]
+    return sum(int(a.numpy().nbytes) for a in arrays), sum(len(a.data) for a in arrays)
+
+
 # --- tasks ---------------------------------------------------------------------------------
 
 
@@ -139,6 +171,8 @@ def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
                 "eps": float(u.eps),
                 "device": str(u.device),
                 "precision": str(u.precision),
+                "compression": str(task.compression),
+                "topk-fraction": float(task.topk_fraction),
             }
         )
     else:
@@ -166,7 +200,8 @@ def train_task_from(cfg: Mapping[str, Any]) -> TrainTask:
     )
     return TrainTask(
         int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["seed"]), update,
-        _none_if_zero(cfg["timeout"]),
+        _none_if_zero(cfg["timeout"]), compression=str(cfg.get("compression", "none")),
+        topk_fraction=float(cfg.get("topk-fraction", 0.01)),
     )
 
 
@@ -192,7 +227,8 @@ def reply_config(reply: TrainReply | QueryReply | Failure) -> dict[str, Any]:
         s = reply.stats
         base.update(
             {"kind": "train", "num-scenes": int(reply.num_scenes), "reg": float(s.reg), "cls": float(s.cls),
-             "steps": int(s.steps), "seconds": float(s.seconds), "loss-sq": float(s.loss_sq)}
+             "steps": int(s.steps), "seconds": float(s.seconds), "loss-sq": float(s.loss_sq),
+             "compression": reply.weights.kind if isinstance(reply.weights, EncodedUpdate) else "none"}
         )
     else:
         v = reply.values
@@ -203,8 +239,9 @@ def reply_config(reply: TrainReply | QueryReply | Failure) -> dict[str, Any]:
     return base
 
 
-def reply_from(cfg: Mapping[str, Any], weights: Any = None) -> TrainReply | QueryReply | Failure:
-    """The reply a ``ConfigRecord`` (and, for training, an ``ArrayRecord``) holds."""
+def reply_from(cfg: Mapping[str, Any], weights: Any = None, update: Any = None) -> TrainReply | QueryReply | Failure:
+    """The reply a ``ConfigRecord`` (and, for training, the ``ArrayRecord`` of its weights
+    or of its encoded update) holds."""
     _check_format(cfg, "reply")
     cid = str(cfg["client-id"])
     kind = cfg["kind"]
@@ -214,13 +251,15 @@ def reply_from(cfg: Mapping[str, Any], weights: Any = None) -> TrainReply | Quer
             fkind = "error"
         return Failure(cid, fkind, str(cfg["message"]), float(cfg["seconds"]))  # type: ignore[arg-type]
     if kind == "train":
-        if weights is None:
-            raise WireError(f"train reply of client {cid!r} holds no weights")
+        code = str(cfg.get("compression", "none"))
+        if (weights if code == "none" else update) is None:
+            raise WireError(f"train reply of client {cid!r} holds no {'weights' if code == 'none' else 'update'}")
         stats = TrainStats(
             float(cfg["reg"]), float(cfg["cls"]), int(cfg["steps"]), float(cfg["seconds"]),
             float(cfg.get("loss-sq", math.nan)),  # a node without it: NaN, "not reported"
         )
-        return TrainReply(cid, record_weights(weights), int(cfg["num-scenes"]), stats)
+        sent = record_weights(weights) if code == "none" else record_update(code, update)
+        return TrainReply(cid, sent, int(cfg["num-scenes"]), stats)
     if kind == "values":
         values = ClientValues(
             float(cfg["nll"]), float(cfg["au"]), float(cfg["loss"]), int(cfg["num-scenes"]), float(cfg["seconds"]),
@@ -326,6 +365,25 @@ class ExchangeStats:
     errors: int = 0  # error replies
     timeouts: int = 0  # no reply in time
     seconds: float = 0.0  # wall time spent in exchanges
+    # the arrays of the messages as Flower carries them: their bytes, and their serialized
+    # bytes (.npy headers included); a record shared by a phase's messages counts per message
+    array_bytes_sent: int = 0
+    array_bytes_received: int = 0
+    wire_bytes_sent: int = 0
+    wire_bytes_received: int = 0
+
+    def count(self, message: Any, sent: bool) -> None:
+        """Add the arrays of ``message`` (a task pushed or a reply pulled)."""
+        raw = wire = 0
+        for record in message.content.array_records.values():
+            r, w = payload_bytes(record)
+            raw, wire = raw + r, wire + w
+        if sent:
+            self.array_bytes_sent += raw
+            self.wire_bytes_sent += wire
+        else:
+            self.array_bytes_received += raw
+            self.wire_bytes_received += wire
 
 
 class FlowerRuntime:
@@ -488,8 +546,7 @@ class FlowerRuntime:
             return Failure(task.client_id, outcome, msg)  # type: ignore[arg-type]
         try:
             cfg = msg.content["reply"]
-            weights = msg.content.get("weights")
-            reply = reply_from(cfg, weights)
+            reply = reply_from(cfg, msg.content.get("weights"), msg.content.get("update"))
         except (KeyError, TypeError, ValueError) as exc:
             return Failure(task.client_id, "error", f"unreadable reply: {type(exc).__name__}: {exc}")
         if reply.client_id != task.client_id:
@@ -523,6 +580,7 @@ class FlowerRuntime:
             mid = m.metadata.message_id
             if mid and mid in accepted:
                 waiting[mid] = i
+                self.stats.count(m, sent=True)
             else:
                 self.stats.dropped += 1
                 yield i, ("error", f"not delivered: node {m.metadata.dst_node_id} is unknown to the SuperLink or gone")
@@ -548,6 +606,7 @@ class FlowerRuntime:
                         yield i, ("error", f"Flower error {err.code}: {err.reason}")
                     else:
                         self.stats.replies += 1
+                        self.stats.count(reply, sent=False)
                         yield i, ("reply", reply)
                 now = time.monotonic()
                 for mid in [m for m, d in deadlines.items() if m in waiting and now > d]:

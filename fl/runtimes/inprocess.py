@@ -5,6 +5,12 @@ Memory stays flat in the number of clients: one working model per process (built
 ``model_factory`` and overwritten with the sent weights for every task), and client data
 is read only when the client runs (lazy clients load it then).
 
+Clients that compress their uploads (``[fl] compression``) encode them here, on the
+clients' side of the runtime, after their handler ran (:func:`~fltp.fl.compression.encode_reply`);
+the top-k residuals each client keeps for its next round are held by the runtime, which plays
+the clients, and handed to the server's checkpoint (:meth:`InProcessRuntime.client_state`),
+so a resumed run continues with the clients' memory where an uninterrupted one would.
+
 Timeouts: every task carries its limit. The local update checks it before each step and
 stops (cooperative); a reply that took longer than its limit is discarded either way. A
 task that has not answered ``grace`` seconds after its limit is given up on: here, it runs
@@ -31,6 +37,7 @@ import torch
 from torch import nn
 
 from ..clients import ClientData
+from ..compression import Residual, encode_reply
 from ..local_update import ClientTimeout, StateDict
 from ..messages import (
     Failure,
@@ -140,6 +147,7 @@ class InProcessRuntime:
         self._pool: Any = None
         self._started: Any = None
         self._token = 0
+        self.residuals: dict[str, Residual] = {}  # each client's top-k memory, by client id
 
     # --- the Runtime interface ---
 
@@ -151,7 +159,16 @@ class InProcessRuntime:
     def train(
         self, weights: StateDict, tasks: Sequence[TrainTask], clients: Mapping[str, ClientData]
     ) -> Iterator[TrainReply | Failure]:
-        return self._run(self.train_fn, weights, tasks, clients)
+        for task, reply in zip(tasks, self._run(self.train_fn, weights, tasks, clients)):
+            yield self._encode(weights, task, reply)
+
+    def client_state(self) -> dict[str, Any]:
+        """What the clients keep between rounds (their top-k residuals), for a checkpoint."""
+        return {"residuals": {c: dict(r) for c, r in self.residuals.items()}}
+
+    def load_client_state(self, state: Mapping[str, Any]) -> None:
+        """Give the clients the memory :meth:`client_state` saved (empty: a fresh run)."""
+        self.residuals = {c: dict(r) for c, r in state.get("residuals", {}).items()}
 
     def close(self) -> None:
         if self._pool is not None:
@@ -169,6 +186,12 @@ class InProcessRuntime:
         self.close()
 
     # --- internals ---
+
+    def _encode(self, weights: StateDict, task: TrainTask, reply: Any) -> Any:
+        reply, kept = encode_reply(reply, weights, task, self.residuals.get(task.client_id))
+        if kept is not None:
+            self.residuals[task.client_id] = kept
+        return reply
 
     def _run(self, fn: Handler, weights: StateDict, tasks: Sequence[Any], clients: Mapping[str, ClientData]) -> Iterator[Any]:
         if not tasks:

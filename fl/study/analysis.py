@@ -145,7 +145,7 @@ def quantities(data: StudyData) -> pd.DataFrame:
                 out[f"reached_target:{metric}"] = float(math.isfinite(reached))
         for metric in ("train_reg", "val_min_fde"):
             out[f"instability:{metric}"] = instability(df, metric)
-        for col in ("bytes_sent", "bytes_received", "client_seconds", "seconds"):
+        for col in ("download_bytes", "upload_bytes", "client_seconds", "seconds"):
             out[f"total:{col}"] = float(df[col].sum()) if col in df else math.nan
         rows += [{**base, "quantity": k, "value": v} for k, v in out.items()]
     return pd.DataFrame(rows)

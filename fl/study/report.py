@@ -360,10 +360,10 @@ def write_study_report(study: Study) -> Path:
               "Communication and client compute are totals per run.\n")]
     if len(part):
         agg = part.groupby("label", sort=False)[["gini", "share_trained", "corr_size", "corr_shift", "corr_value"]].mean()
-        cost = per_run[per_run["quantity"].isin(["total:bytes_sent", "total:bytes_received", "total:client_seconds"])]
+        cost = per_run[per_run["quantity"].isin(["total:download_bytes", "total:upload_bytes", "total:client_seconds"])]
         cost = cost.pivot_table(index="label", columns="quantity", values="value", aggfunc="mean")
         agg = agg.join(cost / [1e6 if "bytes" in c else 1.0 for c in cost.columns], how="left")
-        agg = agg.rename(columns={"total:bytes_sent": "MB sent", "total:bytes_received": "MB received",
+        agg = agg.rename(columns={"total:download_bytes": "MB sent", "total:upload_bytes": "MB received",
                                   "total:client_seconds": "client s"})
         lines.append(_markdown(agg.round(3).reset_index()))
     failed = [r for r in manifest["runs"] if r["status"] == "failed"]
