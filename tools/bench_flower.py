@@ -125,6 +125,8 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl.flower_app.data import synthetic_clients
     from fltp.fl.flower_app.models import model_factory, model_spec
     from fltp.fl.flower_app.simulation import Synthetic, simulate
+    from fltp.fl.run_dir import cpu_model
+    from fltp.model import atomic_write_text
 
     torch.set_num_threads(1)
     cfg = FederatedConfig(
@@ -183,11 +185,12 @@ def main(argv: list[str] | None = None) -> int:
             "strategy": args.strategy,
             "model": json.loads(model),
             "cpus": os.cpu_count(),
+        "cpu": cpu_model(),
             "python": sys.version.split()[0],
             "platform": platform.platform(),
             "torch": torch.__version__,
         }
-    Path(args.json).write_text(json.dumps(out, indent=2) + "\n")
+    atomic_write_text(Path(args.json), json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
     return 0
 

@@ -49,7 +49,9 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl import read_rounds
     from fltp.fl.experiment import config_from_dict, run_experiment, synthetic_data
     from fltp.fl.privacy import RDP_ORDERS
+    from fltp.fl.run_dir import cpu_model
     from fltp.fl.sampling import inclusion_bound, num_to_select
+    from fltp.model import atomic_write_text
 
     torch.set_num_threads(1)
     fl = {"strategy": "fltp", "rounds": args.rounds, "f1": 0.3, "epochs": 1, "batch_size": 8,
@@ -105,11 +107,12 @@ def main(argv: list[str] | None = None) -> int:
         "clients": args.clients,
         "clients_per_round": num_to_select(0.3, len(sizes)),
         "cpus": os.cpu_count(),
+        "cpu": cpu_model(),
         "python": sys.version.split()[0],
         "platform": platform.platform(),
         "torch": torch.__version__,
     }
-    Path(args.json).write_text(json.dumps(out, indent=2) + "\n")
+    atomic_write_text(Path(args.json), json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
     return 0
 
