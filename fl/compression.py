@@ -119,10 +119,13 @@ def _check_payload(update: EncodedUpdate, sizes: Sequence[int], fraction: float)
                              f"{_DTYPES[update.kind, name]} of {want} entries")
 
 
-def decode_update(update: EncodedUpdate, reference: StateDict, fraction: float = 0.01) -> OrderedDict[str, Tensor]:
+def decode_update(
+    update: EncodedUpdate, reference: StateDict, fraction: float = 0.01, names: Sequence[str] | None = None,
+) -> OrderedDict[str, Tensor]:
     """The server's side: the weights ``update`` encodes against ``reference`` (tensors that
-    are not learned are the reference's). A payload that does not fit raises ValueError."""
-    names = learned_names(reference)
+    are not learned are the reference's; ``names``: its learned tensors, where the caller
+    has them). A payload that does not fit raises ValueError."""
+    names = learned_names(reference) if names is None else names
     if update.kind not in PAYLOAD:
         raise ValueError(f"unknown update code {update.kind!r}")
     _check_payload(update, [reference[n].numel() for n in names], fraction)

@@ -265,7 +265,7 @@ class FederatedServer:
             for cid in self._answering(selected, round_num, failures, "train")
         ]
         bytes_sent += self.model_bytes * len(tasks_t)
-        names = learned_names(self.weights)  # once a round, for the clipping
+        names = learned_names(self.weights)  # once a round: decoding and clipping share them
         norms: list[float] = []
         mean = WeightedMean()
         returned: list[str] = []
@@ -280,7 +280,7 @@ class FederatedServer:
             if not isinstance(reply, TrainReply) or reply.client_id not in selected or reply.client_id in returned:
                 log.warning("round %d: dropping an unexpected train reply %r", round_num, type(reply).__name__)
                 continue
-            update, reason, received = self._decode(reply)
+            update, reason, received = self._decode(reply, names)
             bytes_received += received
             if reason is None:
                 reason = check_update(self.weights, update)
@@ -346,7 +346,7 @@ class FederatedServer:
         self.history.append(row)
         return row
 
-    def _decode(self, reply: TrainReply) -> tuple[Any, str | None, int]:
+    def _decode(self, reply: TrainReply, names: Sequence[str]) -> tuple[Any, str | None, int]:
         """A train reply's weights as the server reads them, why they cannot be used (or
         None), and the bytes its upload cost: the encoded payload, or the full weights."""
         kind = self.config.compression
@@ -354,7 +354,7 @@ class FederatedServer:
             if reply.weights.kind != kind:
                 return None, f"shape: a {reply.weights.kind} update where [fl] compression is {kind}", reply.weights.nbytes
             try:
-                return decode_update(reply.weights, self.weights, self.config.topk_fraction), None, reply.weights.nbytes
+                return decode_update(reply.weights, self.weights, self.config.topk_fraction, names), None, reply.weights.nbytes
             except ValueError as exc:
                 return None, f"shape: {exc}", reply.weights.nbytes
         if not isinstance(reply.weights, Mapping):

@@ -112,9 +112,12 @@ def test_tls_authenticated_deployment_on_loopback(tmp_path):
 
 
 def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
-    """SuperNodes in ``--isolation process`` served by fltp's warm executor (each message in
-    a process forked from a warmed-up parent) give the in-process run's selections and,
-    to rounding, its weights."""
+    """SuperNodes started by fltp's launcher (Flower's SuperNode with shorter idle waits) in
+    ``--isolation process``, served by fltp's warm executor (each message in a process
+    forked from a warmed-up parent), with int8 uploads encoded by the ClientApp, give the
+    in-process run's selections, byte counts and, to rounding, its weights. (Top-k would
+    turn the deployment's rounding differences into different picks among near-tied
+    entries, each one Adam step, 1e-3, off; the simulation test covers its residuals.)"""
     from fltp.fl import FederatedConfig, run_federated
     from fltp.fl.flower_app.data import synthetic_clients
     from fltp.fl.flower_app.models import model_factory, model_spec
@@ -131,14 +134,15 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
         wait_for_port(port, 60, procs[0])
         for i in range(2):
             api = free_port()
-            procs.append(start([bin_path("flower-supernode"), "--insecure", "--superlink", f"127.0.0.1:{port}",
-                                "--port", str(api), "--isolation", "process",
+            procs.append(start([python(), "-m", "fltp.fl.flower_app.supernode", "--insecure", "--superlink",
+                                f"127.0.0.1:{port}", "--port", str(api), "--isolation", "process",
                                 "--node-config", f"partition-id={i} synthetic-scenes=2"], env, tmp_path / f"node{i}.log"))
             wait_for_port(api, 60, procs[-1])
             procs.append(start([python(), "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
                                 f"127.0.0.1:{api}", "--insecure"], env, tmp_path / f"executor{i}.log"))
         run_dir = tmp_path / "run"
-        overrides = f'run-dir="{run_dir}" fl.rounds={ROUNDS} min-nodes=2 hello-every=0 fl.eval-every=0'
+        overrides = (f'run-dir="{run_dir}" fl.rounds={ROUNDS} min-nodes=2 hello-every=0 fl.eval-every=0 '
+                     'fl.compression="int8"')
         rc = run_bounded([bin_path("flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"],
                          env, 240, tmp_path / "run.log")
         assert rc == 0, tail(tmp_path / "run.log") + tail(tmp_path / "executor0.log")
@@ -152,10 +156,11 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
     assert list(got["round"]) == list(range(1, ROUNDS + 1)) and all(r == s for r, s in zip(got["returned"], got["selected"]))
     # the example app's config: alfltp-nll, f1 0.5, f2 1.0, one epoch of batch 4, seed 0, a small HiVT
     cfg = FederatedConfig(strategy="alfltp-nll", rounds=ROUNDS, f1=0.5, f2=1.0, epochs=1, batch_size=4, eval_every=0,
-                          progress=False, seed=0)
+                          progress=False, seed=0, compression="int8")
     model = model_spec("hivt", embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1, num_modes=2)
     ref = run_federated(cfg, synthetic_clients(2, 2), None, tmp_path / "inprocess", model_factory(model))
-    assert read_rounds(tmp_path / "inprocess")["selected"].tolist() == got["selected"].tolist()
+    cols = ["selected", "upload_bytes", "download_bytes"]
+    assert read_rounds(tmp_path / "inprocess")[cols].equals(got[cols])
     weights = load_checkpoint(checkpoint_path(run_dir))["weights"]
     # a deployment's ClientApp processes round differently from this process at the 1e-4 level
     # (the same with Flower's own subprocess isolation); a lost or doubled update is far off

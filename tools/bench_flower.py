@@ -14,12 +14,15 @@ thread (as in every simulated client). JSON keys:
   in-process round, from ``rounds.csv``): the hello, packing, polling, actor calls;
 * ``same_selection``/``max_abs_weight_diff``: the two runs agree;
 * ``deployment_round_overhead_s``: mean extra seconds of a loopback deployment's rounds
-  (a SuperLink and ``--clients`` SuperNodes in ``--isolation process``, each served by
-  the warm executor of :mod:`fltp.fl.flower_app.executor`; round 1 left out) over the
-  in-process rounds; ``deployment_subprocess_round_overhead_s``: the same with Flower's
-  default ``subprocess`` isolation (a new ClientApp process per message), for comparison.
-  Both with ``--deploy-strategy`` (default fltp) and ``hello-every = 0`` (a fixed
-  federation: one message per node a round).
+  (a SuperLink and two SuperNodes started by :mod:`fltp.fl.flower_app.supernode`, which
+  caps the SuperNode's idle waits, in ``--isolation process``, each served by the warm
+  executor of :mod:`fltp.fl.flower_app.executor`; round 1 left out) over the in-process
+  rounds of the same run (``deployment_inprocess_round_s``, measured just before, on the
+  same machine); ``deployment_flower_supernode_round_overhead_s``: the same with Flower's
+  ``flower-supernode`` (3 s idle sleep); ``deployment_subprocess_round_overhead_s``: Flower's
+  ``flower-supernode`` in its default ``subprocess`` isolation (a new ClientApp process
+  per message), for comparison. All with ``--deploy-strategy`` (default fltp) and
+  ``hello-every = 0`` (a fixed federation: one message per node a round).
 
 Needs the ``flower`` extra.
 """
@@ -57,9 +60,10 @@ def _wait_for_port(port: int, timeout: float = 60.0) -> None:
     raise RuntimeError(f"nothing listens on 127.0.0.1:{port} after {timeout:g} s")
 
 
-def deploy(tmp: Path, clients: int, scenes: int, rounds: int, strategy: str, warm: bool) -> Path:
-    """One insecure loopback deployment run into ``tmp/run``; the processes it starts are
-    stopped (by their process groups) before it returns."""
+def deploy(tmp: Path, clients: int, scenes: int, rounds: int, strategy: str, warm: bool, fast: bool) -> Path:
+    """One insecure loopback deployment run into ``tmp/run`` (``warm``: process isolation
+    with the warm executor; ``fast``: fltp's SuperNode launcher); the processes it starts
+    are stopped (by their process groups) before it returns."""
     home = tmp / "flwr-home"
     home.mkdir(parents=True)
     env = {**os.environ, "FLWR_HOME": str(home), "FLWR_TELEMETRY_ENABLED": "0", "PYTHONUNBUFFERED": "1",
@@ -80,7 +84,8 @@ def deploy(tmp: Path, clients: int, scenes: int, rounds: int, strategy: str, war
         _wait_for_port(port)
         for i in range(clients):
             api = _free_port()
-            start([str(bin_dir / "flower-supernode"), "--insecure", "--superlink", f"127.0.0.1:{port}",
+            supernode = [sys.executable, "-m", "fltp.fl.flower_app.supernode"] if fast else [str(bin_dir / "flower-supernode")]
+            start([*supernode, "--insecure", "--superlink", f"127.0.0.1:{port}",
                    "--port", str(api), "--node-config", f"partition-id={i} synthetic-scenes={scenes}",
                    *(["--isolation", "process"] if warm else [])], f"supernode{i}")
             if warm:
@@ -117,6 +122,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--deploy-strategy", default="fltp", help="the strategy of the deployment runs")
     parser.add_argument("--deploy-rounds", type=int, default=4)
     parser.add_argument("--skip-subprocess", action="store_true", help="skip the slow default-isolation deployment")
+    parser.add_argument("--skip-flower-supernode", action="store_true",
+                        help="skip the deployment on Flower's own flower-supernode")
     args = parser.parse_args(argv)
     os.environ.setdefault("FLWR_TELEMETRY_ENABLED", "0")
 
@@ -158,14 +165,15 @@ def main(argv: list[str] | None = None) -> int:
         base = read_rounds(tmp_path / "inprocess-deploy")
         base = base[base["round"] > 1]["seconds"].to_numpy()
 
-        def overhead(warm: bool) -> float:
-            folder = tmp_path / ("deploy-warm" if warm else "deploy-subprocess")
+        def overhead(warm: bool, fast: bool) -> float:
+            folder = tmp_path / f"deploy-{'warm' if warm else 'subprocess'}-{'fltp' if fast else 'flower'}"
             folder.mkdir()
-            rows = read_rounds(deploy(folder, 2, args.scenes, args.deploy_rounds, args.deploy_strategy, warm))
+            rows = read_rounds(deploy(folder, 2, args.scenes, args.deploy_rounds, args.deploy_strategy, warm, fast))
             return float((rows[rows["round"] > 1]["seconds"].to_numpy() - base).mean())
 
-        deployment = overhead(warm=True)
-        subprocess_overhead = None if args.skip_subprocess else overhead(warm=False)
+        deployment = overhead(warm=True, fast=True)
+        flower_supernode = None if args.skip_flower_supernode else overhead(warm=True, fast=False)
+        subprocess_overhead = None if args.skip_subprocess else overhead(warm=False, fast=False)
         out = {
             "inprocess_s": round(inprocess_s, 3),
             "flower_sim_s": round(flower_s, 3),
@@ -174,7 +182,9 @@ def main(argv: list[str] | None = None) -> int:
             "per_round_overhead_s": round(per_round, 3),
             "inprocess_round_s": round(float(a["seconds"].mean()), 3),
             "flower_round_s": round(float(b["seconds"].mean()), 3),
+            "deployment_inprocess_round_s": round(float(base.mean()), 3),
             "deployment_round_overhead_s": round(deployment, 3),
+            "deployment_flower_supernode_round_overhead_s": None if flower_supernode is None else round(flower_supernode, 3),
             "deployment_subprocess_round_overhead_s": None if subprocess_overhead is None else round(subprocess_overhead, 3),
             "deployment_strategy": args.deploy_strategy,
             "deployment_rounds": args.deploy_rounds,

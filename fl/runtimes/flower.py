@@ -393,8 +393,9 @@ class FlowerRuntime:
     ``grid``: the Grid the ServerApp's main was given. ``model``: an opaque model
     description sent with every task (the ClientApp builds its working model from it).
     ``poll_interval``: seconds between pulls for replies at first; while none arrives the
-    wait grows by half up to ``max_poll_interval`` (a long local update then costs a pull
-    every few seconds, not ten a second). ``reply_timeout``: seconds to
+    wait grows by half up to ``max_poll_interval`` (a long local update then costs two
+    pulls a second, not ten; a longer wait would be added to every round's time).
+    ``reply_timeout``: seconds to
     wait for a task that carries no limit of its own (None: until the SuperLink reports
     the node gone or the message's TTL runs out). ``grace``: seconds a reply may arrive
     after its task's own limit; the wait counts from the push, so it also covers a task
@@ -409,7 +410,7 @@ class FlowerRuntime:
         *,
         model: str = "",
         poll_interval: float = 0.1,
-        max_poll_interval: float = 2.0,
+        max_poll_interval: float = 0.5,
         reply_timeout: float | None = 3600.0,
         grace: float = DEFAULT_GRACE,
         hello_timeout: float = 60.0,
