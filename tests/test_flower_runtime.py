@@ -415,3 +415,18 @@ def test_resume_over_flower_equals_uninterrupted(tmp_path):
     assert resumed.resumed_from == 2 and _same(full.weights, resumed.weights)
     cols = ["round", "candidates", "selected", "returned"]
     assert read_rounds(tmp_path / "full")[cols].equals(read_rounds(tmp_path / "cut")[cols])
+
+
+def test_supernode_launcher_reads_its_poll_interval(monkeypatch):
+    from fltp.fl.flower_app.supernode import POLL_INTERVAL, CappedTime, poll_interval
+
+    monkeypatch.delenv("FLTP_SUPERNODE_POLL_INTERVAL", raising=False)
+    assert poll_interval() == POLL_INTERVAL
+    monkeypatch.setenv("FLTP_SUPERNODE_POLL_INTERVAL", "0.25")
+    assert poll_interval() == 0.25
+    for bad in ("0", "fast", "5"):
+        monkeypatch.setenv("FLTP_SUPERNODE_POLL_INTERVAL", bad)
+        with pytest.raises(SystemExit, match=r"FLTP_SUPERNODE_POLL_INTERVAL=.*give seconds in \(0, 3\]"):
+            poll_interval()
+    capped = CappedTime(0.001)
+    assert capped.monotonic() > 0  # the rest of the time module is the real one
