@@ -124,6 +124,46 @@ def test_turn_direction_from_the_centerline(end, expected):
     assert turn_directions([line]).tolist() == [expected]
 
 
+def test_a_map_of_mixed_lanes_gives_each_lane_its_own_centerline(tmp_path):
+    # regular lanes, pivots on either side and repeated points in one map: the map's batched
+    # pass must give each lane what that lane alone gives (to rounding: arc lengths are summed
+    # over the map's boundaries end to end)
+    rng = np.random.default_rng(3)
+    segments = []
+    for k in range(24):
+        n, m = [(1, 4), (5, 1), (3, 3), (6, 2)][k % 4]
+        left = np.cumsum(rng.uniform(0.5, 3.0, (n, 3)), axis=0)
+        right = np.cumsum(rng.uniform(0.5, 3.0, (m, 3)), axis=0) + [0.0, -3.5, 0.0]
+        if n > 2 and k % 3 == 0:
+            left[1] = left[0]
+        segments.append(straight_segment(100 + k, 0.0, 0.0, 1.0))
+        segments[-1].left, segments[-1].right = left, right
+    tracks = [FixtureTrack("AV", np.stack([STEPS * 1.0, 0 * STEPS], 1), STEPS),
+              FixtureTrack("f", np.ones((110, 2)), STEPS, category=3)]
+    folder = write_scenario(tmp_path, "train", "mixed", tracks, segments)
+    m = read_log_map(scenario_paths(folder)[1])
+    for k, seg in enumerate(segments):
+        (alone,) = centerlines_from_boundaries([seg.left], [seg.right])
+        assert np.allclose(m.centerlines[k], alone, rtol=0.0, atol=1e-9), k
+        assert m.turn_directions[k] == turn_directions([alone])[0]
+    assert [len(c) for c in m.centerlines[:4]] == [4, 5, 10, 10]
+    assert np.array_equal(np.concatenate(m.centerlines), m.centerline_points)
+
+
+def test_the_json_fallback_reads_a_map_as_the_fast_decoder_does(tmp_path, monkeypatch):
+    from fltp.fl.data import av2_map
+
+    path = scenario_paths(_tiny(tmp_path))[1]
+    fast = read_log_map(path)
+    monkeypatch.setattr(av2_map, "_loads", json.loads)
+    plain = read_log_map(path)
+    assert np.array_equal(fast.centerline_points, plain.centerline_points)
+    assert (fast.lane_types, fast.successors) == (plain.lane_types, plain.successors)
+    path.write_text('{"lane_segments": {')
+    with pytest.raises(av2_map.Av2MapError, match="not a readable map JSON"):
+        read_log_map(path)
+
+
 # ---------------------------------------------------------------- the scene
 
 

@@ -135,7 +135,7 @@ def read_scenario(path: str | Path) -> Scenario:
         num_timestamps=int(_single(path, table, "num_timestamps")),  # type: ignore[call-overload]
         track_ids=[str(t) for t in tracks.dictionary.to_pylist()],
         track_codes=codes,
-        object_types=[str(t) for t in np.asarray(num("object_type"), dtype=object)[first]],
+        object_types=[str(t) for t in table["object_type"].take(first).to_pylist()],
         categories=num("object_category")[first].astype(np.int64),
         observed=num("observed").astype(bool),
         timesteps=num("timestep").astype(np.int64),
@@ -192,8 +192,9 @@ def scene_from_scenario(
     rows_actor, rows_step = actors[keep], sc.timesteps[keep]
     n = int(order.size)
     flat = rows_actor * STEPS + rows_step
-    if np.unique(flat).size != flat.size:
-        dup = np.flatnonzero(np.bincount(flat) > 1)[0]
+    per_slot = np.bincount(flat, minlength=n * STEPS)
+    if per_slot.max(initial=0) > 1:
+        dup = np.flatnonzero(per_slot > 1)[0]
         raise Av2DataError(f"{parquet}: track {sc.track_ids[order[dup // STEPS]]!r} has two rows at field 'timestep' "
                            f"{dup % STEPS}; {_FIX}")
     tracks = np.zeros((n, STEPS, 2))

@@ -1,4 +1,5 @@
-"""The Argoverse 2 scenario map (``log_map_archive_<scenario_id>.json``), read with ``json`` alone.
+"""The Argoverse 2 scenario map (``log_map_archive_<scenario_id>.json``), decoded by orjson where
+installed (the ``av2`` extra) and by ``json`` otherwise, with the same result.
 
 An AV2 map is local to one scenario. Its ``lane_segments`` table maps each id to a segment
 with ``left_lane_boundary``/``right_lane_boundary`` (lists of ``{"x", "y", "z"}``),
@@ -11,7 +12,8 @@ Centerlines are made as the av2 API makes them: each boundary is resampled at
 centerline is the midpoints of the pairs (heights dropped afterwards); a boundary of one
 point is a pivot, whose centerline is the midpoints between it and every point of the other
 boundary. Consecutive repeated boundary points are dropped first (the av2 API would divide
-by their zero length). All boundaries of a map are resampled in one vectorised pass.
+by their zero length). All boundaries of a map are laid end to end in one array and resampled
+in one vectorised pass; only pivots take a Python step each.
 
 HiVT's three lane attributes (:class:`fltp.model.Lane`) are filled as follows:
 
@@ -30,7 +32,6 @@ The lane type has no slot in HiVT; it chooses which lanes become lane vectors
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import chain
@@ -42,12 +43,19 @@ import numpy as np
 from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, FltpError, Lane
 from scipy.spatial import cKDTree
 
+try:  # an optional fast path (the av2 extra): orjson decodes an AV2 map about 3x faster (docs/benchmarks.md)
+    from orjson import loads as _loads
+except ImportError:
+    from json import loads as _loads
+JSON_DECODER: Final = _loads.__module__.split(".")[0]  # "orjson" or "json"
+
 LANE_TYPES: Final = ("VEHICLE", "BIKE", "BUS")
 CENTERLINE_POINTS: Final = 10  # the av2 API's NUM_CENTERLINE_INTERP_PTS
 TURN_THRESHOLD_DEG: Final = 45.0
 _XYZ: Final = itemgetter("x", "y", "z")
 _LANE_KEYS: Final = ("id", "is_intersection", "lane_type", "left_lane_boundary", "right_lane_boundary",
                      "successors", "predecessors", "left_neighbor_id", "right_neighbor_id")
+_LANE_FIELDS: Final = itemgetter(*_LANE_KEYS)
 
 
 class Av2MapError(FltpError, ValueError):
@@ -64,7 +72,9 @@ class LogMap:
     is_intersection: np.ndarray  # [K] bool
     left_boundaries: tuple[np.ndarray, ...]  # [K] of [P, 3]
     right_boundaries: tuple[np.ndarray, ...]  # [K] of [Q, 3]
-    centerlines: tuple[np.ndarray, ...]  # [K] of [10, 2] (pivots: [max(P, Q), 2])
+    centerline_points: np.ndarray  # [S, 2] all centerlines end to end
+    centerline_counts: np.ndarray  # [K] int64 points of each (10; pivots: max(P, Q))
+    centerlines: tuple[np.ndarray, ...]  # [K] views of centerline_points, [10, 2] (pivots: [max(P, Q), 2])
     turn_directions: np.ndarray  # [K] int64
     successors: tuple[tuple[int, ...], ...]
     predecessors: tuple[tuple[int, ...], ...]
@@ -82,9 +92,8 @@ class LogMap:
         points = np.asarray(points, dtype=np.float64).reshape(-1, 2)
         if not points.size or not self.num_lanes:
             return np.zeros(0, dtype=np.int64)
-        line_pts = np.concatenate(self.centerlines)  # [sum, 2]
-        owner = np.repeat(np.arange(self.num_lanes), [len(c) for c in self.centerlines])
-        dist, _ = cKDTree(points).query(line_pts, p=np.inf, distance_upper_bound=half_size * (1 + 1e-12))
+        owner = np.repeat(np.arange(self.num_lanes), self.centerline_counts)
+        dist, _ = cKDTree(points).query(self.centerline_points, p=np.inf, distance_upper_bound=half_size * (1 + 1e-12))
         near = dist <= half_size
         hit = np.zeros(self.num_lanes, dtype=bool)
         hit[owner[near]] = True
@@ -104,22 +113,22 @@ def _fail(path: Path, what: str) -> Av2MapError:
     return Av2MapError(f"{path}: {what}; re-extract the scenario folder from the AV2 archive or remove it")
 
 
-def _polylines(path: Path, where: Callable[[int], str], values: Sequence[Any]) -> list[np.ndarray]:
-    """The ``{x, y, z}`` point lists as [P, 3] arrays, parsed in one pass; ``where(k)`` names
-    the k-th in an error."""
+def _polylines(path: Path, where: Callable[[int], str], values: Sequence[Any]) -> tuple[np.ndarray, np.ndarray]:
+    """The ``{x, y, z}`` point lists end to end [sum, 3] and their lengths [B], parsed in one
+    pass; ``where(k)`` names the k-th in an error."""
     try:
-        counts = [len(v) for v in values]
+        counts = np.fromiter(map(len, values), np.int64, len(values))
         flat = np.fromiter(chain.from_iterable(map(_XYZ, chain.from_iterable(values))), np.float64,
-                           3 * sum(counts)).reshape(-1, 3)
+                           3 * int(counts.sum())).reshape(-1, 3)
     except (TypeError, KeyError, ValueError) as exc:
         bad = next((k for k, v in enumerate(values) if not _is_points(v)), 0)
         raise _fail(path, f"{where(bad)} must be a list of {{x, y, z}} points ({type(exc).__name__}: {exc})") from None
     finite = np.isfinite(flat).all(axis=1)
-    if min(counts) < 1 or not finite.all():
-        empty = [k for k, c in enumerate(counts) if c < 1]
-        k = empty[0] if empty else int(np.repeat(np.arange(len(values)), counts)[~finite][0])
+    if counts.min() < 1 or not finite.all():
+        empty = np.flatnonzero(counts < 1)
+        k = int(empty[0]) if empty.size else int(np.repeat(np.arange(len(values)), counts)[~finite][0])
         raise _fail(path, f"{where(k)} is empty or holds NaN or infinite coordinates")
-    return _split(flat, counts)
+    return flat, counts
 
 
 def _is_points(value: Any) -> bool:
@@ -129,15 +138,20 @@ def _is_points(value: Any) -> bool:
         return False
 
 
-def _dedup(lines: Sequence[np.ndarray]) -> list[np.ndarray]:
-    """Each polyline without its consecutive repeated points (all in one pass)."""
-    counts = np.array([len(line) for line in lines])
-    points = np.concatenate(lines)
+def _starts(counts: np.ndarray) -> np.ndarray:
+    """The first row of each of the consecutive pieces of ``counts`` rows."""
+    starts = np.zeros(len(counts), dtype=np.int64)
+    np.cumsum(counts[:-1], out=starts[1:])
+    return starts
+
+
+def _dedup(points: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Polylines end to end without their consecutive repeated points, and their new lengths."""
     keep = np.ones(len(points), dtype=bool)
     keep[1:] = np.any(points[1:] != points[:-1], axis=1)
-    keep[np.concatenate([[0], np.cumsum(counts)[:-1]])] = True  # every polyline keeps its first point
-    owner = np.repeat(np.arange(len(lines)), counts)[keep]
-    return _split(points[keep], np.bincount(owner, minlength=len(lines)))
+    starts = _starts(counts)
+    keep[starts] = True  # every polyline keeps its first point
+    return points[keep], np.add.reduceat(keep, starts, dtype=np.int64)
 
 
 def _split(flat: np.ndarray, counts: Sequence[int] | np.ndarray) -> list[np.ndarray]:
@@ -146,13 +160,12 @@ def _split(flat: np.ndarray, counts: Sequence[int] | np.ndarray) -> list[np.ndar
     return [flat[a:b] for a, b in zip([0, *ends[:-1]], ends)]
 
 
-def resample_polylines(lines: Sequence[np.ndarray], num: int) -> np.ndarray:
-    """[B, num, D] each polyline (>= 2 distinct consecutive points) resampled at ``num``
-    points evenly spaced along its arc length, ends included, all in one pass."""
-    counts = np.array([len(line) for line in lines])
-    points = np.concatenate(lines)  # [sum, D]
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    chord = np.linalg.norm(np.diff(points, axis=0), axis=1)  # [sum - 1], across boundaries too
+def resample_polylines(points: np.ndarray, counts: np.ndarray, num: int) -> np.ndarray:
+    """[B, num, D] the polylines laid end to end in ``points`` [sum, D] (``counts`` [B] points
+    each, >= 2 distinct consecutive ones) resampled at ``num`` points evenly spaced along
+    their arc length, ends included, all in one pass."""
+    starts = _starts(counts)
+    chord = np.linalg.norm(np.diff(points, axis=0), axis=1)  # [sum - 1], across polylines too
     chord[starts[1:] - 1] = 0.0  # the gaps between polylines
     cum = np.concatenate([[0.0], np.cumsum(chord)])  # arc length from the first point of all
     total = cum[starts + counts - 1] - cum[starts]  # [B]
@@ -162,49 +175,109 @@ def resample_polylines(lines: Sequence[np.ndarray], num: int) -> np.ndarray:
     seg = np.searchsorted(cum, target, side="right") - 1
     seg = np.clip(seg, starts[:, None], (starts + counts - 2)[:, None])
     frac = (target - cum[seg]) / np.where(chord[seg] > 0, chord[seg], 1.0)
-    return points[seg] + (points[seg + 1] - points[seg]) * frac[..., None]
+    at = np.take(points, seg, axis=0)  # [B, num, D]; take is ~3x faster than fancy indexing here
+    return at + (np.take(points, seg + 1, axis=0) - at) * frac[..., None]
+
+
+def _centerline_points(left: np.ndarray, left_counts: np.ndarray, right: np.ndarray, right_counts: np.ndarray,
+                       num: int = CENTERLINE_POINTS) -> tuple[np.ndarray, np.ndarray]:
+    """All lanes' centerlines end to end [S, 2] and their lengths [K] (``num``; pivots:
+    max(P, Q)) from the boundaries laid end to end, without a Python loop over regular lanes."""
+    left, left_counts = _dedup(left, left_counts)
+    right, right_counts = _dedup(right, right_counts)
+    regular = (left_counts > 1) & (right_counts > 1)
+    counts = np.where(regular, num, np.maximum(left_counts, right_counts))
+    starts = _starts(counts)
+    out = np.empty((int(counts.sum()), 2))
+    rows = np.flatnonzero(regular)
+    if rows.size:  # the lefts, then the rights, resampled in one pass
+        pick_left, pick_right = np.repeat(regular, left_counts), np.repeat(regular, right_counts)
+        both = resample_polylines(np.concatenate([left[pick_left], right[pick_right]]),
+                                  np.concatenate([left_counts[rows], right_counts[rows]]), num)
+        mid = (both[: rows.size] + both[rows.size :]) / 2.0
+        out[(starts[rows][:, None] + np.arange(num)).ravel()] = mid[:, :, :2].reshape(-1, 2)
+    pivots = np.flatnonzero(~regular).tolist()
+    left_starts, right_starts = (_starts(left_counts), _starts(right_counts)) if pivots else (left_counts, right_counts)
+    for k in pivots:  # a pivot: one boundary is a single point
+        a = left[left_starts[k] : left_starts[k] + left_counts[k]]
+        b = right[right_starts[k] : right_starts[k] + right_counts[k]]
+        single, arc = (a, b) if len(a) == 1 else (b, a)
+        out[starts[k] : starts[k] + counts[k]] = ((single + arc) / 2.0)[:, :2]
+    return out, counts
 
 
 def centerlines_from_boundaries(left: Sequence[np.ndarray], right: Sequence[np.ndarray], num: int = CENTERLINE_POINTS) -> list[np.ndarray]:
     """Each lane's centerline [num, 2] (pivots: [max(P, Q), 2]) from its two boundaries."""
-    left, right = _dedup(left), _dedup(right)
-    out: list[np.ndarray | None] = [None] * len(left)
-    regular = [k for k in range(len(left)) if len(left[k]) > 1 and len(right[k]) > 1]
-    if regular:
-        both = resample_polylines([left[k] for k in regular] + [right[k] for k in regular], num)
-        mid = (both[: len(regular)] + both[len(regular) :]) / 2.0
-        for i, k in enumerate(regular):
-            out[k] = mid[i, :, :2]
-    for k in range(len(left)):
-        if out[k] is None:  # a pivot: one boundary is a single point
-            single, arc = (left[k], right[k]) if len(left[k]) == 1 else (right[k], left[k])
-            out[k] = ((single + arc) / 2.0)[:, :2]
-    return out  # type: ignore[return-value]
+    points, counts = _centerline_points(np.concatenate(left), np.array([len(b) for b in left]),
+                                        np.concatenate(right), np.array([len(b) for b in right]), num)
+    return _split(points, counts)
 
 
-def turn_directions(centerlines: Sequence[np.ndarray], threshold_deg: float = TURN_THRESHOLD_DEG) -> np.ndarray:
-    """[K] TURN_LEFT / TURN_RIGHT / TURN_NONE from each centerline's heading change (see the module)."""
-    first = np.array([c[1] - c[0] for c in centerlines]).reshape(-1, 2)
-    last = np.array([c[-1] - c[-2] for c in centerlines]).reshape(-1, 2)
+def _turns(points: np.ndarray, counts: np.ndarray, threshold_deg: float) -> np.ndarray:
+    """[K] turn directions of the centerlines laid end to end; one of a single point goes straight."""
+    starts = _starts(counts)
+    ends = starts + counts - 1
+    long = counts > 1
+    first = np.where(long[:, None], points[np.minimum(starts + 1, ends)] - points[starts], 0.0)
+    last = np.where(long[:, None], points[ends] - points[np.maximum(ends - 1, starts)], 0.0)
     change = np.arctan2(first[:, 0] * last[:, 1] - first[:, 1] * last[:, 0], (first * last).sum(axis=1))
     limit = np.deg2rad(threshold_deg)
     return np.where(change > limit, TURN_LEFT, np.where(change < -limit, TURN_RIGHT, TURN_NONE)).astype(np.int64)
 
 
-def _neighbor(path: Path, lane: str, key: str, value: Any) -> int:
-    if value is None:
-        return -1
+def turn_directions(centerlines: Sequence[np.ndarray], threshold_deg: float = TURN_THRESHOLD_DEG) -> np.ndarray:
+    """[K] TURN_LEFT / TURN_RIGHT / TURN_NONE from each centerline's heading change (see the module)."""
+    if not centerlines:
+        return np.zeros(0, dtype=np.int64)
+    return _turns(np.concatenate(centerlines), np.array([len(c) for c in centerlines]), threshold_deg)
+
+
+def _missing_fields(path: Path, segments: Sequence[Any]) -> Av2MapError:
+    """The error for the first segment that is not a table with all of ``_LANE_KEYS``."""
+    for seg in segments:
+        is_table = type(seg) is dict
+        missing = [k for k in _LANE_KEYS if not is_table or k not in seg]
+        if missing:
+            sid = seg.get("id", "?") if is_table else "?"
+            return _fail(path, f"lane segment {sid}: field(s) {', '.join(missing)} missing")
+    return _fail(path, "field 'lane_segments' holds an entry that is not a lane segment")
+
+
+def _lane_columns(path: Path, segments: Sequence[Any]) -> dict[str, tuple[Any, ...]]:
+    """The segments' fields as columns (``_LANE_KEYS``), each segment checked for all of them
+    and for its lane type."""
     try:
-        return int(value)
+        rows = list(map(_LANE_FIELDS, segments))
+    except (KeyError, TypeError):
+        raise _missing_fields(path, segments) from None
+    columns = dict(zip(_LANE_KEYS, zip(*rows))) if rows else {k: () for k in _LANE_KEYS}
+    for sid, lane_type in zip(columns["id"], columns["lane_type"]):
+        if lane_type not in LANE_TYPES:
+            raise _fail(path, f"lane segment {sid}: field 'lane_type' is {lane_type!r}, expected one of {', '.join(LANE_TYPES)}")
+    return columns
+
+
+def _neighbors(path: Path, ids: Sequence[Any], key: str, values: Sequence[Any]) -> np.ndarray:
+    """[K] int64 lane ids of a neighbour field, -1 where null."""
+    try:
+        return np.array([-1 if v is None else int(v) for v in values], dtype=np.int64)
     except (TypeError, ValueError):
+        lane, value = next((i, v) for i, v in zip(ids, values) if v is not None and not _is_int(v))
         raise _fail(path, f"lane segment {lane}: field {key!r} is {value!r}, expected a lane id or null") from None
 
 
-def read_log_map(path: str | Path) -> LogMap:
-    """Parse one scenario map (see the module); raises :class:`Av2MapError` or ``FileNotFoundError``."""
-    path = Path(path)
+def _is_int(value: Any) -> bool:
     try:
-        doc = json.loads(path.read_bytes())
+        int(value)
+    except (TypeError, ValueError):
+        return False
+    return True
+
+
+def _decode(path: Path) -> Any:
+    """The map's JSON document, by orjson where installed (about 3x faster on AV2 maps) else ``json``."""
+    try:
+        return _loads(path.read_bytes())
     except FileNotFoundError:
         raise FileNotFoundError(
             f"{path}: scenario map not found; every AV2 scenario folder holds its log_map_archive_<id>.json: "
@@ -212,47 +285,53 @@ def read_log_map(path: str | Path) -> LogMap:
         ) from None
     except (OSError, ValueError) as exc:
         raise _fail(path, f"not a readable map JSON ({type(exc).__name__}: {exc})") from exc
+
+
+def read_log_map(path: str | Path) -> LogMap:
+    """Parse one scenario map (see the module); raises :class:`Av2MapError` or ``FileNotFoundError``."""
+    path = Path(path)
+    doc = _decode(path)
     if not isinstance(doc, Mapping) or not isinstance(doc.get("lane_segments"), Mapping):
         raise _fail(path, "field 'lane_segments' is missing or not an object")
-    segments: list[Mapping[str, Any]] = list(doc["lane_segments"].values())
-    for seg in segments:
-        is_table = type(seg) is dict
-        sid = seg.get("id", "?") if is_table else "?"
-        missing = [k for k in _LANE_KEYS if not is_table or k not in seg]
-        if missing:
-            raise _fail(path, f"lane segment {sid}: field(s) {', '.join(missing)} missing")
-        if seg["lane_type"] not in LANE_TYPES:
-            raise _fail(path, f"lane segment {sid}: field 'lane_type' is {seg['lane_type']!r}, expected one of {', '.join(LANE_TYPES)}")
-    sides = [f"{side}_lane_boundary" for side in ("left", "right")]
-    lines = _polylines(
-        path, lambda k: f"lane segment {segments[k // 2]['id']}: field {sides[k % 2]!r}",
-        [s[side] for s in segments for side in sides],
-    ) if segments else []
-    lefts, rights = lines[0::2], lines[1::2]
-    centerlines = centerlines_from_boundaries(lefts, rights) if segments else []
+    segments = list(doc["lane_segments"].values())
+    col = _lane_columns(path, segments)
+    ids = col["id"]
+    if segments:
+        left, left_counts = _polylines(path, lambda k: f"lane segment {ids[k]}: field 'left_lane_boundary'",
+                                       col["left_lane_boundary"])
+        right, right_counts = _polylines(path, lambda k: f"lane segment {ids[k]}: field 'right_lane_boundary'",
+                                         col["right_lane_boundary"])
+    else:
+        left = right = np.zeros((0, 3))
+        left_counts = right_counts = np.zeros(0, dtype=np.int64)
+    line_points, line_counts = (_centerline_points(left, left_counts, right, right_counts) if segments
+                                else (np.zeros((0, 2)), np.zeros(0, dtype=np.int64)))
     walks = list((doc.get("pedestrian_crossings") or {}).values())
-    edges = _polylines(
+    edges, edge_counts = _polylines(
         path, lambda k: f"pedestrian crossing {walks[k // 2].get('id', '?')}: field {('edge1', 'edge2')[k % 2]!r}",
         [c.get(e) for c in walks for e in ("edge1", "edge2")],
-    ) if walks else []
-    crossings = tuple(zip(edges[0::2], edges[1::2]))
+    ) if walks else (np.zeros((0, 3)), np.zeros(0, dtype=np.int64))
+    edge_lines = _split(edges, edge_counts)
     try:
-        lane_ids = np.array([int(s["id"]) for s in segments], dtype=np.int64)
-        links = [(tuple(int(i) for i in s["successors"]), tuple(int(i) for i in s["predecessors"])) for s in segments]
+        lane_ids = np.array(list(map(int, ids)), dtype=np.int64)
+        successors = tuple([tuple(map(int, s)) for s in col["successors"]])
+        predecessors = tuple([tuple(map(int, p)) for p in col["predecessors"]])
     except (TypeError, ValueError) as exc:
         raise _fail(path, f"a lane segment's 'id', 'successors' or 'predecessors' is not a lane id ({exc})") from None
     return LogMap(
         path=path,
         lane_ids=lane_ids,
-        lane_types=tuple(str(s["lane_type"]) for s in segments),
-        is_intersection=np.array([bool(s["is_intersection"]) for s in segments], dtype=bool),
-        left_boundaries=tuple(lefts),
-        right_boundaries=tuple(rights),
-        centerlines=tuple(centerlines),
-        turn_directions=turn_directions(centerlines) if segments else np.zeros(0, dtype=np.int64),
-        successors=tuple(s for s, _ in links),
-        predecessors=tuple(p for _, p in links),
-        left_neighbors=np.array([_neighbor(path, s["id"], "left_neighbor_id", s["left_neighbor_id"]) for s in segments], dtype=np.int64),
-        right_neighbors=np.array([_neighbor(path, s["id"], "right_neighbor_id", s["right_neighbor_id"]) for s in segments], dtype=np.int64),
-        crossings=crossings,
+        lane_types=tuple(map(str, col["lane_type"])),
+        is_intersection=np.array(list(map(bool, col["is_intersection"])), dtype=bool),
+        left_boundaries=tuple(_split(left, left_counts)),
+        right_boundaries=tuple(_split(right, right_counts)),
+        centerline_points=line_points,
+        centerline_counts=line_counts,
+        centerlines=tuple(_split(line_points, line_counts)),
+        turn_directions=_turns(line_points, line_counts, TURN_THRESHOLD_DEG),
+        successors=successors,
+        predecessors=predecessors,
+        left_neighbors=_neighbors(path, ids, "left_neighbor_id", col["left_neighbor_id"]),
+        right_neighbors=_neighbors(path, ids, "right_neighbor_id", col["right_neighbor_id"]),
+        crossings=tuple(zip(edge_lines[0::2], edge_lines[1::2])),
     )
