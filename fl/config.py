@@ -31,7 +31,7 @@ import torch
 from fltp.model.precision import PRECISIONS
 
 from .compression import COMPRESSIONS
-from .local_update import LocalUpdateConfig
+from .local_update import EVAL_METRICS, LocalUpdateConfig
 from .privacy import PrivacyConfig
 from .schedule import SCHEDULES, epoch_learning_rates
 
@@ -70,7 +70,7 @@ FIELD_HELP: dict[str, str] = {
 }
 
 #: fields that may differ when a run is resumed (they do not change its results)
-RESUMABLE_CHANGES = frozenset({"rounds", "workers", "device", "timeout", "progress", "eval_batch_size"})
+RESUMABLE_CHANGES = frozenset({"rounds", "workers", "device", "timeout", "progress", "eval_batch_size", "eval_metrics"})
 
 
 def _nearest(key: str, valid: list[str]) -> str:
@@ -99,6 +99,7 @@ class FederatedConfig:
     eps: float = 1e-8
     eval_every: int = 1
     eval_batch_size: int = 32
+    eval_metrics: str = "target"
     seed: int = 0
     device: str = "cpu"
     workers: int = 0
@@ -150,6 +151,9 @@ class FederatedConfig:
             raise ValueError(f"[fl] lr_min must be in [0, lr = {self.lr}], got {self.lr_min}")
         if len(self.betas) != 2 or not all(0.0 <= b < 1.0 for b in self.betas):
             raise ValueError(f"[fl] betas must be two numbers in [0, 1), got {self.betas}")
+        if self.eval_metrics not in EVAL_METRICS:
+            raise ValueError(f"[fl] eval_metrics {self.eval_metrics!r} is not one of {', '.join(EVAL_METRICS)}"
+                             f"{_nearest(str(self.eval_metrics), list(EVAL_METRICS))}")
         if self.compression not in COMPRESSIONS:
             raise ValueError(f"[fl] compression {self.compression!r} is not one of {', '.join(COMPRESSIONS)}"
                              f"{_nearest(str(self.compression), list(COMPRESSIONS))}")

@@ -134,6 +134,8 @@ class ExperimentConfig:
         if self.runtime != "inprocess" and self.baseline:
             raise ValueError(f"baseline {self.baseline!r} runs on the inprocess runtime only (runtime = {self.runtime!r})")
         self.hivt_config()  # validates [model]
+        if self.data.source == "av2" and self.fl.eval_metrics != "av2":  # AV2 runs report AV2's metrics too
+            object.__setattr__(self, "fl", self.fl.with_(eval_metrics="av2"))
 
     def hivt_config(self) -> HiVTConfig:
         table = dict(self.model)

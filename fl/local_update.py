@@ -365,6 +365,19 @@ def client_values(
     )
 
 
+#: what :func:`evaluate` can record: the target-agent metrics ("target"), or those and
+#: Argoverse 2's K = 1 ones ("av2")
+EVAL_METRICS = ("target", "av2")
+#: Argoverse 2's K = 1 metrics (the most likely mode of the target agent) that ``suite="av2"``
+#: adds; the target metrics min_ade, min_fde, mr and brier_min_fde are AV2's at K = all modes
+AV2_K1_METRICS = ("k1_min_ade", "k1_min_fde", "k1_mr")
+
+
+def _k1_metrics(forecast: Mapping[str, float]) -> dict[str, float]:
+    """``ForecastMetrics``' K = 1 values under the names of :data:`AV2_K1_METRICS`."""
+    return {name: forecast.get(f"{name[3:]}_1", math.nan) for name in AV2_K1_METRICS}
+
+
 @torch.no_grad()
 def evaluate(
     model: nn.Module,
@@ -373,12 +386,16 @@ def evaluate(
     batch_size: int = 32,
     device: str = "cpu",
     precision: str = "fp32",
+    suite: str = "target",
 ) -> dict[str, float]:
     """``TargetMetrics`` (nll, au, min_ade, min_fde, mr, brier_min_fde, coverage_50/90) and
-    the mean loss over ``data``: scenes, or batches already collated. The forward pass runs
-    in ``precision``; the metrics in fp32."""
+    the mean loss over ``data``: scenes, or batches already collated; ``suite="av2"`` adds
+    :data:`AV2_K1_METRICS`. The forward pass runs in ``precision``; the metrics in fp32."""
     from fltp.model.losses import hivt_loss
-    from fltp.model.metrics import TargetMetrics
+    from fltp.model.metrics import ForecastMetrics, TargetMetrics
+
+    if suite not in EVAL_METRICS:
+        raise ValueError(f"evaluate: suite must be one of {', '.join(EVAL_METRICS)}, got {suite!r}")
 
     dev = torch.device(device)
     model.to(dev)
@@ -386,6 +403,7 @@ def evaluate(
         load_weights(model, weights)
     model.eval()
     metrics = TargetMetrics()
+    forecast = ForecastMetrics() if suite == "av2" else None
     loss_sum, n = 0.0, 0
     items = list(data)
     it = items if items and isinstance(items[0], SceneBatch) else batches(items, batch_size)  # type: ignore[arg-type]
@@ -395,8 +413,12 @@ def evaluate(
         with autocast(dev, used):
             pred = model(batch)
         metrics.update(pred, batch)
+        if forecast is not None:
+            forecast.update(pred, batch)
         loss_sum += float(hivt_loss(pred, batch).total) * batch.num_scenes
         n += batch.num_scenes
     out = metrics.compute()
+    if forecast is not None:
+        out.update(_k1_metrics(forecast.compute()))
     out["loss"] = loss_sum / n if n else math.nan
     return out

@@ -30,6 +30,7 @@ import pandas as pd  # noqa: E402
 
 from fltp.model import atomic_path, atomic_write_text  # noqa: E402
 
+from .local_update import AV2_K1_METRICS  # noqa: E402
 from .run_dir import MANIFEST_FILE, ROUNDS_FILE, read_rounds  # noqa: E402
 
 EXPERIMENT_FILE = "experiment.json"
@@ -41,6 +42,8 @@ CURVES = (
     ("val_nll", "NLL"),
 )
 TABLE_METRICS = ("nll", "min_ade", "min_fde", "mr")
+#: the Argoverse 2 metrics the table adds for runs that record them ([fl] eval_metrics = "av2")
+AV2_TABLE_METRICS = (*AV2_K1_METRICS, "brier_min_fde")
 CV_LABEL = "Constant velocity"
 #: the metrics of the paper's round-wise figures
 PAPER_PANEL = CURVES[:4]
@@ -221,13 +224,14 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
     """Validation metrics per label at the given rounds (those it has; else its last evaluated
     round), mean over seeds, beside the paper's numbers where they exist."""
     paper = paper_results()
+    shown = TABLE_METRICS + (AV2_TABLE_METRICS if records_av2([r for runs in groups.values() for r in runs]) else ())
     rows = []
     for label, runs in groups.items():
         evaluated = sorted(set.intersection(*[set(r.rounds.dropna(subset=["val_min_fde"])["round"]) for r in runs]) or {0})
         wanted = [r for r in (rounds or []) if r in evaluated] or [evaluated[-1]]
         for rnd in wanted:
             row = {"model": label, "round": int(rnd), "seeds": len(runs)}
-            for m in TABLE_METRICS:
+            for m in shown:
                 vals = [float(r.rounds.loc[r.rounds["round"] == rnd, f"val_{m}"].iloc[0]) if f"val_{m}" in r.rounds
                         else math.nan for r in runs]
                 row[m] = float(np.mean(vals))
@@ -241,9 +245,14 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
     reference = cv_reference([r for runs in groups.values() for r in runs])
     if CV_LABEL not in groups and reference:
         rows.append({"model": f"{CV_LABEL} (round-0 reference)", "round": 0, "seeds": len(groups),
-                     **{m: reference.get(m, math.nan) if m != "nll" else math.nan for m in TABLE_METRICS},
+                     **{m: reference.get(m, math.nan) if m != "nll" else math.nan for m in shown},
                      **{f"paper_{m}": math.nan for m in TABLE_METRICS}})
     return pd.DataFrame(rows)
+
+
+def records_av2(runs: Sequence[Run]) -> bool:
+    """Whether any of the runs recorded Argoverse 2's K = 1 metrics."""
+    return any(f"val_{AV2_K1_METRICS[0]}" in r.rounds for r in runs)
 
 
 def _cost(runs: Sequence[Run], rnd: int) -> dict[str, float]:
@@ -328,6 +337,10 @@ def write_report(
                   f"({', '.join(f'`{r.path.name}`' for r in group)})")
     md += ["", "## Validation metrics (target agent)\n", _markdown(table)]
     md += _against_cv(table)
+    if records_av2(runs):
+        md.append("`k1_*`: Argoverse 2's metrics at K = 1 (the most likely mode); `min_ade`, `min_fde`, `mr` and "
+                  "`brier_min_fde` are its metrics at K = 6 (all modes), of the focal track. Constant velocity has "
+                  "no most likely mode, so it has no K = 1 values.\n")
     md.append("`paper_*` columns: the paper's Argoverse v1.1 validation numbers for the same model and round, "
               "where the label is one of the paper's. `epsilon`: the client-level DP cost spent by that round "
               "(at the run's `[fl.privacy] delta`; see the manifest's `privacy` entry for the amplification rule); "

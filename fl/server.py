@@ -194,7 +194,7 @@ class FederatedServer:
         if model is not None:
             return evaluate(model, None, data, self.config.eval_batch_size, str(self.device))
         return evaluate(self.model, self.weights, data, self.config.eval_batch_size, str(self.device),
-                        precision=self.config.precision)
+                        precision=self.config.precision, suite=self.config.eval_metrics)
 
     def evaluate_reference(self) -> dict[str, float]:
         """The constant-velocity baseline on the validation set: the line a model must beat

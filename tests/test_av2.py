@@ -354,6 +354,93 @@ def test_two_round_fltp_run_on_a_city_partition(av2_root, tmp_path):
         load_config(None, ['data.source="av2"'])
 
 
+_RUN_MODEL = '[model]\npreset = "hivt64-av2"\nembed_dim = 16\nnum_heads = 2\nnum_temporal_layers = 1\nnum_global_layers = 1\n\n'
+
+
+def _caches(av2_root, tmp_path):
+    """The train and val caches and a proportional city partition of the train one."""
+    from fltp.fl.data.partition import write_partition
+
+    for split in ("train", "val"):
+        prepare(av2_root, split, tmp_path / split, workers=1, progress=False)
+    part = make_partition(cache_index(tmp_path / "train"), "city", num_clients=4, seed=0, proportional=True)
+    write_partition(tmp_path / "p.json", part)
+    return tmp_path / "p.json"
+
+
+def test_an_av2_run_records_av2_metrics_of_its_final_model(av2_root, tmp_path):
+    import pandas as pd
+    from fltp.fl.evaluate import load_model
+    from fltp.fl.experiment import load_config, run_experiment
+
+    partition = _caches(av2_root, tmp_path)
+    config = tmp_path / "run.toml"
+    config.write_text(
+        f'[data]\nsource = "av2"\npartition = "{partition}"\ncache = "{tmp_path / "train"}"\n'
+        f'validation_cache = "{tmp_path / "val"}"\n\n{_RUN_MODEL}'
+        '[fl]\nstrategy = "fltp"\nrounds = 2\nf1 = 0.5\nf2 = 1.0\nepochs = 1\nbatch_size = 4\neval_batch_size = 3\n'
+    )
+    run_experiment(load_config(config), tmp_path / "run")
+    rounds = pd.read_csv(tmp_path / "run" / "rounds.csv")
+    final = rounds[rounds["round"] == 2].iloc[0]
+
+    # the final model's predictions on the whole validation set in one batch
+    model = load_model(tmp_path / "run").eval()
+    batch = collate(list(iter_cached(tmp_path / "val")))
+    with torch.no_grad():
+        pred = model(batch)
+    direct = ForecastMetrics()
+    direct.update(pred, batch)
+    want = direct.compute()
+    for k in (1, 6):
+        prefix = "k1_" if k == 1 else ""
+        for name in ("min_ade", "min_fde", "mr"):
+            assert final[f"val_{prefix}{name}"] == pytest.approx(want[f"{name}_{k}"], rel=1e-5, abs=1e-6), (k, name)
+    assert final["val_brier_min_fde"] == pytest.approx(want["brier_min_fde_6"], rel=1e-5)
+    assert rounds["val_k1_min_fde"].notna().all() and "cv_k1_min_fde" not in rounds
+
+    summary = pd.read_csv(tmp_path / "run" / "summary.csv")
+    assert {"k1_min_ade", "k1_min_fde", "k1_mr", "brier_min_fde"} <= set(summary.columns)
+    assert summary.loc[summary["round"] == 2, "k1_min_fde"].iloc[0] == pytest.approx(final["val_k1_min_fde"])
+    assert "K = 1 (the most likely mode)" in (tmp_path / "run" / "report.md").read_text()
+
+
+def test_only_av2_runs_add_av2_metrics():
+    from fltp.fl.experiment import load_config
+    from fltp.fl.local_update import AV2_K1_METRICS, evaluate
+
+    assert load_config(None, []).fl.eval_metrics == "target"
+    assert load_config(None, ['data.source="av2"', 'data.partition="p.json"', 'data.cache="c"']).fl.eval_metrics == "av2"
+    scenes = synthetic_scenes(6, seed=4)
+    model = HiVT(HiVTConfig(embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1))
+    plain = evaluate(model, None, scenes, batch_size=4)
+    with_av2 = evaluate(model, None, scenes, batch_size=4, suite="av2")
+    assert set(with_av2) - set(plain) == set(AV2_K1_METRICS)
+    assert not any(k.startswith("k1_") for k in plain)
+    assert {k: with_av2[k] for k in plain} == plain
+    with pytest.raises(ValueError, match="eval_metrics 'av3' is not one of target, av2"):
+        load_config(None, ['fl.eval_metrics="av3"'])
+
+
+def test_an_av2_study_tables_the_k1_metrics(av2_root, tmp_path):
+    import pandas as pd
+    from fltp.fl.cli import main
+
+    for split in ("train", "val"):
+        prepare(av2_root, split, tmp_path / split, workers=1, progress=False)
+    spec = tmp_path / "study.toml"
+    spec.write_text(
+        f'[data]\nsource = "av2"\nclients = 4\ncache = "{tmp_path / "train"}"\nvalidation_cache = "{tmp_path / "val"}"\n\n'
+        f'{_RUN_MODEL}[fl]\nrounds = 1\nf1 = 0.5\nf2 = 1.0\nepochs = 1\nbatch_size = 4\n\n'
+        '[study]\nseeds = 1\nstrategies = ["fltp", "constant_velocity"]\n\n[study.factors]\npartition = ["city:proportional"]\n'
+    )
+    assert main(["--quiet", "study", str(spec), "--out", str(tmp_path / "study")]) == 0
+    summary = pd.read_csv(tmp_path / "study" / "summary.csv")
+    assert {"val_k1_min_fde", "final:val_k1_min_fde"} <= set(summary["metric"])
+    text = (tmp_path / "study" / "study.md").read_text()
+    assert "minFDE K=1" in text and "brier-minFDE" in text
+
+
 # ---------------------------------------------------------------- the av2 API, where installed
 
 

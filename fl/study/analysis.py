@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from ..local_update import AV2_K1_METRICS
 from ..run_dir import read_rounds
 from . import stats
 from .runner import Study
@@ -25,6 +26,8 @@ from .spec import RunSpec
 
 #: the per-round columns kept in runs.csv
 ROUND_METRICS = ("val_min_ade", "val_min_fde", "val_mr", "val_nll", "val_brier_min_fde", "val_loss", "train_reg", "train_loss")
+#: the per-round columns of Argoverse 2 runs kept beside them (AV2's K = 1 metrics)
+AV2_ROUND_METRICS = tuple(f"val_{m}" for m in AV2_K1_METRICS)
 #: lower is better for every metric the study compares
 DISPLACEMENT = ("val_min_ade", "val_min_fde", "val_mr")
 
@@ -64,7 +67,7 @@ def tidy_rounds(data: StudyData) -> pd.DataFrame:
     frames = []
     for _, meta in data.meta.iterrows():
         df = data.rounds[meta["run_id"]]
-        cols = [c for c in ROUND_METRICS if c in df]
+        cols = [c for c in (*ROUND_METRICS, *AV2_ROUND_METRICS) if c in df]
         long = df[["round", *cols]].melt(id_vars="round", var_name="metric", value_name="value").dropna(subset=["value"])
         for key, value in meta.items():
             long[key] = value
@@ -132,7 +135,7 @@ def quantities(data: StudyData) -> pd.DataFrame:
         df = data.rounds[meta["run_id"]]
         base = {k: meta[k] for k in data.meta.columns}
         out: dict[str, float] = {}
-        for metric in ROUND_METRICS:
+        for metric in (*ROUND_METRICS, *(m for m in AV2_ROUND_METRICS if m in df)):
             out[f"final:{metric}"] = value_at(df, metric, final)
             out[f"auc:{metric}"] = area_under(df, metric)
         for metric in DISPLACEMENT:

@@ -31,6 +31,9 @@ from .spec import StrategyEntry, slug
 ALPHA = 0.05
 PANELS = (("val_min_fde", "minFDE (m)"), ("val_min_ade", "minADE (m)"), ("train_reg", "training $L_{reg}$"), ("val_nll", "NLL"))
 TABLE = (("val_min_ade", "minADE"), ("val_min_fde", "minFDE"), ("val_mr", "MR"), ("val_nll", "NLL"))
+#: the columns added where the runs record Argoverse 2's K = 1 metrics (AV2 data)
+AV2_TABLE = (("val_k1_min_ade", "minADE K=1"), ("val_k1_min_fde", "minFDE K=1"), ("val_k1_mr", "MR K=1"),
+             ("val_brier_min_fde", "brier-minFDE"))
 
 
 def _csv(df: pd.DataFrame, path: Path) -> None:
@@ -243,6 +246,7 @@ def result_table(summary: pd.DataFrame, study: Study, round_num: int, final_roun
     fixed = summary[summary["round"] == 0].set_index(["cell", "label", "metric"])
     untrained = {e.label for e in study.spec.strategies if e.baseline == "constant_velocity"}
     cv_label = next(iter(untrained), None)
+    table = TABLE + (AV2_TABLE if summary["metric"].isin(analysis.AV2_ROUND_METRICS).any() else ())
     for cell in [c.name for c in study.spec.cells()]:
         rows = []
         for label in study.spec.labels:
@@ -257,8 +261,8 @@ def result_table(summary: pd.DataFrame, study: Study, round_num: int, final_roun
             cv = get("val_min_fde", cell, cv_label) if cv_label is not None else None
             ratio = f"{fde['mean'] / cv['mean']:.2f}x" if fde is not None and cv is not None and cv["mean"] else "–"
             n = int(fde["n"]) if fde is not None else 0
-            rows.append([label, n, *(_interval(get(q)) for q, _ in TABLE), ratio])
-        df = pd.DataFrame(rows, columns=["label", "seeds", *(name for _, name in TABLE), "minFDE / CV"])
+            rows.append([label, n, *(_interval(get(q)) for q, _ in table), ratio])
+        df = pd.DataFrame(rows, columns=["label", "seeds", *(name for _, name in table), "minFDE / CV"])
         lines += [f"**{cell}** (round {round_num}; mean [95% t-interval] over seeds)\n", _markdown(df), ""]
     return "\n".join(lines)
 
