@@ -70,6 +70,7 @@ def main(argv: list[str] | None = None) -> int:
     import torch
     from fltp.fl.data.av2 import prepare, split_folders
     from fltp.fl.data.av2_map import JSON_DECODER
+    from fltp.fl.run_dir import cpu_model
 
     torch.set_num_threads(1)
     work = Path(args.dir) if args.dir else Path(tempfile.mkdtemp(prefix="bench-av2-"))
@@ -93,6 +94,7 @@ def main(argv: list[str] | None = None) -> int:
             "tracks_per_scenario": args.tracks,
             "segments_per_scenario": args.segments,
             "scenario_mb": round(sum(f.stat().st_size for d in folders for f in d.iterdir()) / len(folders) / 2**20, 3),
+            "cpu": cpu_model(),
             "cpu_count": os.cpu_count(),
             "load_average_1min": [round(load_before, 2), round(os.getloadavg()[0], 2)],
             "threads": 1,
