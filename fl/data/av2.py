@@ -210,7 +210,8 @@ def scene_from_scenario(
     if not observed[av_index, HISTORY - 2 : HISTORY].all():
         raise Av2DataError(f"{parquet}: the AV has no row at field 'timestep' {HISTORY - 2} or {HISTORY - 1}, "
                            f"so the scene has no frame; {_FIX}")
-    scored = np.flatnonzero(np.isin(sc.categories[order], (FOCAL_TRACK, SCORED_TRACK)))
+    categories = sc.categories[order]
+    scored = np.flatnonzero((categories == FOCAL_TRACK) | (categories == SCORED_TRACK))
 
     try:
         log_map = read_log_map(map_json)
