@@ -124,6 +124,46 @@ def test_turn_direction_from_the_centerline(end, expected):
     assert turn_directions([line]).tolist() == [expected]
 
 
+def test_a_map_of_mixed_lanes_gives_each_lane_its_own_centerline(tmp_path):
+    # regular lanes, pivots on either side and repeated points in one map: the map's batched
+    # pass must give each lane what that lane alone gives (to rounding: arc lengths are summed
+    # over the map's boundaries end to end)
+    rng = np.random.default_rng(3)
+    segments = []
+    for k in range(24):
+        n, m = [(1, 4), (5, 1), (3, 3), (6, 2)][k % 4]
+        left = np.cumsum(rng.uniform(0.5, 3.0, (n, 3)), axis=0)
+        right = np.cumsum(rng.uniform(0.5, 3.0, (m, 3)), axis=0) + [0.0, -3.5, 0.0]
+        if n > 2 and k % 3 == 0:
+            left[1] = left[0]
+        segments.append(straight_segment(100 + k, 0.0, 0.0, 1.0))
+        segments[-1].left, segments[-1].right = left, right
+    tracks = [FixtureTrack("AV", np.stack([STEPS * 1.0, 0 * STEPS], 1), STEPS),
+              FixtureTrack("f", np.ones((110, 2)), STEPS, category=3)]
+    folder = write_scenario(tmp_path, "train", "mixed", tracks, segments)
+    m = read_log_map(scenario_paths(folder)[1])
+    for k, seg in enumerate(segments):
+        (alone,) = centerlines_from_boundaries([seg.left], [seg.right])
+        assert np.allclose(m.centerlines[k], alone, rtol=0.0, atol=1e-9), k
+        assert m.turn_directions[k] == turn_directions([alone])[0]
+    assert [len(c) for c in m.centerlines[:4]] == [4, 5, 10, 10]
+    assert np.array_equal(np.concatenate(m.centerlines), m.centerline_points)
+
+
+def test_the_json_fallback_reads_a_map_as_the_fast_decoder_does(tmp_path, monkeypatch):
+    from fltp.fl.data import av2_map
+
+    path = scenario_paths(_tiny(tmp_path))[1]
+    fast = read_log_map(path)
+    monkeypatch.setattr(av2_map, "_loads", json.loads)
+    plain = read_log_map(path)
+    assert np.array_equal(fast.centerline_points, plain.centerline_points)
+    assert (fast.lane_types, fast.successors) == (plain.lane_types, plain.successors)
+    path.write_text('{"lane_segments": {')
+    with pytest.raises(av2_map.Av2MapError, match="not a readable map JSON"):
+        read_log_map(path)
+
+
 # ---------------------------------------------------------------- the scene
 
 
@@ -312,6 +352,93 @@ def test_two_round_fltp_run_on_a_city_partition(av2_root, tmp_path):
     assert result.rounds == 2 and math.isfinite(result.final_metrics["min_fde"])
     with pytest.raises(ValueError, match='source = "av2" needs partition and cache'):
         load_config(None, ['data.source="av2"'])
+
+
+_RUN_MODEL = '[model]\npreset = "hivt64-av2"\nembed_dim = 16\nnum_heads = 2\nnum_temporal_layers = 1\nnum_global_layers = 1\n\n'
+
+
+def _caches(av2_root, tmp_path):
+    """The train and val caches and a proportional city partition of the train one."""
+    from fltp.fl.data.partition import write_partition
+
+    for split in ("train", "val"):
+        prepare(av2_root, split, tmp_path / split, workers=1, progress=False)
+    part = make_partition(cache_index(tmp_path / "train"), "city", num_clients=4, seed=0, proportional=True)
+    write_partition(tmp_path / "p.json", part)
+    return tmp_path / "p.json"
+
+
+def test_an_av2_run_records_av2_metrics_of_its_final_model(av2_root, tmp_path):
+    import pandas as pd
+    from fltp.fl.evaluate import load_model
+    from fltp.fl.experiment import load_config, run_experiment
+
+    partition = _caches(av2_root, tmp_path)
+    config = tmp_path / "run.toml"
+    config.write_text(
+        f'[data]\nsource = "av2"\npartition = "{partition}"\ncache = "{tmp_path / "train"}"\n'
+        f'validation_cache = "{tmp_path / "val"}"\n\n{_RUN_MODEL}'
+        '[fl]\nstrategy = "fltp"\nrounds = 2\nf1 = 0.5\nf2 = 1.0\nepochs = 1\nbatch_size = 4\neval_batch_size = 3\n'
+    )
+    run_experiment(load_config(config), tmp_path / "run")
+    rounds = pd.read_csv(tmp_path / "run" / "rounds.csv")
+    final = rounds[rounds["round"] == 2].iloc[0]
+
+    # the final model's predictions on the whole validation set in one batch
+    model = load_model(tmp_path / "run").eval()
+    batch = collate(list(iter_cached(tmp_path / "val")))
+    with torch.no_grad():
+        pred = model(batch)
+    direct = ForecastMetrics()
+    direct.update(pred, batch)
+    want = direct.compute()
+    for k in (1, 6):
+        prefix = "k1_" if k == 1 else ""
+        for name in ("min_ade", "min_fde", "mr"):
+            assert final[f"val_{prefix}{name}"] == pytest.approx(want[f"{name}_{k}"], rel=1e-5, abs=1e-6), (k, name)
+    assert final["val_brier_min_fde"] == pytest.approx(want["brier_min_fde_6"], rel=1e-5)
+    assert rounds["val_k1_min_fde"].notna().all() and "cv_k1_min_fde" not in rounds
+
+    summary = pd.read_csv(tmp_path / "run" / "summary.csv")
+    assert {"k1_min_ade", "k1_min_fde", "k1_mr", "brier_min_fde"} <= set(summary.columns)
+    assert summary.loc[summary["round"] == 2, "k1_min_fde"].iloc[0] == pytest.approx(final["val_k1_min_fde"])
+    assert "K = 1 (the most likely mode)" in (tmp_path / "run" / "report.md").read_text()
+
+
+def test_only_av2_runs_add_av2_metrics():
+    from fltp.fl.experiment import load_config
+    from fltp.fl.local_update import AV2_K1_METRICS, evaluate
+
+    assert load_config(None, []).fl.eval_metrics == "target"
+    assert load_config(None, ['data.source="av2"', 'data.partition="p.json"', 'data.cache="c"']).fl.eval_metrics == "av2"
+    scenes = synthetic_scenes(6, seed=4)
+    model = HiVT(HiVTConfig(embed_dim=16, num_heads=2, num_temporal_layers=1, num_global_layers=1))
+    plain = evaluate(model, None, scenes, batch_size=4)
+    with_av2 = evaluate(model, None, scenes, batch_size=4, suite="av2")
+    assert set(with_av2) - set(plain) == set(AV2_K1_METRICS)
+    assert not any(k.startswith("k1_") for k in plain)
+    assert {k: with_av2[k] for k in plain} == plain
+    with pytest.raises(ValueError, match="eval_metrics 'av3' is not one of target, av2"):
+        load_config(None, ['fl.eval_metrics="av3"'])
+
+
+def test_an_av2_study_tables_the_k1_metrics(av2_root, tmp_path):
+    import pandas as pd
+    from fltp.fl.cli import main
+
+    for split in ("train", "val"):
+        prepare(av2_root, split, tmp_path / split, workers=1, progress=False)
+    spec = tmp_path / "study.toml"
+    spec.write_text(
+        f'[data]\nsource = "av2"\nclients = 4\ncache = "{tmp_path / "train"}"\nvalidation_cache = "{tmp_path / "val"}"\n\n'
+        f'{_RUN_MODEL}[fl]\nrounds = 1\nf1 = 0.5\nf2 = 1.0\nepochs = 1\nbatch_size = 4\n\n'
+        '[study]\nseeds = 1\nstrategies = ["fltp", "constant_velocity"]\n\n[study.factors]\npartition = ["city:proportional"]\n'
+    )
+    assert main(["--quiet", "study", str(spec), "--out", str(tmp_path / "study")]) == 0
+    summary = pd.read_csv(tmp_path / "study" / "summary.csv")
+    assert {"val_k1_min_fde", "final:val_k1_min_fde"} <= set(summary["metric"])
+    text = (tmp_path / "study" / "study.md").read_text()
+    assert "minFDE K=1" in text and "brier-minFDE" in text
 
 
 # ---------------------------------------------------------------- the av2 API, where installed
