@@ -15,7 +15,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
-from .recipe import FAST_TRAINING, SMALL_MODEL
+from .recipe import CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
 
 log = logging.getLogger(__name__)
 
@@ -75,7 +75,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
         doc = {
             "name": label, "baseline": baseline,
             "data": data,
-            "model": dict(SMALL_MODEL),
+            "model": dict(CENTRALISED_MODEL if baseline == "centralised" else SMALL_MODEL),
             "fl": {**DEMO_FL, "rounds": rounds, **fl_table, "seed": seed, "device": device, "progress": progress},
         }
         config = config_from_dict(doc, where="demo")

@@ -10,7 +10,12 @@ Chosen by measurement (``tools/bench_learning.py``; docs/benchmarks.md has the n
   16 scenes;
 * ten times that rate on the location output layer (``output_lr_scale``): without it the
   model spends its first thousands of steps predicting too short (see
-  :func:`fltp.fl.local_update.make_optimizer`).
+  :func:`fltp.fl.local_update.make_optimizer`);
+* dropout 0.1 where a client runs E epochs over one ego's few scenes (federated and
+  local-only runs), none for the centralised baseline over the pooled data: there the model
+  underfits within minutes, and over three seeds the centralised run ended at 0.51-0.68x
+  constant velocity's minFDE without dropout against 0.72-0.80x with it, while FLTP without
+  dropout fell back from 0.68-0.72x to 0.67-0.88x (median 0.88x).
 
 Nothing here changes HiVT itself: official weights load and predict as before.
 """
@@ -23,6 +28,8 @@ from typing import Any, Final
 SMALL_MODEL: Final[dict[str, Any]] = {
     "embed_dim": 32, "num_heads": 4, "num_temporal_layers": 2, "num_global_layers": 1, "dropout": 0.1,
 }
+#: the centralised baseline's [model] fields: the small HiVT without dropout
+CENTRALISED_MODEL: Final[dict[str, Any]] = {**SMALL_MODEL, "dropout": 0.0}
 #: the [fl] fields of the recipe (rounds, f1, f2 and epochs are the caller's)
 FAST_TRAINING: Final[dict[str, Any]] = {
     "batch_size": 16, "lr": 3e-3, "lr_schedule": "cosine", "warmup_rounds": 1, "output_lr_scale": 10.0,

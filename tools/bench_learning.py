@@ -2,7 +2,8 @@
 
 A fixed recording (the shipped grid, 20 egos driving at any time, 600 s, a window every
 second; a stable fifth of the egos held out for validation) is scored by the
-constant-velocity baseline and trained on, with the recipe of ``fltp.fl.recipe``, by:
+constant-velocity baseline and trained on, with the recipe of ``fltp.fl.recipe`` (its
+``CENTRALISED_MODEL`` for the centralised run), by:
 
 * ``centralised``: every training ego's scenes pooled, a round = E epochs over the pool;
 * ``fltp``: FLTP, floor(f1 C) egos per round;
@@ -12,8 +13,10 @@ Every number is the validation set's target-agent metric of the final model. Eac
 run repeats for every seed of ``--seeds`` (the initial model, the shuffling, the dropout
 masks and FLTP's draws; the recording stays the same): a single seed moves minFDE by up to a
 third, so ``{run}_min_fde`` is the median over the seeds, with the seeds' values and range
-beside it. The runs go ``--workers`` at a time, in processes sharing the cores. Targets, on
-the medians: centralised minFDE <= 0.6 x constant velocity's, FLTP <= 0.75 x.
+beside it. The runs go ``--workers`` at a time, in processes sharing the cores; with
+``--out``, a run already finished there (same config) is read back rather than run again, so
+an interrupted bench continues. Targets, on the medians: centralised minFDE <= 0.6 x constant
+velocity's, FLTP <= 0.75 x.
 
 Usage: ``python tools/bench_learning.py --json OUT.json [--seeds 0,1,2] [--recording DIR] [--out DIR]``
 """
@@ -39,14 +42,17 @@ def data_config(recording: Path) -> dict[str, Any]:
 
 
 def train(task: dict[str, Any]) -> dict[str, Any]:
-    """One (run, seed) in a worker: the run's final validation metrics and its seconds."""
+    """One (run, seed) in a worker: the run's final validation metrics and its seconds (its
+    rounds' own seconds, which a run read back from ``--out`` keeps)."""
     from fltp.fl.experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
 
     clients, validation = sumo_recording(DataConfig(**task["config"]["data"]))
     config = config_from_dict(task["config"], where="bench_learning")
+    out = Path(task["out"])
     t = time.perf_counter()
-    result = run_experiment(config, task["out"], clients=clients, validation=validation)
-    seconds = time.perf_counter() - t
+    result = run_experiment(config, out, resume=(out / "rounds.csv").is_file(), clients=clients, validation=validation)
+    round_seconds = [r["seconds"] for r in result.history if r.get("round", 0) > 0 and r.get("seconds") == r.get("seconds")]
+    seconds = sum(round_seconds) if round_seconds else time.perf_counter() - t
     metrics = {m: result.final_metrics.get(m) for m in METRICS}
     print(f"{task['key']} seed {task['seed']}: minFDE {metrics['min_fde']:.3f} m in {seconds:.0f} s", flush=True)
     return {"key": task["key"], "seed": task["seed"], "seconds": seconds, **metrics}
@@ -108,7 +114,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import FleetConfig
-    from fltp.fl.recipe import FAST_TRAINING, SMALL_MODEL
+    from fltp.fl.recipe import CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
     from fltp.fl.run_dir import cpu_model
     from fltp.fl.study.runner import make_executor
 
@@ -123,7 +129,8 @@ def main(argv: list[str] | None = None) -> int:
         for key, (baseline, fl) in plans.items():
             for seed in seeds if key != "cv" else seeds[:1]:
                 if key in wanted:
-                    config = {"name": key, "baseline": baseline, "data": data, "model": dict(SMALL_MODEL),
+                    model = CENTRALISED_MODEL if key == "centralised" else SMALL_MODEL
+                    config = {"name": key, "baseline": baseline, "data": data, "model": dict(model),
                               "fl": {**FAST_TRAINING, "seed": seed, "progress": False, **fl, "eval_every": fl["rounds"]}}
                     tasks.append({"key": key, "seed": seed, "config": config, "out": str(out / "runs" / f"{key}_s{seed}")})
         tasks.sort(key=lambda t: t["key"] == "cv")  # the long runs first, the trivial one last
@@ -159,6 +166,7 @@ def main(argv: list[str] | None = None) -> int:
         "fl": {"rounds": args.rounds, "epochs": args.epochs, "f1": args.f1, "central_rounds": args.central_rounds,
                "central_epochs": args.central_epochs, **FAST_TRAINING},
         "model": SMALL_MODEL,
+        "centralised_model": CENTRALISED_MODEL,
         "cpu": cpu_model(),
         "cores": os.cpu_count(),
         "torch_threads_per_run": max(1, (os.cpu_count() or 1) // max(1, args.workers)),
