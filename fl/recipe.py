@@ -13,9 +13,10 @@ Chosen by measurement (``tools/bench_learning.py``; docs/benchmarks.md has the n
   :func:`fltp.fl.local_update.make_optimizer`);
 * dropout 0.1 where a client runs E epochs over one ego's few scenes (federated and
   local-only runs), none for the centralised baseline over the pooled data: there the model
-  underfits within minutes, and over three seeds the centralised run ended at 0.51-0.68x
-  constant velocity's minFDE without dropout against 0.72-0.80x with it, while FLTP without
-  dropout fell back from 0.68-0.72x to 0.67-0.88x (median 0.88x).
+  underfits within minutes: over seeds 0-2 the centralised run ended at 0.51-0.68x constant
+  velocity's minFDE without dropout (median 0.61x) against 0.56-0.81x with it, while FLTP
+  went the other way, 0.70-0.96x (median 0.73x) with dropout, 0.67-0.88x (median 0.88x)
+  without.
 
 Nothing here changes HiVT itself: official weights load and predict as before.
 """
