@@ -32,7 +32,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import signal
 import socket
 import subprocess
@@ -132,7 +131,7 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl.flower_app.data import synthetic_clients
     from fltp.fl.flower_app.models import model_factory, model_spec
     from fltp.fl.flower_app.simulation import Synthetic, simulate
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.run_dir import package_versions
     from fltp.model import atomic_write_text
 
     torch.set_num_threads(1)
@@ -195,10 +194,7 @@ def main(argv: list[str] | None = None) -> int:
             "strategy": args.strategy,
             "model": json.loads(model),
             "cpus": os.cpu_count(),
-        "cpu": cpu_model(),
-            "python": sys.version.split()[0],
-            "platform": platform.platform(),
-            "torch": torch.__version__,
+            **package_versions(),  # python, platform, cpu, torch and the other packages, git revision
         }
     atomic_write_text(Path(args.json), json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))

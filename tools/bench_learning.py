@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import statistics
 import sys
@@ -51,7 +52,7 @@ def train(task: dict[str, Any]) -> dict[str, Any]:
     out = Path(task["out"])
     t = time.perf_counter()
     result = run_experiment(config, out, resume=(out / "rounds.csv").is_file(), clients=clients, validation=validation)
-    round_seconds = [r["seconds"] for r in result.history if r.get("round", 0) > 0 and r.get("seconds") == r.get("seconds")]
+    round_seconds = [r["seconds"] for r in result.history if r.get("round", 0) > 0 and math.isfinite(r.get("seconds", math.nan))]
     seconds = sum(round_seconds) if round_seconds else time.perf_counter() - t
     metrics = {m: result.final_metrics.get(m) for m in METRICS}
     print(f"{task['key']} seed {task['seed']}: minFDE {metrics['min_fde']:.3f} m in {seconds:.0f} s", flush=True)
@@ -110,13 +111,12 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError:
         p.error(f"--seeds {args.seeds!r}: give whole numbers separated by commas, e.g. 0,1,2")
 
-    import torch
-
     from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import FleetConfig
     from fltp.fl.recipe import CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.run_dir import package_versions
     from fltp.fl.study.runner import make_executor
+    from fltp.model import atomic_write_text
 
     with tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
@@ -167,13 +167,12 @@ def main(argv: list[str] | None = None) -> int:
                "central_epochs": args.central_epochs, **FAST_TRAINING},
         "model": SMALL_MODEL,
         "centralised_model": CENTRALISED_MODEL,
-        "cpu": cpu_model(),
         "cores": os.cpu_count(),
         "torch_threads_per_run": max(1, (os.cpu_count() or 1) // max(1, args.workers)),
-        "torch": torch.__version__,
+        **package_versions(),  # python, platform, cpu, torch and the other packages, git revision
     })
     args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps(summary, indent=2) + "\n")
+    atomic_write_text(args.json, json.dumps(summary, indent=2) + "\n")
     print(json.dumps(summary, indent=2))
     return 0
 

@@ -24,8 +24,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -49,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl import read_rounds
     from fltp.fl.experiment import config_from_dict, run_experiment, synthetic_data
     from fltp.fl.privacy import RDP_ORDERS
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.run_dir import package_versions
     from fltp.fl.sampling import inclusion_bound, num_to_select
     from fltp.model import atomic_write_text
 
@@ -107,10 +105,7 @@ def main(argv: list[str] | None = None) -> int:
         "clients": args.clients,
         "clients_per_round": num_to_select(0.3, len(sizes)),
         "cpus": os.cpu_count(),
-        "cpu": cpu_model(),
-        "python": sys.version.split()[0],
-        "platform": platform.platform(),
-        "torch": torch.__version__,
+        **package_versions(),  # python, platform, cpu, torch and the other packages, git revision
     }
     atomic_write_text(Path(args.json), json.dumps(out, indent=2) + "\n")
     print(json.dumps(out, indent=2))
