@@ -9,6 +9,11 @@ The graph helpers work on flat edge lists: ``index`` is the target row of each e
 ``edge_index[1]``), and a softmax over each target's incoming edges is taken as PyG's
 ``softmax`` does (shift by the detached segment maximum, normalise with ``+ 1e-16``).
 
+A layer's key/value embedding over its edges keeps its activations for the backward pass
+while its per-edge [E, D] tensors are small (:data:`KEEP_EDGE_ELEMENTS`) and is recomputed
+there, in chunks of edges, above that: recomputing costs about a fifth of a small model's
+training step, keeping costs HiVT-64 on 32 Argoverse scenes most of its peak memory.
+
 Dropout on the CPU draws its masks from random bytes (exact drop probability, replayable from
 torch's seed) and keeps boolean masks for the backward pass; :func:`recompute` runs a block
 whose activations are cheaper to redo than to keep.
@@ -226,6 +231,39 @@ def _attention_backward(
 
 KeyValueFn = Callable[..., tuple[Tensor, Tensor]]
 
+#: the most elements (8 MB in fp32) a layer's per-edge [E, D] tensors may hold for its key/value
+#: embedding to keep its activations for the backward pass; larger layers recompute them.
+#: Measured (1 thread): the recipe's 32-wide HiVT on 16 SUMO scenes (~18k lane-agent edges)
+#: trains 1.25x faster keeping them; HiVT-64 on 32 generated Argoverse-like scenes (~77k
+#: lane-agent edges) 1.07x faster but at 1.8x the peak memory.
+KEEP_EDGE_ELEMENTS = 1 << 21
+
+
+def keeps_edge_activations(num_edges: int, dim: int) -> bool:
+    """Whether a layer with ``num_edges`` edges of width ``dim`` keeps its key/value embedding's
+    activations (True) or recomputes them in the backward pass (False)."""
+    return num_edges * dim <= KEEP_EDGE_ELEMENTS
+
+
+class _EdgeAttention(torch.autograd.Function):
+    """Edge attention over given keys and values with the hand-written backward pass of
+    :func:`_attention_backward` (keeps the attention weights and the dropout mask)."""
+
+    @staticmethod
+    def forward(  # type: ignore[override]
+        ctx, query: Tensor, key: Tensor, value: Tensor, index: Tensor, num_heads: int, p_drop: float
+    ) -> Tensor:
+        out, alpha, keep = _attention_forward(query, key, value, index, num_heads, p_drop)
+        ctx.save_for_backward(query, key, value, index, alpha, keep)
+        ctx.num_heads, ctx.p_drop = num_heads, p_drop
+        return out
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
+        query, key, value, index, alpha, keep = ctx.saved_tensors
+        grads = _attention_backward(grad, query, key, value, index, alpha, keep, ctx.num_heads, ctx.p_drop)
+        return (*grads, None, None, None)
+
 
 class _EmbeddedEdgeAttention(torch.autograd.Function):
     """Edge attention over keys and values made per edge by ``embed``, which the backward pass
@@ -274,18 +312,23 @@ def embedded_edge_attention(
     num_heads: int,
     p_drop: float,
     training: bool,
+    keep: bool | None = None,
 ) -> Tensor:
     """HiVT's graph attention over edges whose keys and values are ``embed(*inputs)``: per-head
     dot products of each target's query with its edges' keys, a softmax over the target's
     edges, dropout on the weights, and the weighted sum of the edges' values.
 
     query [R, D] per target row, keys/values [E, D], index [E] target rows -> [R, D]; targets
-    without edges get zeros. Under autograd the embedding is recomputed in the backward pass
-    rather than kept; ``params`` are the parameters ``embed`` uses."""
+    without edges get zeros. Under autograd the embedding keeps its activations if ``keep``
+    (default: :func:`keeps_edge_activations` of these edges) and is otherwise recomputed in
+    the backward pass; ``params`` are the parameters ``embed`` uses."""
     p = p_drop if training else 0.0
     if not torch.is_grad_enabled():
         key, value = embed(*inputs)
         return _attention_forward(query, key, value, index, num_heads, p)[0]
+    if keep if keep is not None else keeps_edge_activations(index.numel(), query.shape[-1]):
+        key, value = embed(*inputs)
+        return _EdgeAttention.apply(query, key, value, index, num_heads, p)
     return _EmbeddedEdgeAttention.apply(embed, num_heads, p, len(inputs), query, index, *inputs, *params)
 
 
@@ -322,13 +365,17 @@ class GatedAttentionBlock(nn.Module):
 
 
 def chunked_attention(
-    counts: Sequence[int], limit: int, attend: Callable[[int, int, int, int], Tensor], empty: Tensor
+    counts: Sequence[int], limit: int, dim: int, attend: Callable[[int, int, int, int, bool], Tensor], empty: Tensor
 ) -> Tensor:
-    """Attention over groups of edges in runs of about ``limit`` edges:
-    ``attend(first group, end group, first edge, end edge)`` gives the rows of one run's
-    groups; the runs' rows are concatenated (``empty`` when there are no groups)."""
+    """Attention over groups of edges of width ``dim``: all at once, keeping activations, when
+    :func:`keeps_edge_activations` allows it, else in runs of about ``limit`` edges that
+    recompute theirs. ``attend(first group, end group, first edge, end edge, keep)`` gives the
+    rows of one run's groups; the runs' rows are concatenated (``empty`` when there are no
+    groups)."""
     bounds = [0] + torch.tensor(list(counts), dtype=torch.int64).cumsum(0).tolist()
-    parts = [attend(g0, g1, bounds[g0], bounds[g1]) for g0, g1 in group_chunks(counts, limit)]
+    if counts and torch.is_grad_enabled() and keeps_edge_activations(bounds[-1], dim):
+        return attend(0, len(counts), 0, bounds[-1], True)
+    parts = [attend(g0, g1, bounds[g0], bounds[g1], False) for g0, g1 in group_chunks(counts, limit)]
     return torch.cat(parts) if parts else empty
 
 

@@ -147,10 +147,10 @@ class AAEncoder(GatedAttentionBlock):
         counts = torch.bincount(dst // n, minlength=t_steps).tolist()
         params = [*self.nbr_embed.parameters(), *self.lin_k.parameters(), *self.lin_v.parameters()]
         aggr = chunked_attention(
-            counts, self.edge_chunk_size,
-            lambda t0, t1, e0, e1: embedded_edge_attention(
+            counts, self.edge_chunk_size, self.embed_dim,
+            lambda t0, t1, e0, e1, keep: embedded_edge_attention(
                 self._keys_values, params, (x_src[e0:e1], rel[e0:e1]), query[t0 * n : t1 * n],
-                dst[e0:e1] - t0 * n, self.num_heads, self.attn_drop.p, self.training,
+                dst[e0:e1] - t0 * n, self.num_heads, self.attn_drop.p, self.training, keep,
             ),
             torch.zeros_like(query),
         )
@@ -211,10 +211,10 @@ class ALEncoder(GatedAttentionBlock):
         counts = torch.bincount(agent, minlength=n).tolist()
         params = [*self.lane_embed.parameters(), *self.lin_k.parameters(), *self.lin_v.parameters()]
         aggr = chunked_attention(
-            counts, self.edge_chunk_size,
-            lambda a0, a1, e0, e1: embedded_edge_attention(
+            counts, self.edge_chunk_size, self.embed_dim,
+            lambda a0, a1, e0, e1, keep: embedded_edge_attention(
                 self._keys_values, params, (vectors[e0:e1], rel[e0:e1], lane[e0:e1], categorical), query[a0:a1],
-                agent[e0:e1] - a0, self.num_heads, self.attn_drop.p, self.training,
+                agent[e0:e1] - a0, self.num_heads, self.attn_drop.p, self.training, keep,
             ),
             torch.zeros_like(query),
         )

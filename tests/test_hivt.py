@@ -57,6 +57,31 @@ def test_matches_official_gradients() -> None:
         assert err <= 2e-3 * want.abs().max().item() + 1e-4, f"gradient of {key}: max error {err:.3g}"
 
 
+def test_recomputed_and_kept_activations_give_the_same_gradients(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The whole model's gradients do not depend on whether its edge layers keep their
+    activations or recompute them in chunks (the path big batches take)."""
+    from fltp.model import embedding, local_encoder
+
+    model, record = _golden("small")  # in eval mode: no dropout, whose masks depend on the chunks
+    batch = collate([Scene(**s) for s in record["scenes"]])
+    assert embedding.keeps_edge_activations(batch.lane_actor_index.shape[1], model.config.embed_dim)
+
+    def grads() -> dict[str, torch.Tensor]:
+        model.zero_grad()
+        torch.manual_seed(3)
+        pred = model(batch)
+        (pred.loc.square().mean() + pred.scale.mean() + pred.pi.square().mean()).backward()
+        return {k: p.grad.clone() for k, p in model.named_parameters()}
+
+    kept = grads()
+    monkeypatch.setattr(embedding, "KEEP_EDGE_ELEMENTS", 0)
+    for encoder in (local_encoder.AAEncoder, local_encoder.ALEncoder):
+        monkeypatch.setattr(encoder, "edge_chunk_size", 7)  # several chunks per layer
+    recomputed = grads()
+    for key, want in kept.items():
+        assert torch.allclose(recomputed[key], want, atol=1e-6, rtol=1e-5), key
+
+
 def test_shapes_and_positive_scales(scenes: list[Scene]) -> None:
     torch.manual_seed(0)
     cfg = HiVTConfig(embed_dim=16, num_heads=4, num_temporal_layers=1, num_global_layers=1, num_modes=4)
@@ -327,7 +352,9 @@ def _reference_edge_attention(q, k, v, index, heads: int, p: float):
     return torch.zeros_like(q).index_add(0, index, msg)
 
 
-def test_edge_attention_gradients() -> None:
+@pytest.mark.parametrize("keep", [True, False])
+def test_edge_attention_gradients(keep: bool) -> None:
+    """Both backward paths (activations kept, or recomputed) have the plain composition's gradients."""
     from fltp.model.embedding import embedded_edge_attention
 
     def identity(k_: torch.Tensor, v_: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
@@ -337,7 +364,7 @@ def test_edge_attention_gradients() -> None:
     q = torch.randn(6, 8, dtype=torch.float64, requires_grad=True)
     k, v = (torch.randn(30, 8, dtype=torch.float64, requires_grad=True) for _ in range(2))
     index = torch.randint(0, 5, (30,))  # row 5 gets no edges
-    attend = lambda a, b, c, p: embedded_edge_attention(identity, [], (b, c), a, index, 2, p, True)  # noqa: E731
+    attend = lambda a, b, c, p: embedded_edge_attention(identity, [], (b, c), a, index, 2, p, True, keep)  # noqa: E731
     assert torch.autograd.gradcheck(lambda a, b, c: attend(a, b, c, 0.0), (q, k, v))
 
     g = torch.randn(6, 8, dtype=torch.float64)
@@ -352,9 +379,10 @@ def test_edge_attention_gradients() -> None:
         assert torch.allclose(a, b)
 
 
-def test_embedded_edge_attention_matches_autograd() -> None:
-    """Recomputing the edge embedding in the backward pass gives the gradients of keeping it,
-    dropout on the weights included (same masks from the same seed)."""
+@pytest.mark.parametrize("keep", [True, False])
+def test_embedded_edge_attention_matches_autograd(keep: bool) -> None:
+    """Keeping or recomputing the edge embedding in the backward pass gives the gradients of
+    plain autograd, dropout on the weights included (same masks from the same seed)."""
     from fltp.model.embedding import embedded_edge_attention
 
     torch.manual_seed(0)
@@ -372,7 +400,7 @@ def test_embedded_edge_attention_matches_autograd() -> None:
 
     wrt = (q, table, lin.weight, lin.bias)
     torch.manual_seed(9)
-    out = embedded_edge_attention(embed, list(lin.parameters()), (x, lane, table), q, index, 4, 0.3, True)
+    out = embedded_edge_attention(embed, list(lin.parameters()), (x, lane, table), q, index, 4, 0.3, True, keep)
     grads = torch.autograd.grad(out, wrt, g)
     torch.manual_seed(9)
     ref = _reference_edge_attention(q, *embed(x, lane, table), index, 4, 0.3)
