@@ -11,7 +11,10 @@ predicted modes, the fleet's data).
 from __future__ import annotations
 
 import argparse
+import functools
+import json
 import logging
+import os
 from pathlib import Path
 from typing import Any
 
@@ -50,16 +53,48 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 6)")
     p.add_argument("--seed", type=int, default=DEMO_DEFAULTS["seed"])
     p.add_argument("--device", default="cpu")
+    p.add_argument("--workers", type=int, default=None,
+                   help="runs trained at once, each with cores / workers torch threads (default: 2 on a CPU "
+                        "with 2 or more cores, else 1)")
     p.set_defaults(func=_demo)
 
 
+def default_workers(device: str = "cpu") -> int:
+    """Two runs at once on a CPU with at least two cores: a small HiVT gains less from a
+    second torch thread than from a second run in its own process; one on a GPU."""
+    return 2 if device == "cpu" and (os.cpu_count() or 1) >= 2 else 1
+
+
+@functools.lru_cache(maxsize=1)
+def _recording(data_json: str) -> tuple[list, list]:
+    """The recording's (clients, validation scenes), read once per process."""
+    from .experiment import DataConfig, sumo_recording
+
+    return sumo_recording(DataConfig(**json.loads(data_json)))
+
+
+def _train(task: dict[str, Any]) -> dict[str, Any]:
+    """Run or resume one demo run (a worker's entry point)."""
+    from .experiment import config_from_dict, run_experiment
+
+    clients, validation = _recording(task["data"])
+    config = config_from_dict(task["doc"], where="demo")
+    run_experiment(config, Path(task["run_dir"]), resume=task["resume"], clients=clients, validation=validation)
+    return {"name": task["doc"]["name"]}
+
+
 def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: float = 300.0, rounds: int = 6,
-             seed: int = 0, device: str = "cpu", stride: float = 1.0, progress: bool = True) -> Path:
-    """Record, train every strategy, report; returns the report's path. Resumable: a
-    finished recording or run is kept and skipped when run again."""
-    from .experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
+             seed: int = 0, device: str = "cpu", stride: float = 1.0, progress: bool = True,
+             workers: int | None = None) -> Path:
+    """Record, train every strategy (``workers`` runs at once, :func:`default_workers` if
+    None), report; returns the report's path. Resumable: a finished recording or run is kept
+    and skipped when run again."""
+    from tqdm.auto import tqdm
+
+    from .experiment import config_from_dict, run_experiment
     from .run_dir import is_run_dir
     from .report import write_report
+    from .study.runner import make_executor
 
     out = Path(out)
     from fltp.cosim.fleet import record_fleet
@@ -68,22 +103,31 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
     recording = record_fleet(out / "recording", FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride),
                              duration, progress=progress)
     data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
-    clients, validation = sumo_recording(DataConfig(**data))  # read once, shared by every run
-    run_dirs = []
+    data_json = json.dumps(data, sort_keys=True)
+    clients, validation = _recording(data_json)  # read once per process, shared by its runs
+    workers = default_workers(device) if workers is None else max(1, workers)
+    run_dirs, tasks = [], []
     for label, fl_table, baseline in DEMO_RUNS:
         run_dir = out / "runs" / label.lower().replace(" ", "-").replace("/", "")
         doc = {
             "name": label, "baseline": baseline,
             "data": data,
             "model": dict(CENTRALISED_MODEL if baseline == "centralised" else SMALL_MODEL),
-            "fl": {**DEMO_FL, "rounds": rounds, **fl_table, "seed": seed, "device": device, "progress": progress},
+            "fl": {**DEMO_FL, "rounds": rounds, **fl_table, "seed": seed, "device": device,
+                   "progress": progress and workers == 1},  # one bar per run only when they run in turn
         }
-        config = config_from_dict(doc, where="demo")
         done = is_run_dir(run_dir)
         run_dirs.append(run_dir)
-        if done and baseline == "constant_velocity":
-            continue  # nothing trained: its one row is final
-        run_experiment(config, run_dir, resume=done, clients=clients, validation=validation)
+        if baseline == "constant_velocity":
+            if not done:  # nothing trained: one evaluation, here
+                run_experiment(config_from_dict(doc, where="demo"), run_dir, clients=clients, validation=validation)
+            continue
+        tasks.append({"doc": doc, "data": data_json, "run_dir": str(run_dir), "resume": done})
+    executor = make_executor("local", max(1, min(workers, len(tasks))))
+    with tqdm(total=len(tasks), desc="demo runs", unit="run", disable=not progress or workers == 1) as bar:
+        for result in executor.map(_train, tasks):
+            bar.update()
+            bar.set_postfix_str(result["name"])
     fltp_run = run_dirs[[label for label, _, _ in DEMO_RUNS].index("FLTP")]
     extra = _scene_section(out, fltp_run, recording, validation, device)
     return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds",
@@ -125,6 +169,6 @@ def _demo(args: argparse.Namespace) -> int:
 
     resolve_device(args.device)
     path = run_demo(args.out, args.scenario, args.egos, args.duration, args.rounds, args.seed, args.device,
-                    progress=not getattr(args, "quiet", False))
+                    progress=not getattr(args, "quiet", False), workers=args.workers)
     print(f"demo report: {path}")
     return 0
