@@ -26,6 +26,8 @@ sys.path.insert(0, str(REPO / "tests"))
 
 from argoverse_fixtures import grid_lanes, scene_rows, write_csv, write_map
 
+from results import publish
+
 SPACING = 100.0  # m between roads: with a 30 m spread of the tracks, about as many lane
 # vectors per scene as Argoverse has (150-600 in most scenes)
 
@@ -129,10 +131,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if not args.dir:
             shutil.rmtree(work, ignore_errors=True)
-    print(json.dumps(result, indent=2))
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+    publish(result, args.json)
     return 0
 
 

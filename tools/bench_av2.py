@@ -15,7 +15,6 @@ on an idle machine. ``json_decoder`` says whether orjson (the ``av2`` extra) dec
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import shutil
 import sys
@@ -27,6 +26,8 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 
 from av2_fixtures import CITIES, make_dataset
+
+from results import publish
 
 
 def stage_times(folders: list[Path]) -> dict[str, float]:
@@ -111,10 +112,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if not args.dir:
             shutil.rmtree(work, ignore_errors=True)
-    print(json.dumps(result, indent=2))
-    if args.json:
-        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+    publish(result, args.json)
     return 0
 
 

@@ -23,17 +23,17 @@ fleet as the FL loop uses it, extracting in ``--workers`` processes. Usage::
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import statistics
 import sys
 import tempfile
 import time
 from concurrent.futures import Future
-from pathlib import Path
 
 import numpy as np
 import torch
+
+from results import publish
 
 PREROLL_STEPS = 60  # after loading the state, so egos have full windows when timing starts
 
@@ -291,9 +291,7 @@ def main(argv: list[str] | None = None) -> int:
             "CPU time); full = the fleet as the FL loop runs it, extracting in worker processes"
         ),
     }
-    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps(result, indent=2))
+    publish(result, args.json)
     return 0
 
 

@@ -14,7 +14,6 @@ Usage: ``python tools/bench_fl.py --json OUT.json [--clients 100 --rounds 4 ...]
 from __future__ import annotations
 
 import argparse
-import json
 import resource
 import sys
 import tempfile
@@ -23,6 +22,8 @@ from functools import partial
 from pathlib import Path
 
 import torch
+
+from results import publish
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -95,9 +96,7 @@ def main(argv: list[str] | None = None) -> int:
         "device": "cpu",
         "torch": torch.__version__,
     }
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    args.json.write_text(json.dumps(out, indent=2) + "\n")
-    print(json.dumps(out, indent=2))
+    publish(out, args.json)
     return 0
 
 

@@ -40,6 +40,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from results import publish
+
 APP = Path(__file__).resolve().parents[1] / "examples" / "flower"
 
 
@@ -132,7 +134,6 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl.flower_app.models import model_factory, model_spec
     from fltp.fl.flower_app.simulation import Synthetic, simulate
     from fltp.fl.run_dir import package_versions
-    from fltp.model import atomic_write_text
 
     torch.set_num_threads(1)
     cfg = FederatedConfig(
@@ -196,8 +197,7 @@ def main(argv: list[str] | None = None) -> int:
             "cpus": os.cpu_count(),
             **package_versions(),  # python, platform, cpu, torch and the other packages, git revision
         }
-    atomic_write_text(Path(args.json), json.dumps(out, indent=2) + "\n")
-    print(json.dumps(out, indent=2))
+    publish(out, args.json)
     return 0
 
 

@@ -24,7 +24,6 @@ Usage: ``python tools/bench_learning.py --json OUT.json [--seeds 0,1,2] [--recor
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import statistics
@@ -33,6 +32,8 @@ import tempfile
 import time
 from pathlib import Path
 from typing import Any
+
+from results import publish
 
 METRICS = ("min_ade", "min_fde", "mr", "brier_min_fde")
 TARGETS = {"centralised": 0.6, "fltp": 0.75}
@@ -116,7 +117,6 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl.recipe import CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
     from fltp.fl.run_dir import package_versions
     from fltp.fl.study.runner import make_executor
-    from fltp.model import atomic_write_text
 
     with tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
@@ -171,9 +171,7 @@ def main(argv: list[str] | None = None) -> int:
         "torch_threads_per_run": max(1, (os.cpu_count() or 1) // max(1, args.workers)),
         **package_versions(),  # python, platform, cpu, torch and the other packages, git revision
     })
-    args.json.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(args.json, json.dumps(summary, indent=2) + "\n")
-    print(json.dumps(summary, indent=2))
+    publish(summary, args.json)
     return 0
 
 

@@ -35,6 +35,8 @@ from typing import Any
 
 import torch
 
+from results import publish
+
 TOOLS = Path(__file__).resolve().parent
 
 
@@ -240,11 +242,7 @@ def main(argv: list[str] | None = None) -> int:
             result["official"]["plain_process"] = {
                 m: round(plain[m], 2) for m in ("train_scenes_per_s", "infer_scenes_per_s", "peak_rss_mb")
             }
-    text = json.dumps(result, indent=2)
-    print(text)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(text + "\n")
+    publish(result, args.json)
     return 0
 
 

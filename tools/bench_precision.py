@@ -11,13 +11,14 @@ each precision, then the validation minFDE of both.
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import sys
 import time
 from pathlib import Path
 
 import torch
+
+from results import publish
 
 
 def train(precision: str, args: argparse.Namespace) -> dict:
@@ -76,11 +77,7 @@ def main(argv: list[str] | None = None) -> int:
         "min_fde_ratio": bf16["val_min_fde"] / fp32["val_min_fde"],
         "speedup": fp32["step_s"] / bf16["step_s"],
     }
-    text = json.dumps(result, indent=1)
-    print(text)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(text + "\n")
+    publish(result, args.json, indent=1)
     return 0
 
 

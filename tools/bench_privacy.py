@@ -22,11 +22,12 @@ Needs the ``privacy`` extra.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import tempfile
 import time
 from pathlib import Path
+
+from results import publish
 
 CODES = {"fp16": {"compression": "fp16"}, "int8": {"compression": "int8"},
          "topk": {"compression": "topk", "topk_fraction": 0.01}}
@@ -49,7 +50,6 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.fl.privacy import RDP_ORDERS
     from fltp.fl.run_dir import package_versions
     from fltp.fl.sampling import inclusion_bound, num_to_select
-    from fltp.model import atomic_write_text
 
     torch.set_num_threads(1)
     fl = {"strategy": "fltp", "rounds": args.rounds, "f1": 0.3, "epochs": 1, "batch_size": 8,
@@ -107,8 +107,7 @@ def main(argv: list[str] | None = None) -> int:
         "cpus": os.cpu_count(),
         **package_versions(),  # python, platform, cpu, torch and the other packages, git revision
     }
-    atomic_write_text(Path(args.json), json.dumps(out, indent=2) + "\n")
-    print(json.dumps(out, indent=2))
+    publish(out, args.json)
     return 0
 
 

@@ -18,6 +18,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from results import publish
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -52,11 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         "overhead_ratio": one["wall_s"] / one["runs_s"],
         "quick_study_minutes_workers_2": two["wall_s"] / 60,
     }
-    text = json.dumps(result, indent=1)
-    print(text)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(text + "\n")
+    publish(result, args.json, indent=1)
     return 0
 
 

@@ -18,7 +18,6 @@ A benchmark tool, not a test: a few minutes on two cores.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import random
 import shutil
@@ -30,6 +29,8 @@ import time
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
+
+from results import publish
 
 FAULT_KINDS = ("raise", "nan", "shape", "keys")
 
@@ -180,11 +181,7 @@ def main() -> int:
     finally:
         if not args.dir:
             shutil.rmtree(work, ignore_errors=True)
-    text = json.dumps(result, indent=1)
-    print(text)
-    if args.json_out:
-        Path(args.json_out).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.json_out).write_text(text + "\n")
+    publish(result, args.json_out, indent=1)
     ok = result["final_weights_equal_uninterrupted"] and not result["rows_duplicated"] and not result["rows_missing"]
     return 0 if ok else 1
 
