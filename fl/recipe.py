@@ -13,10 +13,11 @@ Chosen by measurement (``tools/bench_learning.py``; docs/benchmarks.md has the n
   :func:`fltp.fl.local_update.make_optimizer`);
 * dropout 0.1 where a client runs E epochs over one ego's few scenes (federated and
   local-only runs), none for the centralised baseline over the pooled data: there the model
-  underfits within minutes: over seeds 0-2 the centralised run ended at 0.51-0.68x constant
-  velocity's minFDE without dropout (median 0.61x) against 0.56-0.81x with it, while FLTP
-  went the other way, 0.70-0.96x (median 0.73x) with dropout, 0.67-0.88x (median 0.88x)
-  without.
+  underfits within minutes: over seeds 0-2 the centralised run of 6 epochs ended at
+  0.51-0.68x constant velocity's minFDE without dropout (median 0.61x) against 0.56-0.81x
+  with it, while FLTP went the other way, 0.70-0.96x (median 0.73x) with dropout,
+  0.67-0.88x (median 0.88x) without; 8 epochs without dropout (what the faster training
+  step buys in the same minutes) ended at 0.46-0.50x.
 
 Nothing here changes HiVT itself: official weights load and predict as before.
 """

@@ -93,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--stride", type=float, default=1.0)
     p.add_argument("--record-seed", type=int, default=0, help="the recording's seed")
     p.add_argument("--seeds", default="0", help="comma-separated training seeds; medians over them are reported")
-    p.add_argument("--central-rounds", type=int, default=6, help="centralised rounds (E epochs over the pool each)")
+    p.add_argument("--central-rounds", type=int, default=8, help="centralised rounds (E epochs over the pool each)")
     p.add_argument("--central-epochs", type=int, default=1)
     p.add_argument("--rounds", type=int, default=60, help="FLTP and local-only rounds")
     p.add_argument("--epochs", type=int, default=4, help="FLTP and local-only local epochs E")
@@ -157,6 +157,8 @@ def main(argv: list[str] | None = None) -> int:
         "workers": args.workers,
         "record_seconds": record_seconds,
         "train_wall_seconds": train_wall,
+        # the budget of one seed's bench: its share of the runs' wall time, plus the recording
+        "seconds_per_seed": record_seconds + train_wall / len(seeds),
         "total_seconds": time.perf_counter() - t0,
         "training_egos": training_egos,
         "training_scenes": training_scenes,
