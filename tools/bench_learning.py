@@ -98,7 +98,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--rounds", type=int, default=60, help="FLTP and local-only rounds")
     p.add_argument("--epochs", type=int, default=4, help="FLTP and local-only local epochs E")
     p.add_argument("--f1", type=float, default=0.025, help="FLTP's client fraction (0.025: 2 of 80 egos per round)")
-    p.add_argument("--workers", type=int, default=2, help="runs at once, each with cores / workers torch threads")
+    p.add_argument("--workers", type=int, default=3,
+                   help="runs at once, each with max(1, cores // workers) torch threads (default 3: a seed's three "
+                        "trained runs share the cores, which one thread each cannot split evenly over two)")
     p.add_argument("--runs", default="cv,centralised,fltp,local_only",
                    help="comma-separated subset of cv,centralised,fltp,local_only (cv is always scored)")
     args = p.parse_args(argv)
