@@ -22,7 +22,7 @@ from .recipe import CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
 
 log = logging.getLogger(__name__)
 
-#: sized to finish in about 6 minutes on 2 CPU cores after set-up, two runs at a time (README)
+#: sized to finish in 4.5 to 6 minutes on 2 CPU cores after set-up, two runs at a time (README)
 DEMO_DEFAULTS: dict[str, Any] = {
     "scenario": "grid", "egos": 20, "duration": 300.0, "stride": 1.0, "rounds": 6, "seed": 0,
 }
