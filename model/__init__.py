@@ -7,7 +7,7 @@ from .hivt import HiVT, HiVTConfig
 from .losses import LossTerms, hivt_loss
 from .metrics import ForecastMetrics, TargetMetrics, TargetValues, target_values
 from .outputs import Prediction
-from .preprocess import Lane, scene_from_world
+from .preprocess import Lane, Lanes, scene_from_world
 from .scene import (
     FUTURE_STEPS,
     HISTORY_STEPS,
@@ -26,7 +26,7 @@ from .synthetic import synthetic_scene, synthetic_scenes
 
 __all__ = [
     "FUTURE_STEPS", "HISTORY_STEPS", "LOCAL_RADIUS", "TOTAL_STEPS", "TURN_LEFT", "TURN_NONE", "TURN_RIGHT",
-    "CheckpointError", "ConstantVelocity", "FltpError", "HiVT", "HiVTConfig", "Lane", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_torch_save", "atomic_write_bytes", "atomic_write_text", "collate",
+    "CheckpointError", "ConstantVelocity", "FltpError", "HiVT", "HiVTConfig", "Lane", "Lanes", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_torch_save", "atomic_write_bytes", "atomic_write_text", "collate",
     "load_batch", "load_scenes", "save_scenes", "scene_from_world", "synthetic_scene", "synthetic_scenes",
     "ForecastMetrics", "TargetMetrics", "TargetValues", "hivt_loss", "import_hivt_checkpoint", "load_model", "save_model",
     "constant_velocity_prediction", "target_values",

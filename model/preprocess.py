@@ -30,6 +30,55 @@ class Lane:
     traffic_control: bool = False
 
 
+@dataclass(frozen=True, eq=False)
+class Lanes:
+    """Many lanes laid end to end: the columnar form of a list of :class:`Lane`, for producers
+    whose maps are arrays already (no Python object per lane on the hot path)."""
+
+    points: np.ndarray  # [S, 2] world centerline points, lane after lane
+    counts: np.ndarray  # [K] int64 points of each lane, >= 2
+    is_intersection: np.ndarray  # [K] bool
+    turn_direction: np.ndarray  # [K] int64: TURN_NONE, TURN_LEFT, TURN_RIGHT
+    traffic_control: np.ndarray  # [K] bool
+
+    def __len__(self) -> int:
+        return int(self.counts.shape[0])
+
+    @classmethod
+    def of(cls, scene_id: str, lanes: Sequence[Lane]) -> Lanes:
+        """The lanes of a list, each checked (``scene_id`` names the scene in errors)."""
+        parts = []
+        for i, lane in enumerate(lanes):
+            line = np.asarray(lane.centerline)
+            if line.ndim != 2 or line.shape[0] < 2 or line.shape[1] < 2:
+                raise SceneError(f"scene {scene_id!r}: lane {i}: field 'centerline' must have shape [P >= 2, 2], got {line.shape}")
+            parts.append(line[:, :2])
+        return cls(
+            np.concatenate(parts) if parts else np.zeros((0, 2)),
+            np.array([len(p) for p in parts], dtype=np.int64),
+            np.array([bool(lane.is_intersection) for lane in lanes], dtype=bool),
+            np.array([int(lane.turn_direction) for lane in lanes], dtype=np.int64),
+            np.array([bool(lane.traffic_control) for lane in lanes], dtype=bool),
+        )
+
+    def check(self, scene_id: str) -> None:
+        """Raise :class:`SceneError` naming the first lane that is not a lane."""
+        k = len(self)
+        if self.points.ndim != 2 or self.points.shape[1] != 2 or self.points.shape[0] != int(self.counts.sum()):
+            raise SceneError(f"scene {scene_id!r}: field 'lanes.points' must have shape [sum of counts, 2], "
+                             f"got {self.points.shape} for counts summing to {int(self.counts.sum())}")
+        for name in ("is_intersection", "turn_direction", "traffic_control"):
+            if getattr(self, name).shape != (k,):
+                raise SceneError(f"scene {scene_id!r}: field 'lanes.{name}' must have shape [{k}]")
+        short = np.flatnonzero(self.counts < 2)
+        if short.size:
+            raise SceneError(f"scene {scene_id!r}: lane {short[0]}: field 'centerline' must have shape [P >= 2, 2], "
+                             f"got ({self.counts[short[0]]}, 2)")
+        bad = np.flatnonzero((self.turn_direction < TURN_NONE) | (self.turn_direction > TURN_RIGHT))
+        if bad.size:
+            raise SceneError(f"scene {scene_id!r}: lane {bad[0]}: field 'turn_direction' must be 0, 1 or 2")
+
+
 def scene_from_world(
     scene_id: str,
     source: str,
@@ -37,7 +86,7 @@ def scene_from_world(
     observed: np.ndarray,
     av_index: int,
     agent_index: int,
-    lanes: Sequence[Lane],
+    lanes: Sequence[Lane] | Lanes,
     radius: float = LOCAL_RADIUS,
     timestamp: float = 0.0,
     meta: Mapping[str, str] | None = None,
@@ -52,7 +101,8 @@ def scene_from_world(
         values at unobserved steps are ignored. T is 50 for v1.1 and SUMO, 110 for AV2.
     observed : [N, T] bool, True where the agent was seen. Every agent must be seen at some
         observed step (producers drop the others, as HiVT does); the AV at steps H - 2 and H - 1.
-    lanes : the lanes selected around the agents (the producer's lane query).
+    lanes : the lanes selected around the agents (the producer's lane query), as a list or
+        laid end to end (:class:`Lanes`).
     headings : [N] world heading (rad) of each agent at its last observed history step, NaN
         where unknown, from a producer that knows them (a simulator). Where given, it sets the
         AV's frame and the agent's ``rotate_angles`` instead of the last-two-steps
@@ -114,7 +164,9 @@ def scene_from_world(
     bos_mask[:, 0] = ~padding_mask[:, 0]
     bos_mask[:, 1:] = padding_mask[:, : h - 1] & ~padding_mask[:, 1:h]
 
-    lane_positions, lane_vectors, flags = _lane_vectors(scene_id, lanes, origin, rotate_mat)
+    lanes = lanes if isinstance(lanes, Lanes) else Lanes.of(scene_id, lanes)
+    lanes.check(scene_id)
+    lane_positions, lane_vectors, flags = _lane_vectors(lanes, origin, rotate_mat)
     present = torch.nonzero(obs[:, h - 1]).squeeze(1)
     if lane_positions.shape[0] and present.numel():
         dist = torch.linalg.vector_norm(
@@ -148,42 +200,26 @@ def scene_from_world(
 
 
 def _lane_vectors(
-    scene_id: str, lanes: Sequence[Lane], origin: torch.Tensor, rotate_mat: torch.Tensor
+    lanes: Lanes, origin: torch.Tensor, rotate_mat: torch.Tensor
 ) -> tuple[torch.Tensor, torch.Tensor, tuple[torch.Tensor, torch.Tensor, torch.Tensor]]:
     """All lanes' centerline segments in the scene frame, with per-segment flags."""
-    if not lanes:
-        empty = torch.zeros(0, 2)
-        return empty, empty.clone(), (
-            torch.zeros(0, dtype=torch.bool),
-            torch.zeros(0, dtype=torch.int64),
-            torch.zeros(0, dtype=torch.bool),
-        )
-    counts, parts = [], []
-    for i, lane in enumerate(lanes):
-        line = np.asarray(lane.centerline)
-        if line.ndim != 2 or line.shape[0] < 2 or line.shape[1] < 2:
-            raise SceneError(f"scene {scene_id!r}: lane {i}: field 'centerline' must have shape [P >= 2, 2], got {line.shape}")
-        if not TURN_NONE <= lane.turn_direction <= TURN_RIGHT:
-            raise SceneError(f"scene {scene_id!r}: lane {i}: field 'turn_direction' must be 0, 1 or 2")
-        parts.append(line[:, :2])
-        counts.append(line.shape[0] - 1)
     # float32 before the shift, as HiVT casts each centerline
-    points = torch.matmul(torch.from_numpy(np.concatenate(parts).astype(np.float32)) - origin, rotate_mat)
+    points = torch.matmul(torch.from_numpy(lanes.points.astype(np.float32)) - origin, rotate_mat)
+    counts = torch.from_numpy(np.asarray(lanes.counts, dtype=np.int64))
+    ends = torch.cumsum(counts, 0)
     # segment starts are every point but each lane's last; ends every point but each lane's first
-    ends = torch.cumsum(torch.tensor(counts) + 1, 0)
     is_last = torch.zeros(points.shape[0], dtype=torch.bool)
     is_last[ends - 1] = True
-    starts = points[~is_last]
     is_first = torch.zeros_like(is_last)
-    is_first[ends - torch.tensor(counts) - 1] = True
-    vectors = points[~is_first] - starts
-    count_t = torch.tensor(counts)
+    is_first[ends - counts] = True
+    starts = points[~is_last]
+    segments = counts - 1
 
-    def per_segment(values: list, dtype: torch.dtype) -> torch.Tensor:
-        return torch.repeat_interleave(torch.tensor(values, dtype=dtype), count_t)
+    def per_segment(values: np.ndarray, dtype: type) -> torch.Tensor:
+        return torch.repeat_interleave(torch.from_numpy(np.asarray(values, dtype=dtype)), segments)
 
-    return starts, vectors, (
-        per_segment([bool(lane.is_intersection) for lane in lanes], torch.bool),
-        per_segment([int(lane.turn_direction) for lane in lanes], torch.int64),
-        per_segment([bool(lane.traffic_control) for lane in lanes], torch.bool),
+    return starts, points[~is_first] - starts, (
+        per_segment(lanes.is_intersection, np.bool_),
+        per_segment(lanes.turn_direction, np.int64),
+        per_segment(lanes.traffic_control, np.bool_),
     )

@@ -90,6 +90,12 @@ def test_parquet_and_map_are_parsed(tmp_path):
     assert len(m.crossings) == 1 and m.crossings[0][1][:, :2].tolist() == [[1008.0, 495.0], [1008.0, 505.0]]
     # the centerline of a straight 3.6 m lane lies on its axis
     assert np.allclose(m.centerlines[0], np.stack([np.linspace(1000.0, 1040.0, 10), np.full(10, 500.0)], 1))
+    # the lanes a scene takes: the rows' centerlines end to end, in the order asked, with their flags
+    picked = m.lanes_at([2, 1])
+    assert picked.counts.tolist() == [10, 10]
+    assert np.array_equal(picked.points, np.concatenate([m.centerlines[2], m.centerlines[1]]))
+    assert picked.is_intersection.tolist() == [False, True] and not picked.traffic_control.any()
+    assert picked.turn_direction.tolist() == m.turn_directions[[2, 1]].tolist()
 
 
 def test_centerlines_are_the_hand_computed_midpoints():

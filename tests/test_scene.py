@@ -10,6 +10,7 @@ from fltp.model import (
     HISTORY_STEPS,
     TOTAL_STEPS,
     Lane,
+    Lanes,
     SceneError,
     collate,
     load_scenes,
@@ -105,6 +106,51 @@ def test_preprocessing_frame_masks_and_edges():
     assert scene.lane_actor_index[1].unique().tolist() == [0, 1]
     assert scene.lane_actor_index.shape[1] == 4
     assert scene.turn_directions.tolist() == [1, 1]
+
+
+def _three_lanes() -> list[Lane]:
+    return [
+        Lane(np.array([[100.0, 200.0], [150.0, 200.0], [400.0, 200.0]]), turn_direction=1),
+        Lane(np.array([[120.0, 190.0], [125.0, 195.0]]), is_intersection=True, traffic_control=True),
+        Lane(np.array([[90.0, 210.0, 3.0], [95.0, 211.0, 3.0], [99.0, 212.0, 4.0], [104.0, 215.0, 4.0]]), turn_direction=2),
+    ]
+
+
+def test_lanes_laid_end_to_end_make_the_same_scene_as_a_list():
+    lanes = _three_lanes()
+    columns = Lanes(
+        np.concatenate([lane.centerline[:, :2] for lane in lanes]), np.array([3, 2, 4]),
+        np.array([False, True, False]), np.array([1, 0, 2]), np.array([False, True, False]),
+    )
+    args = ("ln-1", "TEST", _straight_tracks(3), np.ones((3, TOTAL_STEPS), bool), 0, 1)
+    listed, laid = scene_from_world(*args, lanes), scene_from_world(*args, columns)
+    for name in ("lane_positions", "lane_vectors", "is_intersections", "turn_directions", "traffic_controls",
+                 "lane_actor_index"):
+        assert torch.equal(getattr(listed, name), getattr(laid, name)), name
+    assert listed.num_lanes == 2 + 1 + 3
+    assert listed.turn_directions.tolist() == [1, 1, 0, 2, 2, 2]
+    assert listed.traffic_controls.tolist() == [False, False, True, False, False, False]
+    # a lane's vector ends where its next one starts; the third lane's first vector starts anew
+    assert torch.allclose(listed.lane_positions[0] + listed.lane_vectors[0], listed.lane_positions[1], atol=1e-4)
+    assert torch.allclose(listed.lane_vectors[2], torch.tensor([5.0, 5.0]), atol=1e-4)
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        ({"counts": np.array([3, 1, 5])}, "lane 1: field 'centerline' must have shape"),
+        ({"turn_direction": np.array([1, 0, 3])}, "lane 2: field 'turn_direction' must be 0, 1 or 2"),
+        ({"counts": np.array([3, 2, 3])}, "field 'lanes.points' must have shape"),
+        ({"is_intersection": np.zeros(2, bool)}, "field 'lanes.is_intersection' must have shape \\[3\\]"),
+    ],
+    ids=["short-lane", "turn", "points", "flags"],
+)
+def test_bad_laid_lanes_are_named(change, message):
+    fields = {"points": np.zeros((9, 2)), "counts": np.array([3, 2, 4]), "is_intersection": np.zeros(3, bool),
+              "turn_direction": np.zeros(3, np.int64), "traffic_control": np.zeros(3, bool)}
+    with pytest.raises(SceneError, match=message):
+        scene_from_world("ln-2", "TEST", _straight_tracks(2), np.ones((2, TOTAL_STEPS), bool), 0, 1,
+                         Lanes(**{**fields, **change}))
 
 
 def test_preprocessing_rotates_by_av_heading():

@@ -34,13 +34,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from itertools import chain
 from operator import itemgetter
 from pathlib import Path
 from typing import Any, Final
 
 import numpy as np
-from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, FltpError, Lane
+from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, FltpError, Lanes
 from scipy.spatial import cKDTree
 
 try:  # an optional fast path (the av2 extra): orjson decodes an AV2 map about 3x faster (docs/benchmarks.md)
@@ -64,23 +65,53 @@ class Av2MapError(FltpError, ValueError):
 
 @dataclass(frozen=True, eq=False)
 class LogMap:
-    """One scenario's lane segments (in file order) and pedestrian crossings."""
+    """One scenario's lane segments (in file order) and pedestrian crossings.
+
+    Polylines are kept laid end to end (``*_points`` beside ``*_counts``); the per-lane views
+    (``centerlines``, ``left_boundaries``, ...) and the successor/predecessor tuples are made
+    on first use, since a scene needs none of them."""
 
     path: Path
     lane_ids: np.ndarray  # [K] int64
     lane_types: tuple[str, ...]  # [K]
     is_intersection: np.ndarray  # [K] bool
-    left_boundaries: tuple[np.ndarray, ...]  # [K] of [P, 3]
-    right_boundaries: tuple[np.ndarray, ...]  # [K] of [Q, 3]
+    left_points: np.ndarray  # [sum P, 3] all left boundaries end to end
+    left_counts: np.ndarray  # [K] int64
+    right_points: np.ndarray  # [sum Q, 3]
+    right_counts: np.ndarray  # [K] int64
     centerline_points: np.ndarray  # [S, 2] all centerlines end to end
     centerline_counts: np.ndarray  # [K] int64 points of each (10; pivots: max(P, Q))
-    centerlines: tuple[np.ndarray, ...]  # [K] views of centerline_points, [10, 2] (pivots: [max(P, Q), 2])
     turn_directions: np.ndarray  # [K] int64
-    successors: tuple[tuple[int, ...], ...]
-    predecessors: tuple[tuple[int, ...], ...]
+    successor_ids: np.ndarray  # [sum] int64, each lane's successors end to end
+    successor_counts: np.ndarray  # [K] int64
+    predecessor_ids: np.ndarray  # [sum] int64
+    predecessor_counts: np.ndarray  # [K] int64
     left_neighbors: np.ndarray  # [K] int64, -1 where none
     right_neighbors: np.ndarray  # [K] int64, -1 where none
     crossings: tuple[tuple[np.ndarray, np.ndarray], ...]  # (edge1 [P, 3], edge2 [Q, 3]) each
+
+    @cached_property
+    def centerlines(self) -> tuple[np.ndarray, ...]:
+        """[K] views of ``centerline_points``, [10, 2] each (pivots: [max(P, Q), 2])."""
+        return tuple(_split(self.centerline_points, self.centerline_counts))
+
+    @cached_property
+    def left_boundaries(self) -> tuple[np.ndarray, ...]:
+        """[K] of [P, 3], as in the file."""
+        return tuple(_split(self.left_points, self.left_counts))
+
+    @cached_property
+    def right_boundaries(self) -> tuple[np.ndarray, ...]:
+        """[K] of [Q, 3], as in the file."""
+        return tuple(_split(self.right_points, self.right_counts))
+
+    @cached_property
+    def successors(self) -> tuple[tuple[int, ...], ...]:
+        return tuple(map(tuple, _split(self.successor_ids.tolist(), self.successor_counts)))
+
+    @cached_property
+    def predecessors(self) -> tuple[tuple[int, ...], ...]:
+        return tuple(map(tuple, _split(self.predecessor_ids.tolist(), self.predecessor_counts)))
 
     @property
     def num_lanes(self) -> int:
@@ -101,12 +132,13 @@ class LogMap:
             hit &= np.isin(np.asarray(self.lane_types), list(lane_types))
         return np.flatnonzero(hit)
 
-    def lanes_at(self, rows: Sequence[int]) -> list[Lane]:
-        """HiVT's lanes for these rows (see the module for the attributes)."""
-        return [
-            Lane(self.centerlines[r], bool(self.is_intersection[r]), int(self.turn_directions[r]), False)
-            for r in rows
-        ]
+    def lanes_at(self, rows: Sequence[int] | np.ndarray) -> Lanes:
+        """HiVT's lanes for these rows, laid end to end (see the module for the attributes)."""
+        rows = np.asarray(rows, dtype=np.int64)
+        counts = self.centerline_counts[rows]
+        shift = np.repeat(_starts(self.centerline_counts)[rows] - _starts(counts), counts)
+        return Lanes(self.centerline_points[np.arange(int(counts.sum())) + shift], counts,
+                     self.is_intersection[rows], self.turn_directions[rows], np.zeros(rows.size, dtype=bool))
 
 
 def _fail(path: Path, what: str) -> Av2MapError:
@@ -154,8 +186,9 @@ def _dedup(points: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, np.ndarr
     return points[keep], np.add.reduceat(keep, starts, dtype=np.int64)
 
 
-def _split(flat: np.ndarray, counts: Sequence[int] | np.ndarray) -> list[np.ndarray]:
-    """``flat`` cut into consecutive pieces of ``counts`` rows (views; faster than ``np.split``)."""
+def _split(flat: Any, counts: Sequence[int] | np.ndarray) -> list[Any]:
+    """``flat`` (an array or a list) cut into consecutive pieces of ``counts`` rows (views of
+    an array; faster than ``np.split``)."""
     ends = np.cumsum(counts).tolist()
     return [flat[a:b] for a, b in zip([0, *ends[:-1]], ends)]
 
@@ -313,25 +346,35 @@ def read_log_map(path: str | Path) -> LogMap:
     ) if walks else (np.zeros((0, 3)), np.zeros(0, dtype=np.int64))
     edge_lines = _split(edges, edge_counts)
     try:
-        lane_ids = np.array(list(map(int, ids)), dtype=np.int64)
-        successors = tuple([tuple(map(int, s)) for s in col["successors"]])
-        predecessors = tuple([tuple(map(int, p)) for p in col["predecessors"]])
-    except (TypeError, ValueError) as exc:
+        lane_ids = np.fromiter(ids, np.int64, len(ids))
+        successors, successor_counts = _id_lists(col["successors"])
+        predecessors, predecessor_counts = _id_lists(col["predecessors"])
+    except (TypeError, ValueError, OverflowError) as exc:
         raise _fail(path, f"a lane segment's 'id', 'successors' or 'predecessors' is not a lane id ({exc})") from None
     return LogMap(
         path=path,
         lane_ids=lane_ids,
         lane_types=tuple(map(str, col["lane_type"])),
-        is_intersection=np.array(list(map(bool, col["is_intersection"])), dtype=bool),
-        left_boundaries=tuple(_split(left, left_counts)),
-        right_boundaries=tuple(_split(right, right_counts)),
+        is_intersection=np.fromiter(map(bool, col["is_intersection"]), bool, len(ids)),
+        left_points=left,
+        left_counts=left_counts,
+        right_points=right,
+        right_counts=right_counts,
         centerline_points=line_points,
         centerline_counts=line_counts,
-        centerlines=tuple(_split(line_points, line_counts)),
         turn_directions=_turns(line_points, line_counts, TURN_THRESHOLD_DEG),
-        successors=successors,
-        predecessors=predecessors,
+        successor_ids=successors,
+        successor_counts=successor_counts,
+        predecessor_ids=predecessors,
+        predecessor_counts=predecessor_counts,
         left_neighbors=_neighbors(path, ids, "left_neighbor_id", col["left_neighbor_id"]),
         right_neighbors=_neighbors(path, ids, "right_neighbor_id", col["right_neighbor_id"]),
         crossings=tuple(zip(edge_lines[0::2], edge_lines[1::2])),
     )
+
+
+def _id_lists(values: Sequence[Any]) -> tuple[np.ndarray, np.ndarray]:
+    """Lists of lane ids laid end to end [sum] and their lengths [K]; raises TypeError or
+    ValueError (OverflowError) for an entry that is not a list of ids."""
+    counts = np.fromiter(map(len, values), np.int64, len(values))
+    return np.fromiter(chain.from_iterable(values), np.int64, int(counts.sum())), counts
