@@ -2,7 +2,8 @@
 
 ``ROOT/{train,val,test}/<id>/scenario_<id>.parquet`` holds one row per (track, timestep)
 with AV2's sixteen columns and types, and ``log_map_archive_<id>.json`` the scenario's
-lane segments (boundaries as lists of {x, y, z}), pedestrian crossings and drivable areas.
+lane segments (boundaries as lists of {x, y, z}, and the file's own centerline, which fltp
+does not read), pedestrian crossings and drivable areas.
 """
 
 from __future__ import annotations
@@ -44,10 +45,24 @@ class FixtureSegment:
     right_neighbor_id: int | None = None
 
 
-def _points(line: np.ndarray) -> list[dict[str, float]]:
+def _points(line: np.ndarray, height: float = 12.5) -> list[dict[str, float]]:
     line = np.asarray(line, dtype=np.float64)
-    z = line[:, 2] if line.shape[1] > 2 else np.full(len(line), 12.5)
+    z = line[:, 2] if line.shape[1] > 2 else np.full(len(line), height)
     return [{"x": float(x), "y": float(y), "z": float(h)} for (x, y), h in zip(line[:, :2], z)]
+
+
+def _straight_centerline(left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """The released files' ``centerline`` field, which fltp ignores, at a realistic size: the
+    line between the boundaries' end midpoints, with as many points as the longer boundary."""
+    start = (np.asarray(left)[0, :2] + np.asarray(right)[0, :2]) / 2
+    end = (np.asarray(left)[-1, :2] + np.asarray(right)[-1, :2]) / 2
+    return np.round(np.linspace(start, end, max(len(left), len(right), 2)), 2)
+
+
+def _drivable_areas(count: int = 4, points: int = 100) -> list[np.ndarray]:
+    """Drivable-area polygons (not read by fltp) of a released map's size: ``count`` rings."""
+    angle = np.linspace(0.0, 2 * np.pi, points, endpoint=False)
+    return [np.round(np.stack([80.0 * k + 60.0 * np.cos(angle), 40.0 * np.sin(angle)], 1), 2) for k in range(count)]
 
 
 def write_scenario(
@@ -113,6 +128,7 @@ def write_scenario(
         "lane_segments": {
             str(s.lane_id): {
                 "id": s.lane_id, "is_intersection": bool(s.is_intersection), "lane_type": s.lane_type,
+                "centerline": _points(_straight_centerline(s.left, s.right), height=0.0),
                 "left_lane_boundary": _points(s.left), "left_lane_mark_type": "SOLID_WHITE",
                 "right_lane_boundary": _points(s.right), "right_lane_mark_type": "DASHED_WHITE",
                 "successors": list(s.successors), "predecessors": list(s.predecessors),
@@ -120,7 +136,7 @@ def write_scenario(
             }
             for s in segments
         },
-        "drivable_areas": {"1": {"id": 1, "area_boundary": _points(np.array([[-500.0, -500], [500, -500], [500, 500]]))}},
+        "drivable_areas": {str(k): {"id": k, "area_boundary": _points(area)} for k, area in enumerate(_drivable_areas(), 1)},
     }
     (folder / f"log_map_archive_{scenario_id}.json").write_text(json.dumps(doc))
     return folder
@@ -153,6 +169,7 @@ def random_scenario(
             bend = np.linspace(0.0, 1.0, len(seg.left)) ** 2 * 20.0
             seg.left[:, 1] += bend
             seg.right[:, 1] += bend
+        seg.left, seg.right = np.round(seg.left, 2), np.round(seg.right, 2)  # released maps are in cm
         segments.append(seg)
     steps_all = np.arange(STEPS if split != "test" else HISTORY)
     tracks = []

@@ -21,6 +21,7 @@ from fltp.fl.data import (
     read_scenario,
 )
 from fltp.fl.data.av2 import prepare, scenario_paths, scene_from_scenario
+from fltp.fl.data import av2_map
 from fltp.fl.data.av2_map import centerlines_from_boundaries, turn_directions
 from fltp.model import (
     TURN_LEFT,
@@ -98,6 +99,21 @@ def test_parquet_and_map_are_parsed(tmp_path):
     assert picked.turn_direction.tolist() == m.turn_directions[[2, 1]].tolist()
 
 
+def test_tracks_are_numbered_by_first_row_whatever_the_stored_dictionary(tmp_path):
+    parquet = scenario_paths(_tiny(tmp_path))[0]
+    plain = read_scenario(parquet)
+    table = pq.read_table(parquet)
+    ids = table["track_id"].to_pylist()
+    stored = sorted(set(ids), reverse=True) + ["never-seen"]  # another order, and an unused entry
+    column = pa.DictionaryArray.from_arrays(pa.array([stored.index(t) for t in ids], pa.int32()), pa.array(stored))
+    pq.write_table(table.set_column(table.schema.get_field_index("track_id"), "track_id", column), parquet)
+    assert pq.read_schema(parquet).field("track_id").type == pa.dictionary(pa.int32(), pa.string())
+    again = read_scenario(parquet)
+    assert again.track_ids == plain.track_ids == ["later", "focal", "AV", "late", "scored"]
+    assert np.array_equal(again.track_codes, plain.track_codes) and again.object_types == plain.object_types
+    assert np.array_equal(again.categories, plain.categories)
+
+
 def test_centerlines_are_the_hand_computed_midpoints():
     # an L-shaped left boundary (length 8) and a straight right one (length 9), 3 points each:
     # at arc fractions 0, 1/2, 1 the left is at (0,0), (4,0), (4,4) and the right at (0,-2), (4.5,-2), (9,-2)
@@ -156,22 +172,33 @@ def test_a_map_of_mixed_lanes_gives_each_lane_its_own_centerline(tmp_path):
     assert np.array_equal(np.concatenate(m.centerlines), m.centerline_points)
 
 
-def test_the_json_fallback_reads_a_map_as_the_fast_decoder_does(tmp_path, monkeypatch):
-    from fltp.fl.data import av2_map
-
+def test_map_fields_are_typed_and_the_unused_ones_skipped(tmp_path):
     path = scenario_paths(_tiny(tmp_path))[1]
-    fast = read_log_map(path)
-    monkeypatch.setattr(av2_map, "_loads", json.loads)
-    plain = read_log_map(path)
-    assert np.array_equal(fast.centerline_points, plain.centerline_points)
-    assert (fast.lane_types, fast.successors) == (plain.lane_types, plain.successors)
-    path.write_text('{"lane_segments": {')
-    with pytest.raises(av2_map.Av2MapError, match="not a readable map JSON"):
-        read_log_map(path)
+    doc = json.loads(path.read_text())
+    doc["drivable_areas"]["1"]["area_boundary"] = "not read"  # skipped, whatever it holds
+    doc["lane_segments"]["7"]["centerline"] = [{"x": 0.0, "y": 0.0, "z": 0.0}]  # the file's own: not used
+    path.write_text(json.dumps(doc))
+    m = read_log_map(path)
+    assert m.lane_ids.tolist() == [7, 8, 9] and m.centerline_counts.tolist() == [10, 10, 10]
 
-
-# ---------------------------------------------------------------- the scene
-
+    cases = {
+        ("lane_segments", "8", "successors"): ([8.5], "lane segment 8: Expected `int`, got `float` - at `$.successors[0]`"),
+        ("lane_segments", "7", "left_neighbor_id"): (2**64, "lane segment 7: Expected `int` <= 9223372036854775807"),
+        ("lane_segments", "9", "is_intersection"): ("yes", "lane segment 9: Expected `bool`, got `str` - at `$.is_intersection`"),
+        ("pedestrian_crossings", "9000", "edge2"): ([{"x": 1.0, "y": "a", "z": 0.0}], "pedestrian crossing 9000: Expected `float`, got `str`"),
+    }
+    for (table, key, field), (value, message) in cases.items():
+        bad = json.loads(json.dumps(doc))
+        bad[table][key][field] = value
+        path.write_text(json.dumps(bad))
+        with pytest.raises(av2_map.Av2MapError) as err:
+            read_log_map(path)
+        assert str(path) in str(err.value) and message in str(err.value) and "re-extract" in str(err.value), field
+    for text, message in (('{"lane_segments": {', "not a readable map JSON"), ("[]", "Expected `object`, got `array`"),
+                          ('{"lane_segments": {"7": {"id": 7, "x": NaN}}}', "not a readable map JSON")):
+        path.write_text(text)
+        with pytest.raises(av2_map.Av2MapError, match=message):
+            read_log_map(path)
 
 def test_scene_frame_masks_lanes_and_scored_tracks(tmp_path):
     scene = scene_from_scenario(_tiny(tmp_path))
@@ -283,7 +310,7 @@ def _bad(root):
         "map missing": (no_map, "log_map_archive_bad-nomap.json: scenario map not found"),
         "missing column": (column, "column(s) heading missing"),
         "truncated": (truncated, "not a readable scenario parquet, perhaps truncated"),
-        "map field": (bad_map, "lane segment 8: field(s) left_lane_boundary missing"),
+        "map field": (bad_map, "lane segment 8: Object missing required field `left_lane_boundary`"),
     }
 
 

@@ -7,7 +7,7 @@ worker and one thread (``scenes_per_s_per_core``, wall time: parquet, map JSON,
 centerlines, lane query and scene, shard writing included; ``scenes_per_cpu_s``, the same
 over the process's CPU time, which a busy machine inflates less) and the stages of one
 scene. The load average is recorded beside the figures: compare wall times only from runs
-on an idle machine. ``json_decoder`` says whether orjson (the ``av2`` extra) decoded the maps.
+on an idle machine.
 
     tools/bench_av2.py --scenes 300 --json OUT.json
 """
@@ -70,7 +70,6 @@ def main(argv: list[str] | None = None) -> int:
 
     import torch
     from fltp.fl.data.av2 import prepare, split_folders
-    from fltp.fl.data.av2_map import JSON_DECODER
     from fltp.fl.run_dir import cpu_model
 
     torch.set_num_threads(1)
@@ -99,7 +98,6 @@ def main(argv: list[str] | None = None) -> int:
             "cpu_count": os.cpu_count(),
             "load_average_1min": [round(load_before, 2), round(os.getloadavg()[0], 2)],
             "threads": 1,
-            "json_decoder": JSON_DECODER,  # orjson with the av2 extra, else json
             "generate_s": round(t_gen, 2),
             "serial_s": round(report.seconds, 3),
             "scenes_per_s_per_core": round(report.scenes_per_s, 1),

@@ -54,6 +54,8 @@ COLUMNS: Final[Mapping[str, pa.DataType]] = {
     "start_timestamp": pa.int64(), "end_timestamp": pa.int64(), "num_timestamps": pa.int64(),
     "focal_track_id": pa.string(), "city": pa.string(),
 }
+_STRINGS: Final = [c for c, t in COLUMNS.items() if t == pa.string()]  # read as dictionaries: as stored, cheaper
+_SCHEMA: Final = pa.schema([(c, pa.dictionary(pa.int32(), t) if c in _STRINGS else t) for c, t in COLUMNS.items()])
 _FIX: Final = "re-extract the scenario folder from the AV2 archive or remove it"
 
 
@@ -98,7 +100,7 @@ def read_scenario(path: str | Path) -> Scenario:
     """Parse one scenario parquet, checking its columns and values."""
     path = Path(path)
     try:
-        parquet = pq.ParquetFile(path)
+        parquet = pq.ParquetFile(path, read_dictionary=_STRINGS)
         names = set(parquet.schema_arrow.names)
         missing = [c for c in COLUMNS if c not in names]
         if missing:
@@ -106,7 +108,8 @@ def read_scenario(path: str | Path) -> Scenario:
                 f"{path}: column(s) {', '.join(missing)} missing (an AV2 scenario has {', '.join(COLUMNS)}); {_FIX}"
             )
         table = parquet.read(columns=list(COLUMNS), use_threads=False)
-        table = table.cast(pa.schema([(c, COLUMNS[c]) for c in COLUMNS]))
+        if not table.schema.equals(_SCHEMA):  # as released, it already is
+            table = table.cast(_SCHEMA)
     except FileNotFoundError:
         raise FileNotFoundError(f"{path}: scenario parquet not found; {_FIX}") from None
     except (pa.ArrowInvalid, pa.ArrowNotImplementedError, OSError) as exc:
@@ -120,9 +123,13 @@ def read_scenario(path: str | Path) -> Scenario:
             bad = int(np.count_nonzero(~np.isfinite(col.to_numpy())))
         if bad:
             raise Av2DataError(f"{path}: field {name!r} is empty, NaN or infinite in {bad} row(s); {_FIX}")
-    tracks = table["track_id"].combine_chunks().dictionary_encode()
+    tracks = table["track_id"].combine_chunks()
     codes = tracks.indices.to_numpy().astype(np.int64)
-    first = np.unique(codes, return_index=True)[1]  # each track's first row, by code
+    used, first = np.unique(codes, return_index=True)  # each track's first row, by code
+    if used.size != len(tracks.dictionary) or not np.all(np.diff(first) > 0):  # not numbered by first row
+        tracks = tracks.dictionary.take(tracks.indices).dictionary_encode()
+        codes = tracks.indices.to_numpy().astype(np.int64)
+        first = np.unique(codes, return_index=True)[1]
 
     def num(name: str) -> np.ndarray:
         return table[name].to_numpy(zero_copy_only=False)

@@ -1,5 +1,6 @@
-"""The Argoverse 2 scenario map (``log_map_archive_<scenario_id>.json``), decoded by orjson where
-installed (the ``av2`` extra) and by ``json`` otherwise, with the same result.
+"""The Argoverse 2 scenario map (``log_map_archive_<scenario_id>.json``), decoded by msgspec into
+typed records: the fields a scene needs are checked as they are read, and the rest of the
+file (``drivable_areas``, the file's own ``centerline`` and lane marks) is skipped unbuilt.
 
 An AV2 map is local to one scenario. Its ``lane_segments`` table maps each id to a segment
 with ``left_lane_boundary``/``right_lane_boundary`` (lists of ``{"x", "y", "z"}``),
@@ -32,31 +33,57 @@ The lane type has no slot in HiVT; it chooses which lanes become lane vectors
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection, Mapping, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from itertools import chain
-from operator import itemgetter
+from operator import attrgetter
 from pathlib import Path
-from typing import Any, Final
+from typing import Annotated, Any, Final
 
+import msgspec
 import numpy as np
 from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT, FltpError, Lanes
 from scipy.spatial import cKDTree
 
-try:  # an optional fast path (the av2 extra): orjson decodes an AV2 map about 3x faster (docs/benchmarks.md)
-    from orjson import loads as _loads
-except ImportError:
-    from json import loads as _loads
-JSON_DECODER: Final = _loads.__module__.split(".")[0]  # "orjson" or "json"
-
 LANE_TYPES: Final = ("VEHICLE", "BIKE", "BUS")
 CENTERLINE_POINTS: Final = 10  # the av2 API's NUM_CENTERLINE_INTERP_PTS
 TURN_THRESHOLD_DEG: Final = 45.0
-_XYZ: Final = itemgetter("x", "y", "z")
-_LANE_KEYS: Final = ("id", "is_intersection", "lane_type", "left_lane_boundary", "right_lane_boundary",
-                     "successors", "predecessors", "left_neighbor_id", "right_neighbor_id")
-_LANE_FIELDS: Final = itemgetter(*_LANE_KEYS)
+_XYZ: Final = attrgetter("x", "y", "z")
+
+
+_Id = Annotated[int, msgspec.Meta(ge=-(2**63), le=2**63 - 1)]  # an int64 lane id
+
+
+class _Point(msgspec.Struct, gc=False):  # gc=False: holds floats only, and a map has thousands
+    x: float
+    y: float
+    z: float
+
+
+class _LaneSegment(msgspec.Struct):
+    id: _Id
+    is_intersection: bool
+    lane_type: str
+    left_lane_boundary: list[_Point]
+    right_lane_boundary: list[_Point]
+    successors: list[_Id]
+    predecessors: list[_Id]
+    left_neighbor_id: _Id | None
+    right_neighbor_id: _Id | None
+
+
+class _Crossing(msgspec.Struct):
+    edge1: list[_Point]
+    edge2: list[_Point]
+
+
+class _MapFile(msgspec.Struct):
+    lane_segments: dict[str, _LaneSegment]
+    pedestrian_crossings: dict[str, _Crossing] = {}
+
+
+_DECODER: Final = msgspec.json.Decoder(_MapFile)
 
 
 class Av2MapError(FltpError, ValueError):
@@ -145,29 +172,18 @@ def _fail(path: Path, what: str) -> Av2MapError:
     return Av2MapError(f"{path}: {what}; re-extract the scenario folder from the AV2 archive or remove it")
 
 
-def _polylines(path: Path, where: Callable[[int], str], values: Sequence[Any]) -> tuple[np.ndarray, np.ndarray]:
-    """The ``{x, y, z}`` point lists end to end [sum, 3] and their lengths [B], parsed in one
-    pass; ``where(k)`` names the k-th in an error."""
-    try:
-        counts = np.fromiter(map(len, values), np.int64, len(values))
-        flat = np.fromiter(chain.from_iterable(map(_XYZ, chain.from_iterable(values))), np.float64,
-                           3 * int(counts.sum())).reshape(-1, 3)
-    except (TypeError, KeyError, ValueError) as exc:
-        bad = next((k for k, v in enumerate(values) if not _is_points(v)), 0)
-        raise _fail(path, f"{where(bad)} must be a list of {{x, y, z}} points ({type(exc).__name__}: {exc})") from None
+def _polylines(path: Path, where: Callable[[int], str], values: Sequence[list[_Point]]) -> tuple[np.ndarray, np.ndarray]:
+    """The point lists end to end [sum, 3] and their lengths [B], in one pass; ``where(k)``
+    names the k-th in an error."""
+    counts = np.fromiter(map(len, values), np.int64, len(values))
+    flat = np.fromiter(chain.from_iterable(map(_XYZ, chain.from_iterable(values))), np.float64,
+                       3 * int(counts.sum())).reshape(-1, 3)
     finite = np.isfinite(flat).all(axis=1)
     if counts.min() < 1 or not finite.all():
         empty = np.flatnonzero(counts < 1)
         k = int(empty[0]) if empty.size else int(np.repeat(np.arange(len(values)), counts)[~finite][0])
         raise _fail(path, f"{where(k)} is empty or holds NaN or infinite coordinates")
     return flat, counts
-
-
-def _is_points(value: Any) -> bool:
-    try:
-        return all(all(isinstance(q[k], (int, float)) for k in "xyz") for q in value)
-    except (TypeError, KeyError):
-        return False
 
 
 def _starts(counts: np.ndarray) -> np.ndarray:
@@ -198,7 +214,8 @@ def resample_polylines(points: np.ndarray, counts: np.ndarray, num: int) -> np.n
     each, >= 2 distinct consecutive ones) resampled at ``num`` points evenly spaced along
     their arc length, ends included, all in one pass."""
     starts = _starts(counts)
-    chord = np.linalg.norm(np.diff(points, axis=0), axis=1)  # [sum - 1], across polylines too
+    step = np.diff(points, axis=0)
+    chord = np.sqrt(np.einsum("ij,ij->i", step, step))  # [sum - 1], across polylines too
     chord[starts[1:] - 1] = 0.0  # the gaps between polylines
     cum = np.concatenate([[0.0], np.cumsum(chord)])  # arc length from the first point of all
     total = cum[starts + counts - 1] - cum[starts]  # [B]
@@ -223,13 +240,16 @@ def _centerline_points(left: np.ndarray, left_counts: np.ndarray, right: np.ndar
     starts = _starts(counts)
     out = np.empty((int(counts.sum()), 2))
     rows = np.flatnonzero(regular)
-    if rows.size:  # the lefts, then the rights, resampled in one pass
-        pick_left, pick_right = np.repeat(regular, left_counts), np.repeat(regular, right_counts)
-        both = resample_polylines(np.concatenate([left[pick_left], right[pick_right]]),
-                                  np.concatenate([left_counts[rows], right_counts[rows]]), num)
-        mid = (both[: rows.size] + both[rows.size :]) / 2.0
-        out[(starts[rows][:, None] + np.arange(num)).ravel()] = mid[:, :, :2].reshape(-1, 2)
     pivots = np.flatnonzero(~regular).tolist()
+    if rows.size:  # the lefts, then the rights, resampled in one pass
+        if pivots:
+            pick_left, pick_right = np.repeat(regular, left_counts), np.repeat(regular, right_counts)
+            ends = np.concatenate([left[pick_left], right[pick_right]])
+        else:
+            ends = np.concatenate([left, right])
+        both = resample_polylines(ends, np.concatenate([left_counts[rows], right_counts[rows]]), num)
+        mid = (both[: rows.size, :, :2] + both[rows.size :, :, :2]) / 2.0
+        out[(starts[rows][:, None] + np.arange(num)).ravel()] = mid.reshape(-1, 2)
     left_starts, right_starts = (_starts(left_counts), _starts(right_counts)) if pivots else (left_counts, right_counts)
     for k in pivots:  # a pivot: one boundary is a single point
         a = left[left_starts[k] : left_starts[k] + left_counts[k]]
@@ -265,97 +285,72 @@ def turn_directions(centerlines: Sequence[np.ndarray], threshold_deg: float = TU
     return _turns(np.concatenate(centerlines), np.array([len(c) for c in centerlines]), threshold_deg)
 
 
-def _missing_fields(path: Path, segments: Sequence[Any]) -> Av2MapError:
-    """The error for the first segment that is not a table with all of ``_LANE_KEYS``."""
-    for seg in segments:
-        is_table = type(seg) is dict
-        missing = [k for k in _LANE_KEYS if not is_table or k not in seg]
-        if missing:
-            sid = seg.get("id", "?") if is_table else "?"
-            return _fail(path, f"lane segment {sid}: field(s) {', '.join(missing)} missing")
-    return _fail(path, "field 'lane_segments' holds an entry that is not a lane segment")
-
-
-def _lane_columns(path: Path, segments: Sequence[Any]) -> dict[str, tuple[Any, ...]]:
-    """The segments' fields as columns (``_LANE_KEYS``), each segment checked for all of them
-    and for its lane type."""
+def _decode(path: Path) -> _MapFile:
+    """The map's typed records; raises :class:`Av2MapError` naming the field that is missing
+    or of the wrong type (and its lane segment), or ``FileNotFoundError``."""
     try:
-        rows = list(map(_LANE_FIELDS, segments))
-    except (KeyError, TypeError):
-        raise _missing_fields(path, segments) from None
-    columns = dict(zip(_LANE_KEYS, zip(*rows))) if rows else {k: () for k in _LANE_KEYS}
-    for sid, lane_type in zip(columns["id"], columns["lane_type"]):
-        if lane_type not in LANE_TYPES:
-            raise _fail(path, f"lane segment {sid}: field 'lane_type' is {lane_type!r}, expected one of {', '.join(LANE_TYPES)}")
-    return columns
-
-
-def _neighbors(path: Path, ids: Sequence[Any], key: str, values: Sequence[Any]) -> np.ndarray:
-    """[K] int64 lane ids of a neighbour field, -1 where null."""
-    try:
-        return np.array([-1 if v is None else int(v) for v in values], dtype=np.int64)
-    except (TypeError, ValueError):
-        lane, value = next((i, v) for i, v in zip(ids, values) if v is not None and not _is_int(v))
-        raise _fail(path, f"lane segment {lane}: field {key!r} is {value!r}, expected a lane id or null") from None
-
-
-def _is_int(value: Any) -> bool:
-    try:
-        int(value)
-    except (TypeError, ValueError):
-        return False
-    return True
-
-
-def _decode(path: Path) -> Any:
-    """The map's JSON document, by orjson where installed (about 3x faster on AV2 maps) else ``json``."""
-    try:
-        return _loads(path.read_bytes())
+        data = path.read_bytes()
     except FileNotFoundError:
         raise FileNotFoundError(
             f"{path}: scenario map not found; every AV2 scenario folder holds its log_map_archive_<id>.json: "
             "re-extract the folder or remove it"
         ) from None
-    except (OSError, ValueError) as exc:
-        raise _fail(path, f"not a readable map JSON ({type(exc).__name__}: {exc})") from exc
+    try:
+        return _DECODER.decode(data)
+    except msgspec.ValidationError as exc:
+        raise _fail(path, _invalid(data, exc)) from None
+    except (msgspec.DecodeError, OSError) as exc:
+        raise _fail(path, f"not a readable map JSON ({type(exc).__name__}: {exc})") from None
+
+
+def _invalid(data: bytes, exc: msgspec.ValidationError) -> str:
+    """What is wrong, with the lane segment or crossing named (the typed decoder's path
+    says only ``[...]`` for a table's key): the file is read again untyped to find it."""
+    doc = msgspec.json.decode(data)
+    for table, kind, record in (("lane_segments", "lane segment", _LaneSegment),
+                                ("pedestrian_crossings", "pedestrian crossing", _Crossing)):
+        entries = doc.get(table) if isinstance(doc, dict) else None
+        for key, entry in (entries.items() if isinstance(entries, dict) else ()):
+            try:
+                msgspec.convert(entry, record)
+            except msgspec.ValidationError as one:
+                return f"{kind} {key}: {one}"
+    return f"{exc} (the map needs a 'lane_segments' object)"
 
 
 def read_log_map(path: str | Path) -> LogMap:
     """Parse one scenario map (see the module); raises :class:`Av2MapError` or ``FileNotFoundError``."""
     path = Path(path)
     doc = _decode(path)
-    if not isinstance(doc, Mapping) or not isinstance(doc.get("lane_segments"), Mapping):
-        raise _fail(path, "field 'lane_segments' is missing or not an object")
-    segments = list(doc["lane_segments"].values())
-    col = _lane_columns(path, segments)
-    ids = col["id"]
+    segments = list(doc.lane_segments.values())
+    ids = [seg.id for seg in segments]
+    lane_types = tuple(seg.lane_type for seg in segments)
+    for lane, lane_type in zip(ids, lane_types):
+        if lane_type not in LANE_TYPES:
+            raise _fail(path, f"lane segment {lane}: field 'lane_type' is {lane_type!r}, expected one of {', '.join(LANE_TYPES)}")
     if segments:
         left, left_counts = _polylines(path, lambda k: f"lane segment {ids[k]}: field 'left_lane_boundary'",
-                                       col["left_lane_boundary"])
+                                       [seg.left_lane_boundary for seg in segments])
         right, right_counts = _polylines(path, lambda k: f"lane segment {ids[k]}: field 'right_lane_boundary'",
-                                         col["right_lane_boundary"])
+                                         [seg.right_lane_boundary for seg in segments])
     else:
         left = right = np.zeros((0, 3))
         left_counts = right_counts = np.zeros(0, dtype=np.int64)
     line_points, line_counts = (_centerline_points(left, left_counts, right, right_counts) if segments
                                 else (np.zeros((0, 2)), np.zeros(0, dtype=np.int64)))
-    walks = list((doc.get("pedestrian_crossings") or {}).values())
+    walks = list(doc.pedestrian_crossings.items())
     edges, edge_counts = _polylines(
-        path, lambda k: f"pedestrian crossing {walks[k // 2].get('id', '?')}: field {('edge1', 'edge2')[k % 2]!r}",
-        [c.get(e) for c in walks for e in ("edge1", "edge2")],
+        path, lambda k: f"pedestrian crossing {walks[k // 2][0]}: field {('edge1', 'edge2')[k % 2]!r}",
+        [edge for _, c in walks for edge in (c.edge1, c.edge2)],
     ) if walks else (np.zeros((0, 3)), np.zeros(0, dtype=np.int64))
     edge_lines = _split(edges, edge_counts)
-    try:
-        lane_ids = np.fromiter(ids, np.int64, len(ids))
-        successors, successor_counts = _id_lists(col["successors"])
-        predecessors, predecessor_counts = _id_lists(col["predecessors"])
-    except (TypeError, ValueError, OverflowError) as exc:
-        raise _fail(path, f"a lane segment's 'id', 'successors' or 'predecessors' is not a lane id ({exc})") from None
+    successors, successor_counts = _id_lists([seg.successors for seg in segments])
+    predecessors, predecessor_counts = _id_lists([seg.predecessors for seg in segments])
     return LogMap(
         path=path,
-        lane_ids=lane_ids,
-        lane_types=tuple(map(str, col["lane_type"])),
-        is_intersection=np.fromiter(map(bool, col["is_intersection"]), bool, len(ids)),
+        lane_ids=np.array(ids, dtype=np.int64),
+        lane_types=lane_types,
+        is_intersection=np.array([seg.is_intersection for seg in segments], dtype=bool),
         left_points=left,
         left_counts=left_counts,
         right_points=right,
@@ -367,14 +362,18 @@ def read_log_map(path: str | Path) -> LogMap:
         successor_counts=successor_counts,
         predecessor_ids=predecessors,
         predecessor_counts=predecessor_counts,
-        left_neighbors=_neighbors(path, ids, "left_neighbor_id", col["left_neighbor_id"]),
-        right_neighbors=_neighbors(path, ids, "right_neighbor_id", col["right_neighbor_id"]),
+        left_neighbors=_neighbors([seg.left_neighbor_id for seg in segments]),
+        right_neighbors=_neighbors([seg.right_neighbor_id for seg in segments]),
         crossings=tuple(zip(edge_lines[0::2], edge_lines[1::2])),
     )
 
 
-def _id_lists(values: Sequence[Any]) -> tuple[np.ndarray, np.ndarray]:
-    """Lists of lane ids laid end to end [sum] and their lengths [K]; raises TypeError or
-    ValueError (OverflowError) for an entry that is not a list of ids."""
+def _id_lists(values: Sequence[list[int]]) -> tuple[np.ndarray, np.ndarray]:
+    """Lists of lane ids laid end to end [sum] and their lengths [K]."""
     counts = np.fromiter(map(len, values), np.int64, len(values))
     return np.fromiter(chain.from_iterable(values), np.int64, int(counts.sum())), counts
+
+
+def _neighbors(values: Sequence[int | None]) -> np.ndarray:
+    """[K] int64 lane ids of a neighbour field, -1 where null."""
+    return np.array([-1 if v is None else v for v in values], dtype=np.int64)
