@@ -125,9 +125,10 @@ def scene_from_world(
         raise SceneError(f"scene {scene_id!r}: field 'observed': every agent must be seen in the first {h} steps")
     if not (observed[av_index, h - 2] and observed[av_index, h - 1]):
         raise SceneError(f"scene {scene_id!r}: field 'observed': the AV must be seen at steps {h - 2} and {h - 1}")
-    xy = torch.from_numpy(np.where(observed[..., None], tracks, 0.0).astype(np.float32))
-    if not bool(torch.isfinite(xy).all()):
+    xy32 = np.where(observed[..., None], tracks, 0.0).astype(np.float32)
+    if not np.isfinite(xy32).all():
         raise SceneError(f"scene {scene_id!r}: field 'tracks' holds NaN or infinite values at observed steps")
+    xy = torch.from_numpy(xy32)
 
     known = torch.zeros(n, dtype=torch.bool)
     if headings is not None:
@@ -141,33 +142,29 @@ def scene_from_world(
     rotate_mat = torch.stack(
         [torch.stack([torch.cos(theta), -torch.sin(theta)]), torch.stack([torch.sin(theta), torch.cos(theta)])]
     )
-    obs = torch.from_numpy(observed)
-    positions = torch.where(obs.unsqueeze(-1), torch.matmul(xy - origin, rotate_mat), torch.zeros(()))
+    positions = torch.where(torch.from_numpy(observed).unsqueeze(-1), torch.matmul(xy - origin, rotate_mat), torch.zeros(()))
 
-    padding_mask = ~obs
-    hist = obs[:, :h]
+    # the masks and indices in numpy (exact, and cheaper per call); the arithmetic in torch, as HiVT's
     # the last two observed history steps of each agent give its heading
-    steps = torch.arange(h).expand(n, h)
-    masked = torch.where(hist, steps, torch.full_like(steps, -1))
-    last2 = masked.topk(2, dim=1).values  # [N, 2]: last, second last (or -1)
-    enough = last2[:, 1] >= 0
+    ranked = np.sort(np.where(observed[:, :h], np.arange(h), -1), axis=1)
+    last, second = ranked[:, -1], ranked[:, -2]
+    enough = second >= 0
     rows = torch.arange(n)
-    heading_vec = positions[rows, last2[:, 0].clamp(min=0)] - positions[rows, last2[:, 1].clamp(min=0)]
-    rotate_angles = torch.where(enough, torch.atan2(heading_vec[:, 1], heading_vec[:, 0]), torch.zeros(()))
+    heading_vec = positions[rows, torch.from_numpy(np.maximum(last, 0))] - positions[rows, torch.from_numpy(np.maximum(second, 0))]
+    rotate_angles = torch.where(torch.from_numpy(enough), torch.atan2(heading_vec[:, 1], heading_vec[:, 0]), torch.zeros(()))
     if bool(known.any()):
         rel = torch.where(known, given, theta) - theta
         rotate_angles = torch.where(known, torch.atan2(torch.sin(rel), torch.cos(rel)), rotate_angles)
-    no_prediction = padding_mask[:, h - 1] | ~enough
-    padding_mask[no_prediction, h:] = True
-
-    bos_mask = torch.zeros(n, h, dtype=torch.bool)
+    padding_mask = ~observed
+    padding_mask[padding_mask[:, h - 1] | ~enough, h:] = True  # unseen now, or too briefly: nothing to predict
+    bos_mask = np.zeros((n, h), dtype=bool)
     bos_mask[:, 0] = ~padding_mask[:, 0]
     bos_mask[:, 1:] = padding_mask[:, : h - 1] & ~padding_mask[:, 1:h]
 
     lanes = lanes if isinstance(lanes, Lanes) else Lanes.of(scene_id, lanes)
     lanes.check(scene_id)
     lane_positions, lane_vectors, flags = _lane_vectors(lanes, origin, rotate_mat)
-    present = torch.nonzero(obs[:, h - 1]).squeeze(1)
+    present = torch.from_numpy(np.flatnonzero(observed[:, h - 1]))
     if lane_positions.shape[0] and present.numel():
         dist = torch.linalg.vector_norm(
             lane_positions.unsqueeze(1) - positions[present, h - 1].unsqueeze(0), dim=-1
@@ -181,8 +178,8 @@ def scene_from_world(
         scene_id=scene_id,
         source=source,
         positions=positions,
-        padding_mask=padding_mask,
-        bos_mask=bos_mask,
+        padding_mask=torch.from_numpy(padding_mask),
+        bos_mask=torch.from_numpy(bos_mask),
         rotate_angles=rotate_angles,
         agent_index=int(agent_index),
         av_index=int(av_index),
@@ -205,20 +202,20 @@ def _lane_vectors(
     """All lanes' centerline segments in the scene frame, with per-segment flags."""
     # float32 before the shift, as HiVT casts each centerline
     points = torch.matmul(torch.from_numpy(lanes.points.astype(np.float32)) - origin, rotate_mat)
-    counts = torch.from_numpy(np.asarray(lanes.counts, dtype=np.int64))
-    ends = torch.cumsum(counts, 0)
+    counts = np.asarray(lanes.counts, dtype=np.int64)
+    ends = np.cumsum(counts)
     # segment starts are every point but each lane's last; ends every point but each lane's first
-    is_last = torch.zeros(points.shape[0], dtype=torch.bool)
-    is_last[ends - 1] = True
-    is_first = torch.zeros_like(is_last)
-    is_first[ends - counts] = True
-    starts = points[~is_last]
+    not_last = np.ones(points.shape[0], dtype=bool)
+    not_last[ends - 1] = False
+    not_first = np.ones_like(not_last)
+    not_first[ends - counts] = False
+    starts = points[torch.from_numpy(not_last)]
     segments = counts - 1
 
     def per_segment(values: np.ndarray, dtype: type) -> torch.Tensor:
-        return torch.repeat_interleave(torch.from_numpy(np.asarray(values, dtype=dtype)), segments)
+        return torch.from_numpy(np.repeat(np.asarray(values, dtype=dtype), segments))
 
-    return starts, points[~is_first] - starts, (
+    return starts, points[torch.from_numpy(not_first)] - starts, (
         per_segment(lanes.is_intersection, np.bool_),
         per_segment(lanes.turn_direction, np.int64),
         per_segment(lanes.traffic_control, np.bool_),

@@ -322,6 +322,15 @@ def test_each_bad_input_names_the_file_field_and_fix(tmp_path):
         assert str(folder) in text and message in text and "re-extract" in text and "\n" not in text, (what, text)
 
 
+def test_a_scenario_wide_field_must_hold_one_value(tmp_path):
+    parquet = scenario_paths(_tiny(tmp_path))[0]
+    table = pq.read_table(parquet)
+    cities = ["austin"] * (table.num_rows - 1) + ["miami"]
+    pq.write_table(table.set_column(table.schema.get_field_index("city"), "city", pa.array(cities)), parquet)
+    with pytest.raises(Av2DataError, match=r"field 'city' holds \['austin', 'miami'\], one value for the whole scenario"):
+        read_scenario(parquet)
+
+
 def test_bad_inputs_are_counted_and_skipped(tmp_path):
     bad = _bad(tmp_path)
     _tiny(tmp_path, scenario_id="good")

@@ -90,7 +90,12 @@ def scenario_paths(folder: str | Path) -> tuple[Path, Path]:
 
 
 def _single(path: Path, table: pa.Table, name: str) -> object:
-    values = table[name].unique().to_pylist()
+    column = table[name]
+    if column.num_chunks == 1 and not column.null_count and pa.types.is_dictionary(column.type):
+        stored = column.chunk(0).dictionary  # as released: a dictionary of one entry, nothing to scan
+        if len(stored) == 1:
+            return stored[0].as_py()
+    values = column.unique().to_pylist()
     if len(values) != 1 or values[0] is None:
         raise Av2DataError(f"{path}: field {name!r} holds {values[:3]}, one value for the whole scenario expected; {_FIX}")
     return values[0]
