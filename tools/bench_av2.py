@@ -6,8 +6,9 @@ of 3-11 boundary points each, six cities), then times ``fltp.fl.data.av2.prepare
 worker and one thread (``scenes_per_s_per_core``, wall time: parquet, map JSON,
 centerlines, lane query and scene, shard writing included; ``scenes_per_cpu_s``, the same
 over the process's CPU time, which a busy machine inflates less) and the stages of one
-scene. The load average is recorded beside the figures: compare wall times only from runs
-on an idle machine.
+scene. The timed run is repeated (``--repeat``) and the median reported beside every run,
+since one pass over a few hundred files moves by 20% on a shared machine; the load average
+is recorded beside the figures: compare wall times only from runs on an idle machine.
 
     tools/bench_av2.py --scenes 300 --json OUT.json
 """
@@ -17,6 +18,7 @@ from __future__ import annotations
 import argparse
 import os
 import shutil
+import statistics
 import sys
 import tempfile
 import time
@@ -64,12 +66,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--tracks", type=int, default=50, help="tracks per scenario")
     parser.add_argument("--segments", type=int, default=150, help="lane segments per scenario map")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--repeat", type=int, default=3, help="timed preparations of the whole split (median reported)")
     parser.add_argument("--json", default=None, help="write the figures here")
     parser.add_argument("--dir", default=None, help="work folder (default: a temporary one, removed)")
     args = parser.parse_args(argv)
 
     import torch
-    from fltp.fl.data.av2 import prepare, split_folders
+    from fltp.fl.data.av2 import prepare, scene_from_scenario, split_folders
     from fltp.fl.run_dir import cpu_model
 
     torch.set_num_threads(1)
@@ -82,12 +85,17 @@ def main(argv: list[str] | None = None) -> int:
             make_dataset(root, per_city, "train", seed=args.seed, num_tracks=args.tracks, num_segments=args.segments)
         t_gen = time.perf_counter() - t0
         folders = split_folders(root, "train")
-        stages = stage_times(folders[: min(100, len(folders))])
-        shutil.rmtree(work / "cache", ignore_errors=True)  # time a whole run, not a resumed one
+        scene_from_scenario(folders[0])  # the one-off imports (pyarrow's pandas shim, msgspec) out of the timing
         load_before = os.getloadavg()[0]
-        cpu0 = time.process_time()
-        report = prepare(root, "train", work / "cache", workers=1, shard_size=100, progress=False)
-        cpu_s = time.process_time() - cpu0
+        runs = []
+        for _ in range(max(1, args.repeat)):
+            shutil.rmtree(work / "cache", ignore_errors=True)  # time a whole run, not a resumed one
+            cpu0 = time.process_time()
+            report = prepare(root, "train", work / "cache", workers=1, shard_size=100, progress=False)
+            runs.append((report.seconds, time.process_time() - cpu0))
+        serial_s, cpu_s = statistics.median(r[0] for r in runs), statistics.median(r[1] for r in runs)
+        load_after = os.getloadavg()[0]
+        stages = stage_times(folders[: min(100, len(folders))])  # after: as a user's prepare, the runs start first
         result = {
             "benchmark": "av2_prepare",
             "scenes": report.scenes,
@@ -96,11 +104,13 @@ def main(argv: list[str] | None = None) -> int:
             "scenario_mb": round(sum(f.stat().st_size for d in folders for f in d.iterdir()) / len(folders) / 2**20, 3),
             "cpu": cpu_model(),
             "cpu_count": os.cpu_count(),
-            "load_average_1min": [round(load_before, 2), round(os.getloadavg()[0], 2)],
+            "load_average_1min": [round(load_before, 2), round(load_after, 2)],
             "threads": 1,
             "generate_s": round(t_gen, 2),
-            "serial_s": round(report.seconds, 3),
-            "scenes_per_s_per_core": round(report.scenes_per_s, 1),
+            "repeat": len(runs),
+            "serial_s": round(serial_s, 3),  # the median run's
+            "scenes_per_s_per_core": round(report.scenes / serial_s, 1),
+            "scenes_per_s_per_core_runs": [round(report.scenes / r[0], 1) for r in runs],
             "cpu_s": round(cpu_s, 3),  # this process's CPU time: what a core of its own would take
             "scenes_per_cpu_s": round(report.scenes / cpu_s, 1),
             "target_scenes_per_s_per_core": 100,
