@@ -114,6 +114,19 @@ def test_tracks_are_numbered_by_first_row_whatever_the_stored_dictionary(tmp_pat
     assert np.array_equal(again.categories, plain.categories)
 
 
+def test_the_lane_query_takes_lanes_with_a_centerline_point_in_the_square(tmp_path, monkeypatch):
+    m = read_log_map(scenario_paths(_tiny(tmp_path))[1])  # lanes 7 and 8 along x in [1000, 1040], 9 far away
+    edge = 1040.0 + 10.0  # 10 m beyond lane 7's last centerline point: on the square's side, then just past it
+    cases = {(edge, 500.0): [0, 1], (np.nextafter(edge, np.inf), 500.0): [], (1020.0, 510.0): [0],
+             (1020.0, 486.4): [1], (5000.0, 5010.0): [2]}
+    for pairs_limit in (1 << 17, 0):  # all pairs at once, and the k-d tree
+        monkeypatch.setattr(av2_map, "_BROADCAST_PAIRS", pairs_limit)
+        for point, rows in cases.items():
+            assert m.lane_rows_near(np.array([point]), 10.0).tolist() == rows, (pairs_limit, point)
+        assert m.lane_rows_near(np.array(list(cases)), 10.0).tolist() == [0, 1, 2]
+        assert m.lane_rows_near(np.array(list(cases)), 10.0, ("BIKE",)).tolist() == [1]
+
+
 def test_centerlines_are_the_hand_computed_midpoints():
     # an L-shaped left boundary (length 8) and a straight right one (length 9), 3 points each:
     # at arc fractions 0, 1/2, 1 the left is at (0,0), (4,0), (4,4) and the right at (0,-2), (4.5,-2), (9,-2)

@@ -90,6 +90,7 @@ def main(argv: list[str] | None = None) -> int:
         runs = []
         for _ in range(max(1, args.repeat)):
             shutil.rmtree(work / "cache", ignore_errors=True)  # time a whole run, not a resumed one
+            os.sync()  # the last run's shards written back first, not during this one
             cpu0 = time.process_time()
             report = prepare(root, "train", work / "cache", workers=1, shard_size=100, progress=False)
             runs.append((report.seconds, time.process_time() - cpu0))

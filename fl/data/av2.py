@@ -101,6 +101,12 @@ def _single(path: Path, table: pa.Table, name: str) -> object:
     return values[0]
 
 
+def _per_track(column: pa.DictionaryArray, first: np.ndarray) -> list[str]:
+    """A string column's value at each track's first row (looked up in the stored dictionary)."""
+    names = [str(t) for t in column.dictionary.to_pylist()]
+    return [names[i] for i in column.indices.to_numpy()[first].tolist()]
+
+
 def read_scenario(path: str | Path) -> Scenario:
     """Parse one scenario parquet, checking its columns and values."""
     path = Path(path)
@@ -147,7 +153,7 @@ def read_scenario(path: str | Path) -> Scenario:
         num_timestamps=int(_single(path, table, "num_timestamps")),  # type: ignore[call-overload]
         track_ids=[str(t) for t in tracks.dictionary.to_pylist()],
         track_codes=codes,
-        object_types=[str(t) for t in table["object_type"].take(first).to_pylist()],
+        object_types=_per_track(table["object_type"].combine_chunks(), first),
         categories=num("object_category")[first].astype(np.int64),
         observed=num("observed").astype(bool),
         timesteps=num("timestep").astype(np.int64),

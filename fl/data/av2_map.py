@@ -50,6 +50,7 @@ LANE_TYPES: Final = ("VEHICLE", "BIKE", "BUS")
 CENTERLINE_POINTS: Final = 10  # the av2 API's NUM_CENTERLINE_INTERP_PTS
 TURN_THRESHOLD_DEG: Final = 45.0
 _XYZ: Final = attrgetter("x", "y", "z")
+_BROADCAST_PAIRS: Final = 1 << 17  # centerline points x actors up to which the lane query compares every pair
 
 
 _Id = Annotated[int, msgspec.Meta(ge=-(2**63), le=2**63 - 1)]  # an int64 lane id
@@ -150,11 +151,14 @@ class LogMap:
         points = np.asarray(points, dtype=np.float64).reshape(-1, 2)
         if not points.size or not self.num_lanes:
             return np.zeros(0, dtype=np.int64)
-        owner = np.repeat(np.arange(self.num_lanes), self.centerline_counts)
-        dist, _ = cKDTree(points).query(self.centerline_points, p=np.inf, distance_upper_bound=half_size * (1 + 1e-12))
-        near = dist <= half_size
-        hit = np.zeros(self.num_lanes, dtype=bool)
-        hit[owner[near]] = True
+        line = self.centerline_points
+        if line.shape[0] * points.shape[0] <= _BROADCAST_PAIRS:  # a scenario's map: all pairs at once is faster
+            near = ((np.abs(line[:, 0, None] - points[None, :, 0]) <= half_size)
+                    & (np.abs(line[:, 1, None] - points[None, :, 1]) <= half_size)).any(axis=1)
+        else:
+            dist, _ = cKDTree(points).query(line, p=np.inf, distance_upper_bound=half_size * (1 + 1e-12))
+            near = dist <= half_size
+        hit = np.logical_or.reduceat(near, _starts(self.centerline_counts))
         if set(lane_types) != set(LANE_TYPES):
             hit &= np.isin(np.asarray(self.lane_types), list(lane_types))
         return np.flatnonzero(hit)
