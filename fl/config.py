@@ -66,7 +66,10 @@ FIELD_HELP: dict[str, str] = {
     "progress": "show a progress bar over rounds",
     "compression": "how clients encode their uploads: none, fp16, int8 or topk (with error feedback)",
     "topk_fraction": "the share of each tensor's entries a topk upload sends",
-    "privacy": "[fl.privacy] client-level DP-FedAvg: clip, noise_multiplier, delta, adaptive_clip, amplification",
+    "privacy": (
+        "[fl.privacy] client-level DP-FedAvg: clip, noise_multiplier, delta, adaptive_clip, amplification, "
+        "value_noise and value_range (privatised selection values)"
+    ),
 }
 
 #: fields that may differ when a run is resumed (they do not change its results)

@@ -4,7 +4,8 @@ One round (Algorithms 1 and 2):
 
 1. the pool gives the available clients and their sizes K_c;
 2. ``strategy.select_candidates`` names the clients to value (ALFLTP from round 2,
-   Power-of-Choice); the runtime delivers the value queries;
+   Power-of-Choice); the runtime delivers the value queries; under ``[fl.privacy]
+   value_noise`` the values are clipped and noised before the strategy reads them;
 3. ``strategy.select_train`` names the clients to train; the runtime delivers the train
    tasks, each seeded from (seed, round, client);
 4. the replies, encoded by the clients as ``[fl] compression`` asks
@@ -133,7 +134,9 @@ def _check_data(run_dir: Path, manifest: Mapping[str, Any], pool: ClientPool, va
 
 
 def _config_differences(old: Mapping[str, Any], new: Mapping[str, Any]) -> list[str]:
-    old = {**FederatedConfig().to_dict(), **old}  # a run made before a key existed had its default
+    defaults = FederatedConfig().to_dict()
+    old = {**defaults, **old}  # a run made before a key existed had its default
+    old["privacy"] = {**defaults["privacy"], **old["privacy"]}  # so did one made before an [fl.privacy] key
     keys = sorted(set(old) | set(new))
     return [k for k in keys if k not in RESUMABLE_CHANGES and old.get(k) != new.get(k)]
 
@@ -255,6 +258,16 @@ class FederatedServer:
                 failures[cid] = f"query nonfinite: {kind} = {value}"
                 continue
             values[cid] = value
+        values_noised = False
+        q = 1.0  # the sampling rate the accountant may claim; a round without clients releases nothing
+        if self.dp is not None and infos:
+            values_noised = cfg.privacy.value_noise > 0 and kind is not None and bool(values)
+            q, rule = amplification(cfg.privacy, self.strategy, infos, values_noised)  # may refuse: before the strategy reads a value
+            if rule != self.privacy_rule:
+                log.info("DP accounting: amplification %s", rule)
+                self.privacy_rule = rule
+            if values_noised:  # here, before select_train reads them, so every runtime gets it
+                values = self.dp.privatise_values(round_num, candidates, values)
 
         # training phase
         selected = self.strategy.select_train(round_num, infos, round_rng(cfg.seed, round_num, "train"), values)
@@ -304,18 +317,15 @@ class FederatedServer:
             trained_scenes[reply.client_id] = reply.num_scenes
         privacy: dict[str, Any] = {}
         if mean.count and self.dp is not None:
-            q, rule = amplification(cfg.privacy, self.strategy, infos)
-            if rule != self.privacy_rule:
-                log.info("DP accounting: amplification %s", rule)
-                self.privacy_rule = rule
             shares = [trained_scenes[c] / mean.total_weight for c in returned]
-            self.weights, privacy = self.dp.finish(round_num, mean.result(), names, shares, norms, q)
+            self.weights, privacy = self.dp.finish(round_num, mean.result(), names, shares, norms, q, values_noised)
         elif mean.count:
             self.weights = mean.result()
         elif selected:
             log.warning("round %d: no client returned usable weights; keeping the previous global model", round_num)
-        if self.dp is not None and not privacy:  # nothing released: the cost stays what it was
-            privacy = {"epsilon": self.dp.accountant.epsilon(), "dp_clip": self.dp.clip}
+        if self.dp is not None and not privacy:  # no update released: only noised values, if read, cost
+            privacy = (self.dp.record_values(q) if values_noised
+                       else {"epsilon": self.dp.accountant.epsilon(), "dp_clip": self.dp.clip})
         self.strategy.observe_train(round_num, trained_stats, trained_scenes)
 
         metrics = self.evaluate() if self._due(round_num) else {}
@@ -534,6 +544,10 @@ def run_federated(
             if server.dp is not None and (manifest.get("privacy") or {}).get("amplification") != server.privacy_rule:
                 manifest["privacy"] = {"mechanism": "DP-FedAvg (client-level, zero-out adjacency), RDP accountant",
                                        "amplification": server.privacy_rule, "delta": config.privacy.delta}
+                if config.privacy.value_noise > 0:  # the selection values' own Gaussian mechanism
+                    manifest["privacy"]["values"] = {"value_noise": config.privacy.value_noise,
+                                                     "value_range": config.privacy.value_range,
+                                                     "std": server.dp.value_std}
                 write_manifest(run_dir, manifest)
             # checkpoint first: a kill between the two leaves rounds.csv a round behind (resume
             # rewrites it from the checkpoint's log), never rounds without a checkpoint

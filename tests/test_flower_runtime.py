@@ -222,6 +222,19 @@ def test_dp_and_compressed_run_on_flower_equals_inprocess(tmp_path):
     assert _same(ref.weights, got.weights)
 
 
+def test_privatised_values_on_flower_equal_inprocess(tmp_path):
+    """The selection values are clipped and noised in the server loop: over Flower ALFLTP
+    sees, selects from and accounts the same noised values as in-process."""
+    cfg = CFG.with_(privacy={"clip": 0.1, "noise_multiplier": 1.0, "value_noise": 1.0, "value_range": [0.0, 5.0]})
+    ref = run_federated(cfg, synthetic_clients(4, 3, 20), None, tmp_path / "ref", model_factory(TINY))
+    runtime = FlowerRuntime(LoopbackGrid(_nodes(4)), model=TINY, poll_interval=0.001)
+    got = run_federated(cfg, runtime.pool(), None, tmp_path / "flower", model_factory(TINY), runtime=runtime)
+    cols = ["candidates", "candidate_values", "selected", "epsilon", "dp_q", "dp_z", "dp_value_std"]
+    assert read_rounds(tmp_path / "ref")[cols].equals(read_rounds(tmp_path / "flower")[cols])
+    assert list(read_rounds(tmp_path / "ref")["dp_value_std"]) == [0.0, 5.0, 5.0]  # round 1 reads no values
+    assert _same(ref.weights, got.weights)
+
+
 @pytest.mark.parametrize("kind", ["int8", "topk"])
 def test_compressed_replies_carry_the_payload_and_the_byte_counts_are_its_size(tmp_path, kind):
     """The ClientApp encodes (keeping top-k residuals in its context.state), the message

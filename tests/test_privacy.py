@@ -24,9 +24,10 @@ from fltp.fl.privacy import (
     epsilon,
     update_norm,
 )
+from fltp.fl.rng import derive_seed
 from fltp.fl.sampling import inclusion_bound, inclusion_probabilities
 from fltp.fl.server import initial_model
-from fltp.fl.strategies import build_strategy
+from fltp.fl.strategies import Strategy, build_strategy, rank_by_value
 from fltp.fl.testing import tiny_model
 
 DP = {"clip": 0.05, "noise_multiplier": 1.0, "delta": 1e-5}
@@ -164,6 +165,14 @@ def test_dp_run_resumes_to_the_uninterrupted_one(fleet, tmp_path):
 
 
 @pytest.mark.parametrize("table, key, fix", [
+    ({"privacy": {**DP, "value_noise": -1.0}}, "[fl.privacy] value_noise", "or 0 to leave them"),
+    ({"privacy": {**DP, "value_noise": math.inf}}, "[fl.privacy] value_noise", "finite number"),
+    ({"privacy": {"value_noise": 1.0, "value_range": [0, 1]}}, "[fl.privacy] value_noise", "set clip > 0"),
+    ({"privacy": {**DP, "value_noise": 1.0}}, "[fl.privacy] value_range", "value_range = [0.0, 10.0]"),
+    ({"privacy": {**DP, "value_noise": 1.0, "value_range": [2.0, 1.0]}}, "[fl.privacy] value_range", "lo < hi"),
+    ({"privacy": {**DP, "value_noise": 1.0, "value_range": [0.0, math.nan]}}, "[fl.privacy] value_range", "finite"),
+    ({"privacy": {**DP, "value_noise": 1.0, "value_range": [1.0]}}, "[fl.privacy] value_range", "[lo, hi]"),
+    ({"privacy": {**DP, "value_range": "0,1"}}, "[fl.privacy] value_range", "[lo, hi]"),
     ({"privacy": {"clip": -1.0}}, "[fl.privacy] clip", "set the L2 bound"),
     ({"privacy": {"clip": 1.0, "delta": 1.0}}, "[fl.privacy] delta", "1e-5"),
     ({"privacy": {"noise_multiplier": 1.0}}, "[fl.privacy] noise_multiplier", "set clip > 0"),
@@ -186,6 +195,12 @@ def test_flower_run_config_sets_the_privacy_table():
     config = settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.noise-multiplier": 1.0,
                                        "fl.compression": "fp16"})["config"]
     assert config.privacy == PrivacyConfig(clip=0.5, noise_multiplier=1.0) and config.compression == "fp16"
+    config = settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.value-noise": 2.0,
+                                       "fl.privacy.value-range": "-1, 4"})["config"]
+    assert config.privacy == PrivacyConfig(clip=0.5, value_noise=2.0, value_range=(-1.0, 4.0))
+    with pytest.raises(ValueError, match=r"\[fl.privacy\] value_range must be two finite numbers"):
+        settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.value-noise": 2.0,
+                                  "fl.privacy.value-range": "0,x"})
     with pytest.raises(ValueError, match=r"\[fl.privacy\] delta"):
         settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.delta": 2.0})
 
@@ -227,4 +242,152 @@ def test_a_run_made_before_privacy_and_compression_existed_still_resumes():
 
     old = {k: v for k, v in CFG.to_dict().items() if k not in ("privacy", "compression", "topk_fraction")}
     assert _config_differences(old, CFG.to_dict()) == []
+    before_values = {**CFG.to_dict(), "privacy": {"clip": 0.0, "noise_multiplier": 0.0, "delta": 1e-5,
+                                                  "adaptive_clip": False, "target_quantile": 0.5, "clip_lr": 0.2,
+                                                  "clip_count_stddev": 0.0, "amplification": "auto"}}
+    assert _config_differences(before_values, CFG.to_dict()) == []
+    assert _config_differences(before_values, CFG.with_(privacy={**DP, **VALUES}).to_dict()) == ["privacy"]
     assert _config_differences(old, CFG.with_(compression="fp16").to_dict()) == ["compression"]
+
+
+# --- privatised selection values ---
+
+VALUES = {"value_noise": 2.0, "value_range": [0.0, 4.0]}
+Z_EFF = (2.0 ** -2 + 1.0 ** -2) ** -0.5  # the candidate's value (z_v = 2) composed with its update (z = 1)
+
+
+def test_values_are_clipped_and_noised_with_their_std():
+    dp = DPFedAvg(PrivacyConfig(**DP, value_noise=0.5, value_range=(1.0, 3.0)), seed=3)
+    assert dp.value_std == pytest.approx(0.5 * (3.0 - 1.0))
+    n = 30_000
+    ids = [f"c{i}" for i in range(3 * n)]
+    raw = dict(zip(ids, [-7.0] * n + [2.5] * n + [40.0] * n))  # below, inside and above the range
+    noised = dp.privatise_values(2, ids, raw)
+    for group, expected in zip(range(3), (1.0, 2.5, 3.0)):
+        x = np.array([noised[c] for c in ids[group * n:(group + 1) * n]])
+        assert abs(x.mean() - expected) < 4 * 1.0 / math.sqrt(n)
+        assert x.std() == pytest.approx(1.0, rel=0.03)
+    # a candidate's draw is its own: one that did not answer moves no other's noise
+    fewer = dp.privatise_values(2, ids, {c: v for c, v in raw.items() if c != "c0"})
+    assert "c0" not in fewer and all(fewer[c] == noised[c] for c in ids[1:100])
+    assert dp.privatise_values(2, ids, raw) == noised  # drawn from (seed, round)
+    assert dp.privatise_values(3, ids[:5], raw) != dp.privatise_values(2, ids[:5], raw)
+
+
+def test_amplification_with_privatised_values():
+    infos = [ClientInfo(f"c{i}", 3 + i) for i in range(20)]
+    sizes = [i.num_scenes for i in infos]
+    cfg = PrivacyConfig(**DP, **VALUES)
+    params = {"f1": 0.1, "f2": 0.2}  # 2 of 20 train, 4 are candidates
+    q_train, q_cand = inclusion_bound(sizes, 2), inclusion_bound(sizes, 4)
+    for name in ("alfltp-nll", "alfltp-au", "power_of_choice"):
+        strategy = build_strategy(name, params)
+        q, rule = amplification(cfg, strategy, infos, values_noised=True)
+        assert q == q_cand < 1.0 and rule.startswith("poisson") and "values privatised" in rule
+        assert amplification(cfg, strategy, infos, values_noised=False) == (q_train, rule)  # round 1: FLTP's draw
+        q, rule = amplification(PrivacyConfig(**DP, **VALUES, amplification="none"), strategy, infos, True)
+        assert q == 1.0 and "values privatised" in rule and f"{Z_EFF:g}" in rule
+    # epistemic's no-spread fallback trains by size from everyone: the union of both draws
+    assert amplification(cfg, build_strategy("epistemic", params), infos, True)[0] == q_cand + q_train
+    literal = build_strategy("alfltp-au", {**params, "reading": "literal"})  # clients not queried train too
+    assert amplification(cfg, literal, infos, True)[0] == 1.0
+    for name in ("loss_softmax", "oort"):  # they rank by training losses, which value_noise does not touch
+        q, rule = amplification(cfg, build_strategy(name, {}), infos, False)
+        assert q == 1.0 and "not privatised" in rule
+    q, rule = amplification(cfg, build_strategy("fltp", {"f1": 0.1}), infos, False)
+    assert q == q_train and "values privatised" not in rule
+
+
+class _ValuesFromAnywhere(Strategy):
+    """Reads values but states no candidate bound (as if it picked its candidates by their data)."""
+
+    name = "values_from_anywhere"
+    value_kind = "nll"
+
+    def select_candidates(self, round_num, clients, rng):
+        return [c.client_id for c in clients[:3]]
+
+    def select_train(self, round_num, clients, rng, values=None):
+        return sorted(values or [c.client_id for c in clients[:1]])[:1]
+
+
+def test_privatised_values_are_refused_without_a_candidate_bound(fleet, tmp_path):
+    cfg = CFG.with_(rounds=1, eval_every=0, privacy={**DP, **VALUES})
+    with pytest.raises(ValueError) as err:
+        run_federated(cfg, _clients(fleet), None, tmp_path / "r", tiny_model, strategy=_ValuesFromAnywhere())
+    assert "[fl.privacy] value_noise" in str(err.value) and "candidate_inclusion_bound" in str(err.value)
+    assert "\n" not in str(err.value)
+
+
+def _rounds(run_dir):
+    table = read_rounds(run_dir)
+    return table[table["round"] > 0].reset_index(drop=True)
+
+
+@pytest.fixture(scope="module")
+def value_runs(fleet, tmp_path_factory):
+    """ALFLTP-NLL under DP on 12 clients (2 train, 4 are valued): values as reported (2
+    rounds), privatised (3 rounds), and privatised cut after 2 rounds and resumed. The range
+    is set from the reported values so that one is clipped at each end."""
+    root = tmp_path_factory.mktemp("values")
+    clients = [InMemoryClient(f"c{i}", fleet[0][i % 6]) for i in range(12)]
+    base = CFG.with_(strategy="alfltp-nll", f1=0.17, f2=0.34, eval_every=0)
+    run_federated(base.with_(rounds=2, privacy=DP), clients, None, root / "plain", tiny_model)
+    reported = sorted(_rounds(root / "plain").iloc[1]["candidate_values"])
+    value_range = [reported[1] - 1e-6, reported[-2] + 1e-6]
+    cfg = base.with_(privacy={**DP, "value_noise": 0.5, "value_range": value_range})
+    full = run_federated(cfg, clients, None, root / "noised", tiny_model)
+    run_federated(cfg.with_(rounds=2), clients, None, root / "cut", tiny_model)
+    resumed = run_federated(cfg, clients, None, root / "cut", tiny_model, resume=True)
+    return root, cfg, [c.num_scenes for c in clients], full, resumed
+
+
+def test_alfltp_selects_from_the_clipped_and_noised_values(value_runs):
+    root, cfg, _, _, _ = value_runs
+    plain, noised = _rounds(root / "plain"), _rounds(root / "noised")
+    assert noised.iloc[0]["selected"] == plain.iloc[0]["selected"]  # round 1: FLTP, the same draw
+    raw, got = plain.iloc[1], noised.iloc[1]
+    assert got["candidates"] == raw["candidates"] and len(got["candidates"]) == 4  # drawn by size alone
+    lo, hi = cfg.privacy.value_range
+    std = 0.5 * (hi - lo)
+    gen = torch.Generator().manual_seed(derive_seed(cfg.seed, 2, "dp-values"))
+    draws = torch.randn(4, generator=gen, dtype=torch.float64).numpy() * std
+    clipped = np.clip(raw["candidate_values"], lo, hi)
+    assert (np.asarray(raw["candidate_values"]) != clipped).sum() == 2  # one clipped at each end
+    assert got["candidate_values"] == pytest.approx(list(clipped + draws), abs=1e-9)
+    assert got["selected"] == rank_by_value(got["candidates"], got["candidate_values"], 2, "nll")
+    assert list(noised["dp_value_std"]) == [0.0, pytest.approx(std), pytest.approx(std)]
+    assert read_manifest(root / "noised")["privacy"]["values"]["std"] == pytest.approx(std)
+
+
+def test_privatised_alfltp_epsilon_is_the_hand_computed_schedule(value_runs):
+    root, _, sizes, _, _ = value_runs
+    rounds = _rounds(root / "noised")
+    q_fltp = inclusion_bound(sizes, 2)  # round 1 trains 2 by size
+    q_cand = inclusion_bound(sizes, 4)  # then 4 candidates are drawn by size
+    z_eff = (0.5 ** -2 + 1.0 ** -2) ** -0.5
+    schedule = [(q_fltp, 1.0), (q_cand, z_eff), (q_cand, z_eff)]
+    assert list(rounds["dp_q"]) == [q for q, _ in schedule] and q_fltp < q_cand < 1.0
+    assert list(rounds["dp_z"]) == pytest.approx([z for _, z in schedule], rel=1e-12)
+    assert rounds["epsilon"].iloc[-1] == pytest.approx(epsilon(schedule, 1e-5), rel=1e-9)
+    assert rounds["epsilon"].iloc[-1] < epsilon([(1.0, z) for _, z in schedule], 1e-5)  # amplification pays
+    rule = read_manifest(root / "noised")["privacy"]["amplification"]
+    assert rule.startswith("poisson") and "alfltp" in rule and "values privatised" in rule
+
+
+def test_values_not_privatised_keep_the_old_rule(value_runs):
+    root, _, _, _, _ = value_runs
+    rounds = _rounds(root / "plain")
+    assert (rounds["dp_q"] == 1.0).all() and (rounds["dp_z"] == 1.0).all() and "dp_value_std" not in rounds
+    assert rounds["epsilon"].iloc[-1] == pytest.approx(epsilon([(1.0, 1.0)] * 2, 1e-5), rel=1e-9)
+    rule = read_manifest(root / "plain")["privacy"]["amplification"]
+    assert rule.startswith("none: alfltp") and "not privatised" in rule
+    assert "values" not in read_manifest(root / "plain")["privacy"]
+
+
+def test_privatised_run_reruns_and_resumes_to_the_same_selection(value_runs):
+    root, _, _, full, resumed = value_runs
+    assert resumed.resumed_from == 2
+    cols = ["candidates", "candidate_values", "selected", "epsilon", "dp_q", "dp_z", "dp_value_std", "dp_noise_std"]
+    assert _rounds(root / "noised")[cols].equals(_rounds(root / "cut")[cols])
+    assert all(torch.equal(full.weights[k], resumed.weights[k]) for k in full.weights)

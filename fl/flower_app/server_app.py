@@ -16,7 +16,8 @@ The run config (``[tool.flwr.app.config]``, or ``flwr run --run-config``), flat 
 ``fl-config``              a TOML file whose ``[fl]`` table is the base config (optional)
 ``fl.<field>``             a :class:`~fltp.fl.FederatedConfig` field (``-`` or ``_``),
                            e.g. ``fl.strategy``, ``fl.rounds``; ``fl.strategy-params.<k>``;
-                           ``fl.privacy.<k>``: an ``[fl.privacy]`` key, e.g. ``fl.privacy.clip``
+                           ``fl.privacy.<k>``: an ``[fl.privacy]`` key, e.g. ``fl.privacy.clip``;
+                           ``fl.privacy.value-range = "lo,hi"`` (a run config has no arrays)
 ``model.name``             ``hivt`` (default) or ``tiny``; ``model.preset`` (``hivt64``);
                            ``model.<field>``: a HiVTConfig field, e.g. ``model.embed-dim``
 ``validation.shards``      comma-separated scene shards to evaluate the global model on
@@ -64,6 +65,15 @@ def _field(key: str) -> str:
     return key.replace("-", "_")
 
 
+def _bounds(value: str) -> list[float] | str:
+    """``"lo,hi"`` as [lo, hi]; a string that is not numbers is left for ``[fl.privacy]``'s
+    one-line error."""
+    try:
+        return [float(part) for part in value.split(",")]
+    except ValueError:
+        return value
+
+
 def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
     """The keyword arguments of :func:`serve` a run config describes; unknown keys raise."""
     fl: dict[str, Any] = {}
@@ -77,7 +87,8 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
             if rest.startswith(("strategy-params.", "strategy_params.")):
                 params[rest.split(".", 1)[1]] = value
             elif rest.startswith("privacy."):
-                privacy[_field(rest.split(".", 1)[1])] = value
+                name = _field(rest.split(".", 1)[1])
+                privacy[name] = _bounds(value) if name == "value_range" and isinstance(value, str) else value
             else:
                 fl[_field(rest)] = value
         elif head == "model" and rest:

@@ -32,7 +32,8 @@ from typing import Any
 import numpy as np
 
 from ..clients import ClientInfo
-from .base import Strategy, candidates_by_size, size_proportional
+from ..sampling import num_to_select
+from .base import Strategy, candidates_by_size, size_proportional, size_proportional_bound
 from .registry import register, register_alias
 
 METRICS = ("nll", "au")
@@ -98,6 +99,18 @@ class ALFLTP(Strategy):
             return rank_by_value(ids, [values[i] for i in ids], min(k, len(ids)), self.metric)
         ids = [c.client_id for c in clients]
         return rank_by_value(ids, [values.get(i, 0.0) for i in ids], k, self.metric)
+
+    def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """Without values (round 1, or no candidate answered) it samples as FLTP does."""
+        return size_proportional_bound(clients, self.num_train(len(clients)))
+
+    def candidate_inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """``candidates``: only candidates train, drawn floor(f2 * C) by size. ``literal``: 1,
+        since the clients not queried rank with value 0 and one of them may train in nearly
+        every round it is not a candidate."""
+        if self.reading == "literal":
+            return 1.0
+        return size_proportional_bound(clients, num_to_select(self.f2, len(clients)))
 
 
 register_alias("alfltp-nll", "alfltp", metric="nll")

@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 
 from ..clients import ClientInfo
-from ..sampling import num_to_select, sample_without_replacement
+from ..sampling import inclusion_bound, num_to_select, sample_without_replacement
 
 if TYPE_CHECKING:
     from ..local_update import TrainStats
@@ -92,10 +92,20 @@ class Strategy:
         self.observe(round_num, {cid: s.loss for cid, s in stats.items()})
 
     def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
-        """An upper bound on any client's probability of being trained this round, for the DP
-        accountant's amplification by sampling; None where the selection reads values the
-        clients compute on their data (then no amplification is claimed). Default: None,
-        so a strategy claims amplification only by stating its bound."""
+        """An upper bound on any client's probability of being trained in a round where
+        ``select_train`` gets no values, for the DP accountant's amplification by sampling;
+        None where even then the selection looks at the clients' data (past losses). A
+        strategy that reads values has it used only when they are privatised
+        (``[fl.privacy] value_noise``). Default: None, so a strategy claims amplification
+        only by stating its bound."""
+        return None
+
+    def candidate_inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """An upper bound on any client's probability of being queried or trained in a round
+        where ``select_train`` picks from privatised values: what the accountant may claim
+        for it, stated only where the candidates are drawn without looking at the clients'
+        data and the trained clients follow from the values and the sizes K_c alone. Default:
+        None, which refuses ``[fl.privacy] value_noise``."""
         return None
 
     def params(self) -> dict[str, Any]:
@@ -118,6 +128,12 @@ def size_proportional(clients: Sequence[ClientInfo], k: int, rng: np.random.Gene
     """``k`` client ids drawn without replacement with probabilities K_c / K (Algorithm 1)."""
     idx = sample_without_replacement([c.num_scenes for c in clients], k, rng)
     return [clients[i].client_id for i in idx]
+
+
+def size_proportional_bound(clients: Sequence[ClientInfo], k: int) -> float:
+    """A bound on the largest inclusion probability of :func:`size_proportional`'s ``k`` draws
+    (:func:`~fltp.fl.sampling.inclusion_bound` of the sizes K_c)."""
+    return inclusion_bound([c.num_scenes for c in clients], k)
 
 
 def candidates_by_size(round_num: int, clients: Sequence[ClientInfo], f2: float, rng: np.random.Generator) -> list[str]:

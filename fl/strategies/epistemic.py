@@ -26,8 +26,9 @@ from typing import Any
 import numpy as np
 
 from ..clients import ClientInfo
+from ..sampling import num_to_select
 from .alfltp import rank_by_value
-from .base import Strategy, candidates_by_size, size_proportional
+from .base import Strategy, candidates_by_size, size_proportional, size_proportional_bound
 from .registry import register
 
 log = logging.getLogger(__name__)
@@ -82,3 +83,14 @@ class Epistemic(Strategy):
             return size_proportional(clients, k, rng)
         ids = list(values)
         return rank_by_value(ids, [values[i] for i in ids], min(k, len(ids)), "nll")
+
+    def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """Without values (round 1, or no candidate answered) it samples as FLTP does."""
+        return size_proportional_bound(clients, self.num_train(len(clients)))
+
+    def candidate_inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """Candidates are drawn by size, but where no value shows a spread (noised values
+        may all fall below it) any client may train by size: the union of the two draws."""
+        n = len(clients)
+        return min(1.0, size_proportional_bound(clients, num_to_select(self.f2, n))
+                   + size_proportional_bound(clients, self.num_train(n)))

@@ -7,8 +7,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from ..clients import ClientInfo
-from ..sampling import inclusion_bound
-from .base import Strategy, size_proportional
+from .base import Strategy, size_proportional, size_proportional_bound
 from .registry import register
 
 
@@ -30,4 +29,4 @@ class FLTP(Strategy):
 
     def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
         """Size-only sampling: :func:`~fltp.fl.sampling.inclusion_bound` of the sizes K_c."""
-        return inclusion_bound([c.num_scenes for c in clients], self.num_train(len(clients)))
+        return size_proportional_bound(clients, self.num_train(len(clients)))

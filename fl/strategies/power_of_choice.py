@@ -15,7 +15,7 @@ import numpy as np
 from ..clients import ClientInfo
 from ..sampling import num_to_select
 from .alfltp import rank_by_value
-from .base import Strategy, size_proportional
+from .base import Strategy, size_proportional, size_proportional_bound
 from .registry import register
 
 
@@ -55,3 +55,11 @@ class PowerOfChoice(Strategy):
             return size_proportional(clients, k, rng)
         ids = list(values)
         return rank_by_value(ids, [values[i] for i in ids], min(k, len(ids)), "nll")
+
+    def inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """Without values (no candidate answered) it samples as FLTP does."""
+        return size_proportional_bound(clients, self.num_train(len(clients)))
+
+    def candidate_inclusion_bound(self, clients: Sequence[ClientInfo]) -> float | None:
+        """Only candidates train, and they are drawn by size."""
+        return size_proportional_bound(clients, self.num_candidates(len(clients)))
