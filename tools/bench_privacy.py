@@ -3,8 +3,10 @@
 
     python tools/bench_privacy.py --json OUT.json [--rounds 20] [--clients 60]
 
-Five runs of one config (generated clients, a small HiVT, the same seed): plain, DP-FedAvg
-(``noise_multiplier`` 1.0), and fp16, int8 and top-k (1%) uploads. JSON keys:
+Runs of one config (generated clients, a small HiVT, the same seed): plain, DP-FedAvg
+(``noise_multiplier`` 1.0), fp16, int8 and top-k (1%) uploads, and ALFLTP-NLL under the same
+DP with its selection values as reported and privatised (``value_range`` [0, 10], fixed
+beforehand; one run per ``--value-noise``). JSON keys:
 
 * ``epsilon_final``: ε after the last round (rounds.csv), at ``delta``;
 * ``epsilon_independent``: the same ε computed here from the data alone: q from the
@@ -14,7 +16,12 @@ Five runs of one config (generated clients, a small HiVT, the same seed): plain,
   q = 1 (ALFLTP's rule) would state;
 * ``minfde_plain``, ``minfde_dp``, ``minfde_ratio_dp_vs_plain`` (and per code,
   ``minfde_ratio_<code>_vs_plain``): validation minFDE after the last round;
-* ``bytes_ratio_<code>``: the run's uploaded bytes over the plain run's.
+* ``bytes_ratio_<code>``: the run's uploaded bytes over the plain run's;
+* ``alfltp_epsilon_values_reported``: ε with q = 1 every round, which bounds what the updates
+  reveal given who was selected, not the selection; ``alfltp_minfde_values_reported``;
+* ``alfltp_values_private``: per ``value_noise`` z_v, ``epsilon`` (round 1 as FLTP, then
+  (q_cand, z_eff) a round: the selection included) beside ``epsilon_independent``, computed
+  here from the sizes alone, ``z_eff`` and ``min_fde``; ``alfltp_q_candidates``.
 
 Needs the ``privacy`` extra.
 """
@@ -40,6 +47,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--clients", type=int, default=60)
     parser.add_argument("--clip", type=float, default=0.5)
     parser.add_argument("--delta", type=float, default=1e-5)
+    parser.add_argument("--value-noise", type=float, nargs="+", default=[1.0, 3.0],
+                        help="z_v of the privatised ALFLTP runs, one run each")
     args = parser.parse_args(argv)
 
     import dp_accounting
@@ -47,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
     from dp_accounting.rdp import RdpAccountant
     from fltp.fl import read_rounds
     from fltp.fl.experiment import config_from_dict, run_experiment, synthetic_data
-    from fltp.fl.privacy import RDP_ORDERS
+    from fltp.fl.privacy import RDP_ORDERS, combined_multiplier, epsilon
     from fltp.fl.run_dir import package_versions
     from fltp.fl.sampling import inclusion_bound, num_to_select
 
@@ -61,7 +70,11 @@ def main(argv: list[str] | None = None) -> int:
                   "num_global_layers": 1, "num_modes": 2},
     }
     privacy = {"clip": args.clip, "noise_multiplier": 1.0, "delta": args.delta}
-    variants = {"plain": {}, "dp": {"privacy": privacy}, **CODES}
+    alfltp = {"strategy": "alfltp-nll", "f2": 0.45}
+    private = {f"alfltp_private_{z:g}": {**alfltp, "privacy": {**privacy, "value_noise": z, "value_range": [0.0, 10.0]}}
+               for z in args.value_noise}
+    variants = {"plain": {}, "dp": {"privacy": privacy}, **CODES,
+                "alfltp_reported": {**alfltp, "privacy": privacy}, **private}
     results, seconds = {}, {}
     with tempfile.TemporaryDirectory(prefix="bench-privacy-") as tmp:
         for name, extra in variants.items():
@@ -86,6 +99,13 @@ def main(argv: list[str] | None = None) -> int:
     full = RdpAccountant(orders=list(RDP_ORDERS))
     full.compose(dp_accounting.GaussianDpEvent(1.0), args.rounds)
     eps = final("dp", "epsilon")
+    q_cand = inclusion_bound(sizes, num_to_select(alfltp["f2"], len(sizes)))
+
+    def private_run(z_v: float) -> dict[str, float]:
+        name, z_eff = f"alfltp_private_{z_v:g}", combined_multiplier(z_v, 1.0)
+        return {"value_noise": z_v, "z_eff": z_eff, "epsilon": final(name, "epsilon"),
+                "epsilon_independent": epsilon([(q, 1.0)] + [(q_cand, z_eff)] * (args.rounds - 1), args.delta),
+                "min_fde": final(name, "val_min_fde")}
     out = {
         "epsilon_final": eps,
         "epsilon_independent": independent,
@@ -100,6 +120,10 @@ def main(argv: list[str] | None = None) -> int:
         "minfde_ratio_dp_vs_plain": final("dp", "val_min_fde") / final("plain", "val_min_fde"),
         **{f"bytes_ratio_{c}": uploaded(c) / uploaded("plain") for c in CODES},
         **{f"minfde_ratio_{c}_vs_plain": final(c, "val_min_fde") / final("plain", "val_min_fde") for c in CODES},
+        "alfltp_epsilon_values_reported": final("alfltp_reported", "epsilon"),
+        "alfltp_minfde_values_reported": final("alfltp_reported", "val_min_fde"),
+        "alfltp_q_candidates": q_cand,
+        "alfltp_values_private": [private_run(z) for z in args.value_noise],
         "seconds": seconds,
         "rounds": args.rounds,
         "clients": args.clients,
