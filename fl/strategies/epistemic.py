@@ -76,8 +76,8 @@ class Epistemic(Strategy):
         if max(values.values()) <= NO_SPREAD:
             if not self._warned:
                 log.warning(
-                    "epistemic: every candidate's MC-dropout variance is 0 (is the model's dropout 0?); "
-                    "selecting size-proportionally instead"
+                    "epistemic: no candidate's MC-dropout variance is above %g (is the model's dropout 0, or do "
+                    "[fl.privacy] value_noise's draws hide the values?); selecting size-proportionally instead", NO_SPREAD
                 )
                 self._warned = True
             return size_proportional(clients, k, rng)
