@@ -32,7 +32,7 @@ import numpy as np
 import torch
 from fltp.model import FltpError, atomic_torch_save, atomic_write_text
 from fltp.model.checkpoint import nonfinite_keys
-from fltp.model.scene_io import remove_stale_temp_files
+from fltp.model.scene_io import TEMP_SUFFIX, remove_stale_temp_files
 
 from .locks import LOCK_FILE, exclusive_lock, is_locked_here, probe_lock
 
@@ -234,8 +234,9 @@ def load_checkpoint(path: str | os.PathLike[str]) -> dict[str, Any]:
 def check_out_dir(out: str | os.PathLike[str], resume: bool) -> None:
     """Refuse a folder fltp must not write into, before anything is written.
 
-    A new run needs a new or empty folder (a lone lock file of a run that stopped before
-    writing counts as empty); ``resume`` needs a run directory whose progress is intact."""
+    A new run needs a new or empty folder (what a run killed before its first file was
+    complete leaves, its lock file and the temporary files of interrupted writes, counts as
+    empty); ``resume`` needs a run directory whose progress is intact."""
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise RunDirError(f"{out}: exists and is not a folder; choose another --out")
@@ -249,7 +250,7 @@ def check_out_dir(out: str | os.PathLike[str], resume: bool) -> None:
                 "lose them: restore the checkpoint, or start a new run with another --out"
             )
         return
-    if not out.exists() or not [p for p in out.iterdir() if p.name != LOCK_FILE]:
+    if not out.exists() or _holds_nothing(out):
         return
     if is_run_dir(out):
         raise RunDirError(f"{out}: already holds a run; use --resume {out} to continue it, or choose another --out")
@@ -279,6 +280,8 @@ def open_run_dir(out: str | os.PathLike[str], resume: bool) -> Iterator[Path]:
     try:
         with exclusive_lock(out, "run directory"):
             check_out_dir(out, resume)  # a writer may have come and gone in between
+            if not resume:
+                clean_stale_files(out)  # a killed start's half-written files, if any: nothing else is here
             yield out
     except BaseException:
         if not [p for p in out.iterdir() if p.name != LOCK_FILE]:
@@ -290,6 +293,15 @@ def open_run_dir(out: str | os.PathLike[str], resume: bool) -> Iterator[Path]:
                 except OSError:
                     break
         raise
+
+
+def _holds_nothing(out: Path) -> bool:
+    """Whether ``out`` holds nothing but what a run killed before its first complete file
+    leaves: the lock file and, beside it, temporary files of interrupted writes. Without the
+    lock file, a ``.name.tmp`` is somebody else's and the folder is not empty."""
+    rest = [p for p in out.iterdir() if p.name != LOCK_FILE]
+    return not rest or ((out / LOCK_FILE).is_file()
+                        and all(p.is_file() and p.name.startswith(".") and p.name.endswith(TEMP_SUFFIX) for p in rest))
 
 
 def clean_stale_files(run_dir: str | os.PathLike[str]) -> None:

@@ -12,7 +12,7 @@ import textwrap
 import numpy as np
 import pytest
 import torch
-from fltp.fl.locks import FolderLocked, exclusive_lock, is_locked_here, probe_lock
+from fltp.fl.locks import LOCK_FILE, FolderLocked, exclusive_lock, is_locked_here, probe_lock
 from fltp.fl.rng import global_rng_state, set_global_rng_state
 from fltp.fl.run_dir import (
     RunDirError,
@@ -78,6 +78,23 @@ def test_out_folder_rules(tmp_path):
         check_out_dir(tmp_path / "user", resume=False)
     with pytest.raises(RunDirError, match="no config.toml"):
         check_out_dir(tmp_path / "user", resume=True)
+
+
+def test_a_start_killed_before_its_first_file_leaves_a_folder_a_new_run_takes(tmp_path):
+    killed = tmp_path / "killed"  # SIGKILLed while writing config.toml: the lock and a half file
+    killed.mkdir()
+    (killed / LOCK_FILE).write_text("12345\n")
+    (killed / ".config.toml.i_24jakt.tmp").write_text("[fl]\nrou")
+    with open_run_dir(killed, resume=False) as out:
+        assert sorted(p.name for p in out.iterdir()) == [LOCK_FILE]  # the half file removed under the lock
+    theirs = tmp_path / "theirs"  # the same name pattern without fltp's lock file is somebody's file
+    theirs.mkdir()
+    (theirs / ".draft.txt.tmp").write_text("mine")
+    with pytest.raises(RunDirError, match="not empty and not an fltp run directory"):
+        check_out_dir(theirs, resume=False)
+    (killed / "notes.txt").write_text("mine")
+    with pytest.raises(RunDirError, match="not empty and not an fltp run directory"):
+        check_out_dir(killed, resume=False)
 
 
 @pytest.mark.parametrize("umask", [0o022, 0o002, 0o077])
