@@ -32,7 +32,7 @@ import numpy as np
 import torch
 from fltp.model import FltpError, atomic_torch_save, atomic_write_text
 from fltp.model.checkpoint import nonfinite_keys
-from fltp.model.scene_io import TEMP_SUFFIX, remove_stale_temp_files
+from fltp.model.scene_io import is_temp_file, remove_stale_temp_files
 
 from .locks import LOCK_FILE, exclusive_lock, is_locked_here, probe_lock
 
@@ -301,7 +301,7 @@ def _holds_nothing(out: Path) -> bool:
     lock file, a ``.name.tmp`` is somebody else's and the folder is not empty."""
     rest = [p for p in out.iterdir() if p.name != LOCK_FILE]
     return not rest or ((out / LOCK_FILE).is_file()
-                        and all(p.is_file() and p.name.startswith(".") and p.name.endswith(TEMP_SUFFIX) for p in rest))
+                        and all(map(is_temp_file, rest)))
 
 
 def clean_stale_files(run_dir: str | os.PathLike[str]) -> None:

@@ -85,11 +85,16 @@ def atomic_torch_save(path: str | os.PathLike[str], obj: object) -> None:
     atomic_write_bytes(path, buf.getvalue())
 
 
+def is_temp_file(path: Path) -> bool:
+    """Whether ``path`` is named as :func:`atomic_path`'s temporary files (``.name.XXXX.tmp``)."""
+    return path.is_file() and path.name.startswith(".") and path.name.endswith(TEMP_SUFFIX)
+
+
 def remove_stale_temp_files(folder: str | os.PathLike[str]) -> list[Path]:
     """Delete the temporary files that writers killed mid-write left under ``folder``.
 
     Only safe while no other process writes there (hold the folder's lock)."""
-    stale = [p for p in Path(folder).rglob(f".*{TEMP_SUFFIX}") if p.is_file()]
+    stale = [p for p in Path(folder).rglob(f".*{TEMP_SUFFIX}") if is_temp_file(p)]
     for p in stale:
         p.unlink(missing_ok=True)
     return stale
