@@ -119,6 +119,11 @@ class LogMap:
     crossings: tuple[tuple[np.ndarray, np.ndarray], ...]  # (edge1 [P, 3], edge2 [Q, 3]) each
 
     @cached_property
+    def centerline_starts(self) -> np.ndarray:
+        """[K] each centerline's first row in ``centerline_points``."""
+        return _starts(self.centerline_counts)
+
+    @cached_property
     def centerlines(self) -> tuple[np.ndarray, ...]:
         """[K] views of ``centerline_points``, [10, 2] each (pivots: [max(P, Q), 2])."""
         return tuple(_split(self.centerline_points, self.centerline_counts))
@@ -158,7 +163,7 @@ class LogMap:
         else:
             dist, _ = cKDTree(points).query(line, p=np.inf, distance_upper_bound=half_size * (1 + 1e-12))
             near = dist <= half_size
-        hit = np.logical_or.reduceat(near, _starts(self.centerline_counts))
+        hit = np.logical_or.reduceat(near, self.centerline_starts)
         if set(lane_types) != set(LANE_TYPES):
             hit &= np.isin(np.asarray(self.lane_types), list(lane_types))
         return np.flatnonzero(hit)
@@ -167,7 +172,7 @@ class LogMap:
         """HiVT's lanes for these rows, laid end to end (see the module for the attributes)."""
         rows = np.asarray(rows, dtype=np.int64)
         counts = self.centerline_counts[rows]
-        shift = np.repeat(_starts(self.centerline_counts)[rows] - _starts(counts), counts)
+        shift = np.repeat(self.centerline_starts[rows] - _starts(counts), counts)
         return Lanes(self.centerline_points[np.arange(int(counts.sum())) + shift], counts,
                      self.is_intersection[rows], self.turn_directions[rows], np.zeros(rows.size, dtype=bool))
 
