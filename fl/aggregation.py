@@ -97,6 +97,16 @@ class WeightedMean:
         )
 
 
+def add_delta(reference: StateDict, delta: StateDict) -> OrderedDict[str, Tensor]:
+    """``reference`` moved by ``delta`` (a mean update over some of its tensors, e.g. from
+    secure aggregation), in float64 and cast back: FedAvg's result written as w + ΣK_c/K~ Δ_c.
+    The tensors ``delta`` leaves out are the reference's, as clients do not train them."""
+    return OrderedDict(
+        (name, (t.to(torch.float64) + delta[name]).to(t.dtype) if name in delta else t.clone())
+        for name, t in reference.items()
+    )
+
+
 def weighted_average(updates: Iterable[tuple[StateDict, float]]) -> OrderedDict[str, Tensor]:
     """sum_c K_c / K~ * w_c over (weights, K_c) pairs (Algorithm 1 line 8)."""
     mean = WeightedMean()

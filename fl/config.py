@@ -33,6 +33,7 @@ from fltp.model.precision import PRECISIONS
 from .compression import COMPRESSIONS
 from .local_update import EVAL_METRICS, LocalUpdateConfig
 from .privacy import PrivacyConfig
+from .secagg import SecAggConfig
 from .schedule import SCHEDULES, epoch_learning_rates
 
 #: one line per field, for --help and error messages
@@ -69,6 +70,10 @@ FIELD_HELP: dict[str, str] = {
     "privacy": (
         "[fl.privacy] client-level DP-FedAvg: clip, noise_multiplier, delta, adaptive_clip, amplification, "
         "value_noise and value_range (privatised selection values)"
+    ),
+    "secagg": (
+        "[fl.secagg] secure aggregation with Flower's SecAgg+ (Flower runtimes): enabled, num_shares, "
+        "reconstruction_threshold, clipping_range, quantization_range"
     ),
 }
 
@@ -113,14 +118,12 @@ class FederatedConfig:
     compression: str = "none"
     topk_fraction: float = 0.01
     privacy: PrivacyConfig = field(default_factory=PrivacyConfig)
+    secagg: SecAggConfig = field(default_factory=SecAggConfig)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "strategy_params", dict(self.strategy_params))
-        if isinstance(self.privacy, Mapping):
-            object.__setattr__(self, "privacy", _privacy_config(self.privacy))
-        elif not isinstance(self.privacy, PrivacyConfig):
-            # a ValueError like every config error: the CLI reports those in one line
-            raise ValueError(f"[fl] privacy must be a table ([fl.privacy]), got {self.privacy!r}")  # noqa: TRY004
+        object.__setattr__(self, "privacy", _table(self.privacy, PrivacyConfig, "privacy"))
+        object.__setattr__(self, "secagg", _table(self.secagg, SecAggConfig, "secagg"))
         object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
         ints = ("rounds", "epochs", "batch_size", "eval_every", "eval_batch_size", "seed", "workers", "warmup_rounds")
         for name in ints:
@@ -162,8 +165,20 @@ class FederatedConfig:
                              f"{_nearest(str(self.compression), list(COMPRESSIONS))}")
         if not 0.0 < self.topk_fraction <= 1.0:
             raise ValueError(f"[fl] topk_fraction must be in (0, 1], got {self.topk_fraction:g} (e.g. 0.01 sends 1%)")
+        self._check_secagg()
         self.local_update()  # validates epochs, batch_size, lr, weight_decay
         self.build_strategy()  # validates the strategy name and parameters
+
+    def _check_secagg(self) -> None:
+        """Refuse what a sum-only round cannot do: it never sees one client's update."""
+        if not self.secagg.enabled:
+            return
+        if self.compression != "none":
+            raise ValueError(f"[fl.secagg] enabled needs [fl] compression = \"none\" (got {self.compression!r}): masked "
+                             "sums need dense updates, and SecAgg+ quantises them itself")
+        if self.privacy.enabled:
+            raise ValueError("[fl.secagg] enabled cannot run with [fl.privacy] clip > 0: DP-FedAvg clips every single "
+                             "update on the server, which a sum-only round never sees; set clip = 0 or turn secagg off")
 
     # --- building from and to dicts ---
 
@@ -241,12 +256,18 @@ class FederatedConfig:
         return replace(self, **changes)
 
 
-def _privacy_config(data: Mapping[str, Any]) -> PrivacyConfig:
-    valid = [f.name for f in fields(PrivacyConfig)]
-    for key in data:
+def _table(value: Any, cls: type, name: str) -> Any:
+    """``value`` as the dataclass ``cls`` of table ``[fl.<name>]``; unknown keys raise with the nearest."""
+    if isinstance(value, cls):
+        return value
+    if not isinstance(value, Mapping):
+        # a ValueError like every config error: the CLI reports those in one line
+        raise ValueError(f"[fl] {name} must be a table ([fl.{name}]), got {value!r}")  # noqa: TRY004
+    valid = [f.name for f in fields(cls)]
+    for key in value:
         if key not in valid:
-            raise ValueError(f"unknown key {key!r} in [fl.privacy]{_nearest(key, valid)} (valid: {', '.join(valid)})")
-    return PrivacyConfig(**dict(data))
+            raise ValueError(f"unknown key {key!r} in [fl.{name}]{_nearest(key, valid)} (valid: {', '.join(valid)})")
+    return cls(**dict(value))
 
 
 def resolve_device(name: str) -> torch.device:

@@ -133,6 +133,9 @@ class ExperimentConfig:
             raise ValueError(f"runtime {self.runtime!r} is not one of {', '.join(RUNTIMES)}{_nearest(self.runtime, RUNTIMES)}")
         if self.runtime != "inprocess" and self.baseline:
             raise ValueError(f"baseline {self.baseline!r} runs on the inprocess runtime only (runtime = {self.runtime!r})")
+        if self.runtime == "inprocess" and self.fl.secagg.enabled:
+            raise ValueError("[fl.secagg] enabled needs runtime = \"flower-simulation\" (or the Flower ServerApp): "
+                             "the inprocess runtime runs no secure aggregation")
         self.hivt_config()  # validates [model]
         if self.data.source == "av2" and self.fl.eval_metrics != "av2":  # AV2 runs report AV2's metrics too
             object.__setattr__(self, "fl", self.fl.with_(eval_metrics="av2"))

@@ -90,6 +90,24 @@ class Failure:
 Reply = Union[TrainReply, QueryReply, Failure]
 
 
+@dataclass(frozen=True)
+class SecureRound:
+    """A sum-only (SecAgg+) train phase: the server gets the mean, never one update.
+
+    ``mean_delta``: the K_c-weighted mean of the returned clients' updates Δ_c = w_c - w
+    over the learned tensors (float64), or None where there is none (the protocol stopped
+    below its reconstruction threshold, or no client returned). ``replies``: one per task,
+    in task order: a TrainReply with empty weights for a client whose update is in the mean
+    (its K_c is the weight it stated), else a Failure. ``upload_bytes``: the masked vectors
+    received; ``clipped``: the values the clients' quantisation clipped (0 keeps
+    :func:`~fltp.fl.secagg.quantisation_bound`)."""
+
+    mean_delta: OrderedDict[str, Tensor] | None
+    replies: list[TrainReply | Failure]
+    upload_bytes: int = 0
+    clipped: int = 0
+
+
 def _deadline(timeout: float | None) -> float | None:
     return None if not timeout else time.monotonic() + float(timeout)
 

@@ -12,7 +12,9 @@ One round (Algorithms 1 and 2):
    (:mod:`fltp.fl.compression`), are decoded; those that pass
    :func:`~fltp.fl.aggregation.check_update` are clipped under ``[fl.privacy]`` and
    averaged with weights K_c, and the average is noised (:mod:`fltp.fl.privacy`); a round
-   where none passes keeps the previous global model;
+   where none passes keeps the previous global model. Under ``[fl.secagg]`` the runtime
+   returns only the K_c-weighted mean update (SecAgg+, :mod:`fltp.fl.runtimes.secagg`)
+   and per-client statistics, and the server adds the mean to the global model;
 5. every ``eval_every`` rounds the global model is evaluated on the validation set;
 6. the round is appended to ``rounds.csv`` and an atomic checkpoint is written (global
    weights, strategy state, RNG states, the round log), so a killed run resumes where it
@@ -28,7 +30,7 @@ import math
 import time
 from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -39,12 +41,12 @@ from fltp.model import ConstantVelocity, Scene
 from fltp.model.precision import resolve_precision
 from torch import Tensor, nn
 
-from .aggregation import WeightedMean, check_update, learned_names, state_bytes
+from .aggregation import WeightedMean, add_delta, check_update, learned_names, state_bytes
 from .clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, fingerprint
 from .compression import EncodedUpdate, decode_update
 from .config import RESUMABLE_CHANGES, FederatedConfig, resolve_device
 from .local_update import TrainStats, batches, cpu_state, evaluate
-from .messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
+from .messages import Failure, QueryReply, QueryTask, SecureRound, TrainReply, TrainTask
 from .privacy import DPFedAvg, amplification, clip_update, update_norm
 from .rng import (
     client_draw,
@@ -136,7 +138,8 @@ def _check_data(run_dir: Path, manifest: Mapping[str, Any], pool: ClientPool, va
 def _config_differences(old: Mapping[str, Any], new: Mapping[str, Any]) -> list[str]:
     defaults = FederatedConfig().to_dict()
     old = {**defaults, **old}  # a run made before a key existed had its default
-    old["privacy"] = {**defaults["privacy"], **old["privacy"]}  # so did one made before an [fl.privacy] key
+    for table in ("privacy", "secagg"):  # so did one made before a key of the table
+        old[table] = {**defaults[table], **old[table]}
     keys = sorted(set(old) | set(new))
     return [k for k in keys if k not in RESUMABLE_CHANGES and old.get(k) != new.get(k)]
 
@@ -156,6 +159,9 @@ class FederatedServer:
         runtime: Runtime,
         strategy: Strategy | None = None,
     ) -> None:
+        if config.secagg.enabled and not hasattr(runtime, "train_secure"):
+            raise ValueError(f"[fl.secagg] enabled needs a Flower runtime; {type(runtime).__name__} runs no secure "
+                             "aggregation (use runtime = \"flower-simulation\" or the Flower ServerApp)")
         self.config = config
         self.pool = pool
         self.device = resolve_device(config.device)
@@ -285,7 +291,10 @@ class FederatedServer:
         regs, clss, steps, client_seconds = [], [], 0, 0.0
         trained_stats: dict[str, TrainStats] = {}
         trained_scenes: dict[str, int] = {}
-        for reply in self.runtime.train(self.weights, tasks_t, by_id):
+        secure = self._train_secure(round_num, tasks_t, by_id, sizes) if cfg.secagg.enabled else None
+        replies = secure.replies if secure is not None else self.runtime.train(self.weights, tasks_t, by_id)
+        bytes_received += secure.upload_bytes if secure is not None else 0
+        for reply in replies:
             if isinstance(reply, Failure):
                 failures[reply.client_id] = reply.describe()
                 log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reply.describe())
@@ -293,21 +302,22 @@ class FederatedServer:
             if not isinstance(reply, TrainReply) or reply.client_id not in selected or reply.client_id in returned:
                 log.warning("round %d: dropping an unexpected train reply %r", round_num, type(reply).__name__)
                 continue
-            update, reason, received = self._decode(reply, names)
-            bytes_received += received
-            if reason is None:
-                reason = check_update(self.weights, update)
-            if reason is None and not 0 < reply.num_scenes <= sizes[reply.client_id]:
-                reason = f"shape: reported {reply.num_scenes} scenes, selected with {sizes[reply.client_id]}"
-            if reason is not None:
-                failures[reply.client_id] = reason
-                log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reason)
-                continue
-            if self.dp is not None:
-                norm = update_norm(self.weights, update, names)
-                norms.append(norm)
-                update = clip_update(self.weights, update, self.dp.clip, names, norm)
-            mean.add(update, reply.num_scenes)
+            if secure is None:  # a sum-only round has no single update to check, clip or add
+                update, reason, received = self._decode(reply, names)
+                bytes_received += received
+                if reason is None:
+                    reason = check_update(self.weights, update)
+                if reason is None and (bad := _size_reason(reply, sizes)):
+                    reason = f"shape: {bad}"
+                if reason is not None:
+                    failures[reply.client_id] = reason
+                    log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reason)
+                    continue
+                if self.dp is not None:
+                    norm = update_norm(self.weights, update, names)
+                    norms.append(norm)
+                    update = clip_update(self.weights, update, self.dp.clip, names, norm)
+                mean.add(update, reply.num_scenes)
             returned.append(reply.client_id)
             regs.append(reply.stats.reg)
             clss.append(reply.stats.cls)
@@ -316,7 +326,12 @@ class FederatedServer:
             trained_stats[reply.client_id] = reply.stats
             trained_scenes[reply.client_id] = reply.num_scenes
         privacy: dict[str, Any] = {}
-        if mean.count and self.dp is not None:
+        if secure is not None:
+            if secure.mean_delta is not None and returned:
+                self.weights = add_delta(self.weights, secure.mean_delta)
+            elif selected:
+                log.warning("round %d: secure aggregation gave no update; keeping the previous global model", round_num)
+        elif mean.count and self.dp is not None:
             shares = [trained_scenes[c] / mean.total_weight for c in returned]
             self.weights, privacy = self.dp.finish(round_num, mean.result(), names, shares, norms, q, values_noised)
         elif mean.count:
@@ -346,6 +361,7 @@ class FederatedServer:
             "train_steps": steps,
             **{f"val_{k}": v for k, v in metrics.items()},
             **privacy,
+            **({"secagg_clipped": secure.clipped} if secure is not None else {}),
             "download_bytes": bytes_sent,
             "upload_bytes": bytes_received,
             "client_seconds": client_seconds,
@@ -355,6 +371,26 @@ class FederatedServer:
         self.round = round_num
         self.history.append(row)
         return row
+
+    def _train_secure(
+        self, round_num: int, tasks: Sequence[TrainTask], by_id: Mapping[str, ClientData], sizes: Mapping[str, int]
+    ) -> SecureRound:
+        """The train phase through the runtime's secure aggregation. A client that states a
+        weight K_c outside (0, its selected size] is in the sum with it, so the whole
+        aggregate is discarded (the plain run leaves out only that client)."""
+        secure: SecureRound = self.runtime.train_secure(self.weights, tasks, by_id, self.config.secagg)  # type: ignore[attr-defined]
+        bad = next(((r.client_id, reason) for r in secure.replies if isinstance(r, TrainReply)
+                    for reason in [_size_reason(r, sizes)] if reason), None)
+        if secure.clipped:
+            log.warning("round %d: SecAgg+ clipped %d update values to [fl.secagg] clipping_range = %g; raise it",
+                        round_num, secure.clipped, self.config.secagg.clipping_range)
+        if bad is None:
+            return secure
+        cid, reason = bad
+        replies = [r if isinstance(r, Failure) else
+                   Failure(r.client_id, "shape", reason if r.client_id == cid else f"aggregate discarded: client {cid} {reason}")
+                   for r in secure.replies]
+        return replace(secure, mean_delta=None, replies=replies)
 
     def _decode(self, reply: TrainReply, names: Sequence[str]) -> tuple[Any, str | None, int]:
         """A train reply's weights as the server reads them, why they cannot be used (or
@@ -423,6 +459,13 @@ class FederatedServer:
             self.dp.load_state_dict(state["privacy"])
         if hasattr(self.runtime, "load_client_state"):
             self.runtime.load_client_state(_client_state(state))
+
+
+def _size_reason(reply: TrainReply, sizes: Mapping[str, int]) -> str | None:
+    """Why a reply's stated K_c cannot weigh its update (or None): at most its selected size."""
+    if 0 < reply.num_scenes <= sizes[reply.client_id]:
+        return None
+    return f"reported {reply.num_scenes} scenes, selected with {sizes[reply.client_id]}"
 
 
 def _client_state(state: Mapping[str, Any]) -> Mapping[str, Any]:

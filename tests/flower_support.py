@@ -171,3 +171,50 @@ def wait_for_port(port: int, timeout: float, proc: subprocess.Popen | None = Non
                 return
         time.sleep(0.3)
     raise AssertionError(f"nothing listens on 127.0.0.1:{port} after {timeout:g} s")
+
+
+# --- secure aggregation: the plain run's round and the bound SecAgg+ keeps to ---------------
+
+
+def plain_round(cfg, clients, weights, round_num, selected, factory):
+    """What plain FedAvg makes of round ``round_num`` from ``weights``: each selected
+    client's local update, seeded as the server seeds it, and their K_c-weighted mean
+    (returns the mean and the client replies)."""
+    from fltp.fl.aggregation import weighted_average
+    from fltp.fl.messages import TrainTask, handle_train
+    from fltp.fl.rng import client_seed
+
+    by_id = {c.client_id: c for c in clients}
+    model = factory()
+    replies = [
+        handle_train(model, weights, by_id[c], TrainTask(round_num, c, by_id[c].num_scenes,
+                                                         client_seed(cfg.seed, round_num, c), cfg.local_update(round_num)))
+        for c in selected
+    ]
+    return weighted_average((r.weights, r.num_scenes) for r in replies), replies
+
+
+def secagg_bound(returned, clipping_range, quantization_range, *, selected=None, senders=None):
+    """The most SecAgg+ may move a value of the round's mean, worked out here on its own:
+    a client sends a_c * Δ_c with a_c = K_c / M (M: the power of two at least the largest
+    ``selected`` K_c, so a_c is exact for a power-of-two Q), stochastically rounded to one
+    of Q levels over [-C, C], i.e. off by less than 2C / Q; the ``senders`` clients' sum
+    (default: the returned ones) is off by less than that many steps, and the mean is the
+    sum over Σ a_c of the ``returned``. (A float32 rounding of the result comes on top.)"""
+    m = 1
+    while m < max(selected or returned):
+        m *= 2
+    n = len(returned) if senders is None else senders
+    return n * (2.0 * clipping_range / quantization_range) / (sum(returned) / m)
+
+
+def max_excess(got, ref, bound):
+    """The largest |got - ref| beyond ``bound`` plus one float32 rounding of each value
+    (<= 0: within it), and the largest |got - ref| itself."""
+    excess, largest = float("-inf"), 0.0
+    for name, r in ref.items():
+        diff = (got[name].double() - r.double()).abs()
+        ulp = got[name].double().abs().maximum(r.double().abs()) * 2.0**-23
+        excess = max(excess, float((diff - bound - ulp).max()))
+        largest = max(largest, float(diff.max()))
+    return excess, largest

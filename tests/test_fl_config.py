@@ -58,3 +58,38 @@ def test_cuda_device_is_clear_about_its_absence():
     assert resolve_device("cpu").type == "cpu"
     with pytest.raises(ValueError):
         resolve_device("tpu")
+
+
+def test_secagg_settings_and_what_a_sum_only_round_refuses():
+    from fltp.fl.experiment import config_from_dict
+    from fltp.fl.secagg import SecAggConfig, max_weight, quantisation_bound
+
+    on = {"enabled": True}
+    cfg = FederatedConfig(secagg={**on, "num_shares": 3, "reconstruction_threshold": 2})
+    assert cfg.secagg == SecAggConfig(True, 3, 2) and FederatedConfig.from_dict(cfg.to_dict()) == cfg
+    assert not FederatedConfig().secagg.enabled
+    bad = [
+        ({"secagg": {**on, "num_share": 3}}, r"unknown key 'num_share' in \[fl.secagg\]; did you mean 'num_shares'"),
+        ({"secagg": {**on}, "compression": "int8"}, r"\[fl.secagg\] enabled needs \[fl\] compression = \"none\""),
+        ({"secagg": {**on}, "privacy": {"clip": 0.1}}, r"\[fl.secagg\] enabled cannot run with \[fl.privacy\] clip"),
+        ({"secagg": {"num_shares": 2}}, r"\[fl.secagg\] num_shares must be an integer > 2"),
+        ({"secagg": {"num_shares": 1.5}}, r"\[fl.secagg\] num_shares must be"),
+        ({"secagg": {"reconstruction_threshold": 0.0}}, r"\[fl.secagg\] reconstruction_threshold must be"),
+        ({"secagg": {"num_shares": 3, "reconstruction_threshold": 3}}, r"reconstruction_threshold \(3\) must be below"),
+        ({"secagg": {"clipping_range": 0}}, r"\[fl.secagg\] clipping_range must be a number > 0"),
+        ({"secagg": {"quantization_range": 1000}}, r"\[fl.secagg\] quantization_range must be a power of two"),
+        ({"secagg": {"quantization_range": 2**31}}, r"\[fl.secagg\] quantization_range must be a power of two"),
+        ({"secagg": {"enabled": "yes"}}, r"\[fl.secagg\] enabled must be true or false"),
+        ({"secagg": "on"}, r"\[fl\] secagg must be a table"),
+    ]
+    for fields, message in bad:
+        with pytest.raises(ValueError, match=message):
+            FederatedConfig(**fields)
+    with pytest.raises(ValueError, match=r"\[fl.secagg\] enabled needs runtime = \"flower-simulation\""):
+        config_from_dict({"fl": {"secagg": on}})
+    assert config_from_dict({"runtime": "flower-simulation", "fl": {"secagg": on}}).fl.secagg.enabled
+    with pytest.raises(ValueError, match=r"quantization_range = 4194304 is too large for 1024 clients.*at most 2097152"):
+        SecAggConfig(True).check_clients(1024)
+    SecAggConfig(True).check_clients(1023)
+    assert [max_weight([k]) for k in (1, 2, 3, 4, 5, 1000)] == [1, 2, 4, 4, 8, 1024]
+    assert quantisation_bound([3, 5], 8, 8.0, 2**22) == 2 * 16 / 2**22 / (8 / 8)

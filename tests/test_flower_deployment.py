@@ -18,8 +18,10 @@ from flower_support import (
     bin_path,
     flower_env,
     free_port,
+    max_excess,
     python,
     run_bounded,
+    secagg_bound,
     start,
     stop,
     tail,
@@ -115,7 +117,8 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
     """SuperNodes started by fltp's launcher (Flower's SuperNode with shorter idle waits) in
     ``--isolation process``, served by fltp's warm executor (each message in a process
     forked from a warmed-up parent), with int8 uploads encoded by the ClientApp, give the
-    in-process run's selections, byte counts and, to rounding, its weights. (Top-k would
+    in-process run's selections, byte counts and, to rounding, its weights; a SecAgg+ round
+    on the same federation gives the plain round's weights within the quantisation bound. (Top-k would
     turn the deployment's rounding differences into different picks among near-tied
     entries, each one Adam step, 1e-3, off; the simulation test covers its residuals.)"""
     from fltp.fl import FederatedConfig, run_federated
@@ -146,8 +149,18 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
         rc = run_bounded([bin_path("flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"],
                          env, 240, tmp_path / "run.log")
         assert rc == 0, tail(tmp_path / "run.log") + tail(tmp_path / "executor0.log")
+        # one round with both clients (SecAgg+ needs two), plain and through SecAgg+: the same
+        # ClientApp processes, so their difference is SecAgg+'s alone
+        secure_dir, plain_dir = tmp_path / "secure", tmp_path / "plain"
+        for folder, secagg in ((plain_dir, "false"), (secure_dir, "true")):
+            overrides = (f'run-dir="{folder}" fl.rounds=1 fl.f1=1.0 min-nodes=2 hello-every=0 fl.eval-every=0 '
+                         f'fl.secagg.enabled={secagg} fl.secagg.clipping-range=1.0')
+            rc = run_bounded([bin_path("flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"],
+                             env, 120, tmp_path / f"{folder.name}.log")
+            assert rc == 0, tail(tmp_path / f"{folder.name}.log") + tail(tmp_path / "executor0.log")
         deadline = time.monotonic() + 30
-        while time.monotonic() < deadline and not (run_dir / "manifest.json").exists():
+        while time.monotonic() < deadline and not all((d / "manifest.json").exists()
+                                                      for d in (run_dir, plain_dir, secure_dir)):
             time.sleep(0.5)
     finally:
         for proc in reversed(procs):
@@ -166,3 +179,12 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
     # (the same with Flower's own subprocess isolation); a lost or doubled update is far off
     diff = max(float((ref.weights[k].double() - weights[k].double()).abs().max()) for k in ref.weights)
     assert diff < 1e-3
+
+    # SecAgg+: the plain round's selection, and its weights within the quantisation bound
+    secure = read_rounds(secure_dir).iloc[0]
+    assert secure["returned"] == secure["selected"] and set(secure["selected"]) == {"c0", "c1"}
+    assert secure["failures"] == {} and read_rounds(plain_dir).iloc[0]["selected"] == secure["selected"]
+    bound = secagg_bound(secure["selected_sizes"], 1.0, 2**22)
+    excess, largest = max_excess(load_checkpoint(checkpoint_path(secure_dir))["weights"],
+                                 load_checkpoint(checkpoint_path(plain_dir))["weights"], bound)
+    assert excess <= 0 < largest, (excess, largest, bound)

@@ -3,12 +3,14 @@ Grid stand-in whose nodes run the real ClientApp in this process (fast; no Ray).
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 import uuid
 from collections import OrderedDict
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
+import numpy as np
 import pytest
 import torch
 
@@ -28,7 +30,8 @@ from fltp.fl import (
     run_federated,
 )
 from fltp.fl.compression import PAYLOAD, encode_update
-from fltp.fl.flower_app.client_app import RESIDUAL_KEY, make_client_app
+from fltp.fl.aggregation import weighted_average
+from fltp.fl.flower_app.client_app import RESIDUAL_KEY, config_data, make_client_app
 from fltp.fl.flower_app.data import client_from_config, synthetic_clients
 from fltp.fl.flower_app.models import build_model, model_factory, model_spec
 from fltp.fl.flower_app.server_app import settings_from_run_config
@@ -48,7 +51,11 @@ from fltp.fl.runtimes.flower import (
     update_record,
     weights_record,
 )
+from fltp.fl.run_dir import checkpoint_path, load_checkpoint
+from fltp.fl.secagg import max_weight, quantisation_bound
+from fltp.fl.server import initial_model
 from fltp.model import save_scenes, synthetic_scenes
+from flower_support import max_excess, plain_round, secagg_bound
 from flwr.app import Context, Error, Message, RecordDict
 
 TINY = model_spec("tiny")
@@ -146,7 +153,7 @@ class LoopbackGrid:
                 continue  # dropped without a word, as a SuperLink does
             mid = uuid.uuid4().hex
             m.metadata.__dict__["_message_id"] = mid
-            self.inbox[mid] = m
+            self.inbox[mid] = copy.deepcopy(m)  # a SuperLink keeps its own copy (SecAgg+ messages share records)
             ids.append(mid)
         return ids
 
@@ -443,3 +450,151 @@ def test_supernode_launcher_reads_its_poll_interval(monkeypatch):
             poll_interval()
     capped = CappedTime(0.001)
     assert capped.monotonic() > 0  # the rest of the time module is the real one
+
+
+# --- secure aggregation (Flower's SecAgg+ on both sides, over the stand-in Grid) ------------
+
+SECAGG = {"enabled": True, "clipping_range": 1.0}
+Q = 2**22  # [fl.secagg] quantization_range's default
+
+
+def _secure_run(tmp_path, name, cfg, grid=None, callbacks=(), **kw):
+    """A run over the stand-in Grid; its result, every round's weights and its rows."""
+    runtime = FlowerRuntime(grid or LoopbackGrid(_nodes(4)), model=TINY, poll_interval=0.001)
+    kept = []
+
+    def keep(record):
+        kept.append(load_checkpoint(checkpoint_path(tmp_path / name))["weights"])
+
+    result = run_federated(cfg, runtime.pool(), None, tmp_path / name, model_factory(TINY), runtime=runtime,
+                           callbacks=[keep, *callbacks], **kw)
+    return result, kept, read_rounds(tmp_path / name)
+
+
+def test_secagg_rounds_equal_the_plain_rounds_within_the_quantisation_bound(tmp_path):
+    """ALFLTP over SecAgg+: the same candidates and selections as the plain run, and every
+    round's model is the plain K_c-weighted mean of the same clients' updates from the same
+    weights, to within the quantisation bound; a wrong mean (unweighted) is far outside it."""
+    plain = CFG.with_(strategy="alfltp-nll")  # (AU's median makes exact ties of two middle values)
+    cfg = plain.with_(secagg=SECAGG)
+    run_federated(plain, synthetic_clients(4, 3, 20), None, tmp_path / "plain", model_factory(TINY))
+    _, kept, rounds = _secure_run(tmp_path, "secure", cfg)
+    cols = ["round", "candidates", "selected", "selected_sizes", "returned", "failures"]
+    assert read_rounds(tmp_path / "plain")[cols].equals(rounds[cols])
+    assert list(rounds["secagg_clipped"]) == [0, 0, 0]
+    clients, factory = synthetic_clients(4, 3, 20), model_factory(TINY)
+    before = initial_model(factory, cfg.seed).state_dict()
+    for (_, row), after in zip(rounds.iterrows(), kept):
+        mean, replies = plain_round(cfg, clients, before, int(row["round"]), row["selected"], factory)
+        bound = secagg_bound(row["selected_sizes"], 1.0, Q)
+        assert bound == quantisation_bound(row["selected_sizes"], max_weight(row["selected_sizes"]), 1.0, Q)
+        excess, largest = max_excess(after, mean, bound)
+        assert excess <= 0 < largest, (excess, largest, bound)  # within the bound, and quantised (not the plain path)
+        unweighted = weighted_average((r.weights, 1) for r in replies)
+        assert max_excess(unweighted, mean, bound)[0] > 0  # the check would see a wrong mean
+        before = after
+
+
+def test_secagg_reruns_and_resumes_bit_identically(tmp_path):
+    """The clients' stochastic rounding is seeded from their tasks: reruns and a resumed
+    run unmask exactly the same sums (the masks and keys are fresh each time)."""
+    cfg = CFG.with_(strategy="fltp", f1=0.75, rounds=2, eval_every=0, secagg=SECAGG)
+    first, _, _ = _secure_run(tmp_path, "first", cfg)
+    np.random.seed(1)  # a ClientApp process's global generator is anywhere (Flower's rounding draws from it)
+    again, _, _ = _secure_run(tmp_path, "again", cfg)
+    assert _same(first.weights, again.weights)
+
+    def stop_after_1(record):
+        raise _Stop
+
+    with pytest.raises(_Stop):
+        _secure_run(tmp_path, "cut", cfg, callbacks=[stop_after_1])
+    np.random.seed(2)
+    resumed, _, _ = _secure_run(tmp_path, "cut", cfg, resume=True)
+    assert resumed.resumed_from == 1 and _same(first.weights, resumed.weights)
+
+
+class _DropsAt:
+    """The ClientApp, except that node ``node`` answers SecAgg+'s ``stage`` with a Flower
+    error (it went offline in the middle of the protocol)."""
+
+    def __init__(self, node, stage, app=None):
+        self.node, self.stage, self.app = node, stage, app or make_client_app()
+
+    def __call__(self, msg, context):
+        configs = msg.content.config_records.get("secaggplus_configs")
+        if msg.metadata.dst_node_id == self.node and configs is not None and configs.get("stage") == self.stage:
+            return Message(Error(code=5, reason="node went offline"), reply_to=msg)
+        return self.app(msg, context)
+
+
+@dataclass(frozen=True)
+class _Unreadable:
+    """A client whose scenes cannot be read (its local update fails)."""
+
+    client_id: str
+    num_scenes: int
+
+    def scenes(self):
+        raise OSError("disk gone")
+
+
+def _unreadable(cid):
+    def data(context):
+        client, pid, source = config_data(context)
+        return (_Unreadable(cid, client.num_scenes) if client.client_id == cid else client), pid, source
+
+    return data
+
+
+def test_secagg_client_failure_and_dropout_are_failure_rows(tmp_path):
+    """c1's local update fails (it sends a zero update of weight 0) and c2's node goes
+    offline while the others mask: both are failure rows, and the model is the plain mean
+    of c0's and c3's updates within the bound (Flower unmasks around the dropout)."""
+    cfg = CFG.with_(strategy="fltp", f1=1.0, rounds=1, eval_every=0, secagg=SECAGG)
+    nodes = _nodes(4)
+    app = _DropsAt(list(nodes)[2], "collect_masked_vectors", make_client_app(_unreadable("c1")))
+    got, _, rounds = _secure_run(tmp_path, "secure", cfg, LoopbackGrid(nodes, client_app=app))
+    row = rounds.iloc[0]
+    assert row["returned"] == ["c0", "c3"] and set(row["failures"]) == {"c1", "c2"}
+    assert row["failures"]["c1"].startswith("error: OSError: disk gone")
+    assert "node went offline" in row["failures"]["c2"] and "collect_masked_vectors" in row["failures"]["c2"]
+    factory = model_factory(TINY)
+    mean, _ = plain_round(cfg, synthetic_clients(4, 3, 20), initial_model(factory, cfg.seed).state_dict(), 1,
+                          ["c0", "c3"], factory)
+    sizes = dict(zip(row["selected"], row["selected_sizes"]))
+    bound = secagg_bound([sizes["c0"], sizes["c3"]], 1.0, Q, selected=row["selected_sizes"], senders=3)
+    excess, largest = max_excess(got.weights, mean, bound)
+    assert excess <= 0 < largest
+
+
+def test_secagg_round_below_the_reconstruction_threshold_keeps_the_model(tmp_path):
+    """With every share needed (threshold 1.0), one node offline stops SecAgg+: the round
+    is logged with every client a failure and the model unchanged; so is a round with one
+    client (SecAgg+ needs two)."""
+    cfg = CFG.with_(strategy="fltp", f1=1.0, rounds=1, eval_every=0,
+                    secagg={**SECAGG, "reconstruction_threshold": 1.0})
+    nodes = _nodes(4)
+    got, _, rounds = _secure_run(tmp_path, "halted", cfg,
+                                 LoopbackGrid(nodes, client_app=_DropsAt(list(nodes)[2], "collect_masked_vectors")))
+    w0 = initial_model(model_factory(TINY), cfg.seed).state_dict()
+    row = rounds.iloc[0]
+    assert _same(got.weights, w0) and row["returned"] == [] and set(row["failures"]) == {"c0", "c1", "c2", "c3"}
+    assert "node went offline" in row["failures"]["c2"]
+    assert all("below the reconstruction threshold" in row["failures"][c] for c in ("c0", "c1", "c3"))
+    assert row["train_loss"] is None or math.isnan(row["train_loss"])
+    one, _, rounds = _secure_run(tmp_path, "one", cfg.with_(f1=0.25))
+    assert _same(one.weights, w0) and "at least 2 clients" in next(iter(rounds.iloc[0]["failures"].values()))
+
+
+def test_secagg_config_reaches_the_flower_run(tmp_path):
+    """(The ClientApp's SecAgg+ mod passes plain train tasks through: the tests above run with it.)"""
+    s = settings_from_run_config({"run-dir": str(tmp_path), "fl.secagg.enabled": True, "fl.secagg.num-shares": 3,
+                                  "fl.secagg.reconstruction-threshold": 2})
+    assert (s["config"].secagg.enabled, s["config"].secagg.num_shares, s["config"].secagg.reconstruction_threshold) == (
+        True, 3, 2)
+    with pytest.raises(ValueError, match=r"unknown key 'clip' in \[fl.secagg\]"):
+        settings_from_run_config({"run-dir": "x", "fl.secagg.clip": 1.0})
+    with pytest.raises(ValueError, match=r"\[fl.secagg\] enabled needs a Flower runtime"):
+        run_federated(CFG.with_(secagg=SECAGG), synthetic_clients(2, 3), None, tmp_path / "inprocess",
+                      model_factory(TINY))

@@ -12,10 +12,12 @@ pytest.importorskip("flwr")
 pytest.importorskip("ray")
 
 from fltp.fl import FederatedConfig, read_rounds, run_federated
+from fltp.fl.aggregation import weighted_average
 from fltp.fl.flower_app.data import SYNTHETIC_KWARGS, synthetic_clients
 from fltp.fl.flower_app.models import model_factory, model_spec
+from fltp.fl.server import initial_model
 from fltp.model import synthetic_scenes
-from flower_support import flower_env, python, run_bounded, tail
+from flower_support import flower_env, max_excess, plain_round, python, run_bounded, secagg_bound, tail
 
 pytestmark = pytest.mark.slow
 
@@ -81,3 +83,45 @@ def test_simulated_topk_clients_keep_their_residuals_and_send_only_the_payload(t
     assert a.equals(b), f"in-process:\n{a}\nFlower:\n{b}"
     messages = json.loads((tmp_path / "flower" / "manifest.json").read_text())["runtime"]["messages"]
     assert messages["array_bytes_received"] == b["upload_bytes"].sum() > 0  # fltp: train replies only carry arrays
+
+
+def test_simulated_secagg_run_selects_as_the_plain_run_and_each_round_is_within_the_bound(tmp_path):
+    """Flower's SecAgg+ over Ray: the plain run's candidates and selections every round,
+    and each round's model is the plain K_c-weighted mean of the same clients' updates from
+    the same weights within the quantisation bound (never bit-equal: it was quantised; a
+    wrong, unweighted mean would be outside it). (The runs' end weights are not compared:
+    AdamW's first step is lr * sign(g), and a 1e-6 change of the weights flips the sign of a
+    gradient entry near zero, so two rounds on can be up to 2 lr apart.)"""
+    cfg = CFG.with_(secagg={"enabled": True, "clipping_range": 1.0})
+    q = cfg.secagg.quantization_range
+    kept = tmp_path / "rounds"
+    cmd = [
+        python(), "-m", "fltp.fl.flower_app.simulation", "--clients", str(CLIENTS), "--scenes", str(SCENES),
+        "--data-seed", str(DATA_SEED), "--config", json.dumps(cfg.to_dict()), "--model", MODEL,
+        "--validation", str(VAL), "--run-dir", str(tmp_path / "flower"), "--round-weights", str(kept),
+    ]
+    log = tmp_path / "simulation.log"
+    rc = run_bounded(cmd, flower_env(tmp_path / "flwr-home"), timeout=170, log=log)
+    assert rc == 0, tail(log)
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # as in every simulated client
+    try:
+        clients, factory = synthetic_clients(CLIENTS, SCENES, DATA_SEED), model_factory(MODEL)
+        val = synthetic_scenes(VAL, seed=999, **SYNTHETIC_KWARGS)
+        run_federated(CFG, clients, val, tmp_path / "inprocess", factory)
+        rounds = read_rounds(tmp_path / "flower")
+        cols = ["round", "candidates", "selected", "selected_sizes", "returned", "failures"]
+        assert read_rounds(tmp_path / "inprocess")[cols].equals(rounds[cols])
+        before = initial_model(factory, cfg.seed).state_dict()
+        for _, row in rounds.iloc[1:].iterrows():
+            after = torch.load(kept / f"round-{row['round']}.pt", weights_only=True)
+            mean, replies = plain_round(cfg, clients, before, int(row["round"]), row["selected"], factory)
+            bound = secagg_bound(row["selected_sizes"], 1.0, q)
+            excess, largest = max_excess(after, mean, bound)
+            assert excess <= 0 < largest, (row["round"], excess, largest, bound)
+            assert max_excess(weighted_average((r.weights, 1) for r in replies), mean, bound)[0] > 0
+            assert row["secagg_clipped"] == 0
+            before = after
+    finally:
+        torch.set_num_threads(threads)

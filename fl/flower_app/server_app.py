@@ -18,6 +18,7 @@ The run config (``[tool.flwr.app.config]``, or ``flwr run --run-config``), flat 
                            e.g. ``fl.strategy``, ``fl.rounds``; ``fl.strategy-params.<k>``;
                            ``fl.privacy.<k>``: an ``[fl.privacy]`` key, e.g. ``fl.privacy.clip``;
                            ``fl.privacy.value-range = "lo,hi"`` (a run config has no arrays)
+                           ``fl.secagg.<k>``: an ``[fl.secagg]`` key, e.g. ``fl.secagg.enabled``
 ``model.name``             ``hivt`` (default) or ``tiny``; ``model.preset`` (``hivt64``);
                            ``model.<field>``: a HiVTConfig field, e.g. ``model.embed-dim``
 ``validation.shards``      comma-separated scene shards to evaluate the global model on
@@ -79,6 +80,7 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
     fl: dict[str, Any] = {}
     params: dict[str, Any] = {}
     privacy: dict[str, Any] = {}
+    secagg: dict[str, Any] = {}
     model: dict[str, Any] = {}
     val: dict[str, Any] = {}
     for key, value in run_config.items():
@@ -89,6 +91,8 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
             elif rest.startswith("privacy."):
                 name = _field(rest.split(".", 1)[1])
                 privacy[name] = _bounds(value) if name == "value_range" and isinstance(value, str) else value
+            elif rest.startswith("secagg."):
+                secagg[_field(rest.split(".", 1)[1])] = value
             else:
                 fl[_field(rest)] = value
         elif head == "model" and rest:
@@ -104,6 +108,8 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
         fl["strategy_params"] = {**base.strategy_params, **params}
     if privacy:
         fl["privacy"] = {**base.to_dict()["privacy"], **privacy}
+    if secagg:
+        fl["secagg"] = {**base.to_dict()["secagg"], **secagg}
     config = base.merged(fl)
     name = str(model.pop("name", "hivt"))
     preset = model.pop("preset", None)

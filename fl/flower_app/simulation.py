@@ -16,7 +16,8 @@ from typing import Any
 
 from fltp.fl.clients import ClientData
 from fltp.fl.config import FederatedConfig
-from fltp.fl.server import RunResult, Validation
+from fltp.fl.run_dir import checkpoint_path, load_checkpoint
+from fltp.fl.server import RoundRecord, RunResult, Validation
 from flwr.app import Context
 
 from .client_app import config_data, make_client_app
@@ -51,6 +52,22 @@ class Synthetic:
 
     def __call__(self, partition_id: int) -> ClientData:
         return synthetic_client(partition_id, self.base_scenes, self.seed)
+
+
+class RoundWeights:
+    """A run callback that keeps every round's global weights (a sum-only run's rounds can
+    then be checked one by one): ``folder/round-N.pt``, from the checkpoint just written."""
+
+    def __init__(self, run_dir: str | Path, folder: str | Path) -> None:
+        self.run_dir = Path(run_dir)
+        self.folder = Path(folder)
+        self.folder.mkdir(parents=True, exist_ok=True)
+
+    def __call__(self, record: RoundRecord) -> None:
+        import torch
+
+        weights = load_checkpoint(checkpoint_path(self.run_dir))["weights"]
+        torch.save(dict(weights), self.folder / f"round-{record.round}.pt")
 
 
 def backend_config(cpus_per_client: float = 1.0, num_cpus: int | None = None, gpus_per_client: float = 0.0) -> dict[str, Any]:
@@ -119,6 +136,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--run-dir", required=True)
     parser.add_argument("--weights", help="write the final weights here (torch.save)")
     parser.add_argument("--num-cpus", type=int, default=None, help="CPUs Ray may use (default: all)")
+    parser.add_argument("--round-weights", help="write each round's global weights to this folder (round-N.pt)")
     args = parser.parse_args(argv)
     from fltp.model import synthetic_scenes
 
@@ -131,6 +149,7 @@ def main(argv: list[str] | None = None) -> int:
     result = simulate(
         num_clients=args.clients, config=config, run_dir=args.run_dir, model=model, validation=validation,
         data=Synthetic(args.scenes, args.data_seed), num_cpus=args.num_cpus,
+        callbacks=[RoundWeights(args.run_dir, args.round_weights)] if args.round_weights else (),
     )
     if args.weights:
         torch.save(dict(result.weights), args.weights)

@@ -42,7 +42,8 @@ import torch
 from ..clients import ClientData
 from ..compression import PAYLOAD, EncodedUpdate
 from ..local_update import ClientValues, LocalUpdateConfig, StateDict, TrainStats
-from ..messages import Failure, QueryReply, QueryTask, TrainReply, TrainTask
+from ..messages import Failure, QueryReply, QueryTask, SecureRound, TrainReply, TrainTask
+from ..secagg import SecAggConfig
 
 log = logging.getLogger(__name__)
 
@@ -94,11 +95,26 @@ def record_weights(record: Any) -> OrderedDict[str, torch.Tensor]:
     """What :func:`weights_record` packed, as a CPU state dict (tensors own their memory)."""
     if LAYOUT_KEY not in record:
         raise WireError(f"weights record without its {LAYOUT_KEY!r} entry: the sender speaks another wire format")
-    layout = json.loads(record[LAYOUT_KEY].numpy().tobytes().decode())
-    flat = {dtype: record[dtype].numpy() for dtype in {d for _, d, _ in layout}}
+    layout = record[LAYOUT_KEY].numpy()
+    return _unpack(layout, {dtype: record[dtype].numpy() for dtype in _dtypes(layout)})
+
+
+def arrays_weights(arrays: Sequence[np.ndarray]) -> OrderedDict[str, torch.Tensor]:
+    """What :func:`weights_record` packed, from its arrays in order (the layout first), as
+    legacy Flower ``Parameters`` carry them: numbered, without their names."""
+    if not arrays:
+        raise WireError("weights without their layout array: the sender speaks another wire format")
+    return _unpack(arrays[0], {a.dtype.str: a for a in arrays[1:]})
+
+
+def _dtypes(layout: np.ndarray) -> set[str]:
+    return {d for _, d, _ in json.loads(layout.tobytes().decode())}
+
+
+def _unpack(layout: np.ndarray, flat: Mapping[str, np.ndarray]) -> OrderedDict[str, torch.Tensor]:
     offsets = dict.fromkeys(flat, 0)
     out: OrderedDict[str, torch.Tensor] = OrderedDict()
-    for name, dtype, shape in layout:
+    for name, dtype, shape in json.loads(layout.tobytes().decode()):
         n = int(np.prod(shape, dtype=np.int64))
         part = flat[dtype][offsets[dtype]: offsets[dtype] + n]
         offsets[dtype] += n
@@ -183,13 +199,13 @@ def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
     return base
 
 
-def _check_format(cfg: Mapping[str, Any], what: str) -> None:
+def check_format(cfg: Mapping[str, Any], what: str) -> None:
     if cfg.get("format") != WIRE_FORMAT:
         raise WireError(f"{what}: wire format {cfg.get('format')!r}, expected {WIRE_FORMAT!r} (mismatched fltp versions?)")
 
 
 def train_task_from(cfg: Mapping[str, Any]) -> TrainTask:
-    _check_format(cfg, "train task")
+    check_format(cfg, "train task")
     update = LocalUpdateConfig(
         epochs=int(cfg["epochs"]), batch_size=int(cfg["batch-size"]), lr=float(cfg["lr"]),
         weight_decay=float(cfg["weight-decay"]), betas=tuple(float(b) for b in cfg["betas"]),  # type: ignore[arg-type]
@@ -206,7 +222,7 @@ def train_task_from(cfg: Mapping[str, Any]) -> TrainTask:
 
 
 def query_task_from(cfg: Mapping[str, Any]) -> QueryTask:
-    _check_format(cfg, "query task")
+    check_format(cfg, "query task")
     return QueryTask(
         int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["batch-size"]),
         str(cfg["device"]), _none_if_zero(cfg["timeout"]),
@@ -242,7 +258,7 @@ def reply_config(reply: TrainReply | QueryReply | Failure) -> dict[str, Any]:
 def reply_from(cfg: Mapping[str, Any], weights: Any = None, update: Any = None) -> TrainReply | QueryReply | Failure:
     """The reply a ``ConfigRecord`` (and, for training, the ``ArrayRecord`` of its weights
     or of its encoded update) holds."""
-    _check_format(cfg, "reply")
+    check_format(cfg, "reply")
     cid = str(cfg["client-id"])
     kind = cfg["kind"]
     if kind == "failure":
@@ -254,12 +270,8 @@ def reply_from(cfg: Mapping[str, Any], weights: Any = None, update: Any = None) 
         code = str(cfg.get("compression", "none"))
         if (weights if code == "none" else update) is None:
             raise WireError(f"train reply of client {cid!r} holds no {'weights' if code == 'none' else 'update'}")
-        stats = TrainStats(
-            float(cfg["reg"]), float(cfg["cls"]), int(cfg["steps"]), float(cfg["seconds"]),
-            float(cfg.get("loss-sq", math.nan)),  # a node without it: NaN, "not reported"
-        )
         sent = record_weights(weights) if code == "none" else record_update(code, update)
-        return TrainReply(cid, sent, int(cfg["num-scenes"]), stats)
+        return TrainReply(cid, sent, int(cfg["num-scenes"]), train_stats(cfg))
     if kind == "values":
         values = ClientValues(
             float(cfg["nll"]), float(cfg["au"]), float(cfg["loss"]), int(cfg["num-scenes"]), float(cfg["seconds"]),
@@ -267,6 +279,14 @@ def reply_from(cfg: Mapping[str, Any], weights: Any = None, update: Any = None) 
         )
         return QueryReply(cid, values)
     raise WireError(f"reply of client {cid!r} has unknown kind {kind!r}")
+
+
+def train_stats(cfg: Mapping[str, Any]) -> TrainStats:
+    """The training statistics of a train reply's ``ConfigRecord`` values."""
+    return TrainStats(
+        float(cfg["reg"]), float(cfg["cls"]), int(cfg["steps"]), float(cfg["seconds"]),
+        float(cfg.get("loss-sq", math.nan)),  # a node without it: NaN, "not reported"
+    )
 
 
 @dataclass(frozen=True)
@@ -288,7 +308,7 @@ class NodeInfo:
 
     @classmethod
     def from_config(cls, cfg: Mapping[str, Any]) -> NodeInfo:
-        _check_format(cfg, "hello reply")
+        check_format(cfg, "hello reply")
         pid = int(cfg["partition-id"])
         return cls(
             str(cfg["client-id"]), int(cfg["num-scenes"]), None if pid < 0 else pid, str(cfg.get("source", "")),
@@ -491,6 +511,15 @@ class FlowerRuntime:
         self, weights: StateDict, tasks: Sequence[TrainTask], clients: Mapping[str, ClientData]
     ) -> Iterator[TrainReply | Failure]:
         return self._deliver(TRAIN, weights, tasks, clients)  # type: ignore[return-value]
+
+    def train_secure(
+        self, weights: StateDict, tasks: Sequence[TrainTask], clients: Mapping[str, ClientData], config: SecAggConfig
+    ) -> SecureRound:
+        """Deliver train tasks through Flower's SecAgg+: the server gets only the mean update
+        (see :mod:`fltp.fl.runtimes.secagg`)."""
+        from .secagg import train_secure
+
+        return train_secure(self, weights, tasks, clients, config)
 
     def close(self) -> None:
         """Nothing to release: the Grid belongs to the ServerApp."""
