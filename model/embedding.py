@@ -197,9 +197,15 @@ def _attention_forward(
     alpha = segment_softmax(score, index, query.shape[0])
     keep = keep_mask(alpha, p_drop) if p_drop > 0.0 else None
     weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
-    msg = (value.view(e, num_heads, head_dim) * weights.unsqueeze(-1)).view(e, d)
-    out = torch.zeros(query.shape, dtype=torch.promote_types(query.dtype, msg.dtype), device=query.device)
+    msg = value * _per_channel(weights, head_dim, value.dtype)
+    out = torch.zeros(query.shape, dtype=precision.accumulation_dtype(query.dtype), device=query.device)
     return out.index_add_(0, index, msg.to(out.dtype)), alpha, keep
+
+
+def _per_channel(per_head: Tensor, head_dim: int, dtype: torch.dtype) -> Tensor:
+    """[E, H] per-head factors as [E, H * head_dim] in ``dtype``: a same-shape product with
+    an [E, D] tensor runs several times faster in bf16 than a broadcast over [E, H, 1]."""
+    return per_head.to(dtype).repeat_interleave(head_dim, dim=1)
 
 
 def _attention_backward(
@@ -211,21 +217,22 @@ def _attention_backward(
     h = num_heads
     head_dim = d // h
     weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
-    g = grad.index_select(0, index).view(e, h, head_dim)
-    grad_value = (g * weights.unsqueeze(-1)).view(e, d)
-    grad_weights = (g * value.view(e, h, head_dim)).sum(dim=-1)  # [E, H]
+    # per-edge products in the values' dtype (bf16 under autocast), sums over edges in fp32
+    g = grad.to(value.dtype).index_select(0, index)
+    grad_value = g * _per_channel(weights, head_dim, value.dtype)
+    grad_weights = precision.at_least_fp32(g * value).view(e, h, head_dim).sum(dim=-1)  # [E, H]
     del g
     if keep is not None:
         grad_weights = masked_scale(grad_weights, keep, 1.0 / (1.0 - p_drop))
     # softmax backward within each target's edges: alpha * (g - sum_edges(alpha * g))
     t = alpha * grad_weights
     seg = torch.zeros((query.shape[0], h), dtype=t.dtype, device=t.device).index_add_(0, index, t)
-    grad_score = (t - alpha * seg.index_select(0, index)).div_(math.sqrt(head_dim)).unsqueeze(-1)
-    q = query.index_select(0, index).view(e, h, head_dim)
-    grad_key = (q * grad_score).view(e, d)
-    del q
-    from_keys = (key.view(e, h, head_dim) * grad_score).view(e, d)
-    grad_query = torch.zeros(query.shape, dtype=from_keys.dtype, device=query.device).index_add_(0, index, from_keys)
+    grad_score = _per_channel((t - alpha * seg.index_select(0, index)).div_(math.sqrt(head_dim)), head_dim, key.dtype)
+    grad_key = query.index_select(0, index) * grad_score
+    from_keys = key * grad_score
+    del grad_score
+    acc = precision.accumulation_dtype(query.dtype)
+    grad_query = torch.zeros(query.shape, dtype=acc, device=query.device).index_add_(0, index, from_keys.to(acc))
     return grad_query.to(query.dtype), grad_key.to(key.dtype), grad_value.to(value.dtype)
 
 
@@ -454,7 +461,11 @@ class MultipleInputEmbedding(nn.Module):
         for branch, x in zip(self.module_list, continuous_inputs):
             lin0, norm, _, lin1 = branch
             hidden = F.relu(norm(lin0(x)))
-            # accumulate the branch sum in the matmul: out + hidden @ W^T (+ b)
-            out = lin1(hidden) if out is None else torch.addmm(out + lin1.bias, hidden, lin1.weight.t())
+            # accumulate the branch sum in the matmul: out + hidden @ W^T (+ b), in hidden's dtype
+            # (bf16 under autocast: a sum of mixed dtypes is slow and the matmul would cast it)
+            if out is None:
+                out = lin1(hidden)
+            else:
+                out = torch.addmm(out.to(hidden.dtype) + lin1.bias.to(hidden.dtype), hidden, lin1.weight.t())
         assert out is not None
         return self.aggr_embed(out)

@@ -93,6 +93,11 @@ def grad_scaler(device: str | torch.device, precision: str | Precision) -> torch
     return torch.amp.GradScaler(kind) if name == "fp16" and kind == "cuda" else None
 
 
+def accumulation_dtype(dtype: torch.dtype) -> torch.dtype:
+    """The dtype to sum many terms of ``dtype`` in: fp32 for the half types, else ``dtype``."""
+    return torch.float32 if dtype in (torch.bfloat16, torch.float16) else dtype
+
+
 def at_least_fp32(t: torch.Tensor) -> torch.Tensor:
     """``t`` in fp32 if it is in a half type (softmaxes and long sums), else as it is (fp64
     stays fp64 for gradient checks)."""

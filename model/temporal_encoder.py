@@ -94,7 +94,7 @@ class _AttentionResidual(torch.autograd.Function):
         g_a = _heads(g_o @ w_out, nh)
         grad_v = _merge(torch.matmul(dropped.transpose(-2, -1), g_a))
         del dropped
-        grad_w = torch.matmul(g_a, vh.transpose(-2, -1))
+        grad_w = precision.at_least_fp32(torch.matmul(g_a, vh.transpose(-2, -1)))  # softmax backward in fp32
         if keep is not None:
             grad_w = masked_scale(grad_w, keep, s_attn)
         grad_s = weights * (grad_w - (grad_w * weights).sum(dim=-1, keepdim=True))

@@ -3,6 +3,7 @@ same seed and data, same clients selected every round, same final weights."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 
 import pytest
@@ -28,26 +29,37 @@ MODEL = model_spec("hivt", embed_dim=16, num_heads=2, num_temporal_layers=1, num
 CLIENTS, SCENES, DATA_SEED, VAL = 4, 2, 40, 3
 
 
-def _simulate_and_run_inprocess(tmp_path, cfg):
-    """The simulated run (in a child process) and the in-process one; the final weights of both."""
-    weights = tmp_path / "flower.pt"
+def _simulate(tmp_path, cfg, *options):
+    """The simulated run, in a child process, into ``tmp_path / "flower"``."""
     cmd = [
         python(), "-m", "fltp.fl.flower_app.simulation", "--clients", str(CLIENTS), "--scenes", str(SCENES),
         "--data-seed", str(DATA_SEED), "--config", json.dumps(cfg.to_dict()), "--model", MODEL,
-        "--validation", str(VAL), "--run-dir", str(tmp_path / "flower"), "--weights", str(weights),
+        "--validation", str(VAL), "--run-dir", str(tmp_path / "flower"), *options,
     ]
     log = tmp_path / "simulation.log"
     rc = run_bounded(cmd, flower_env(tmp_path / "flwr-home"), timeout=170, log=log)
     assert rc == 0, tail(log)
 
+
+@contextlib.contextmanager
+def _one_thread():
+    """Torch on one thread, as in every simulated client."""
     threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # as in every simulated client
+    torch.set_num_threads(1)
     try:
+        yield
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _simulate_and_run_inprocess(tmp_path, cfg):
+    """The simulated run and the in-process one; the final weights of both."""
+    weights = tmp_path / "flower.pt"
+    _simulate(tmp_path, cfg, "--weights", str(weights))
+    with _one_thread():
         clients = synthetic_clients(CLIENTS, SCENES, DATA_SEED)
         val = synthetic_scenes(VAL, seed=999, **SYNTHETIC_KWARGS)
         ref = run_federated(cfg, clients, val, tmp_path / "inprocess", model_factory(MODEL))
-    finally:
-        torch.set_num_threads(threads)
     return torch.load(weights, weights_only=True), ref.weights
 
 
@@ -95,18 +107,8 @@ def test_simulated_secagg_run_selects_as_the_plain_run_and_each_round_is_within_
     cfg = CFG.with_(secagg={"enabled": True, "clipping_range": 1.0})
     q = cfg.secagg.quantization_range
     kept = tmp_path / "rounds"
-    cmd = [
-        python(), "-m", "fltp.fl.flower_app.simulation", "--clients", str(CLIENTS), "--scenes", str(SCENES),
-        "--data-seed", str(DATA_SEED), "--config", json.dumps(cfg.to_dict()), "--model", MODEL,
-        "--validation", str(VAL), "--run-dir", str(tmp_path / "flower"), "--round-weights", str(kept),
-    ]
-    log = tmp_path / "simulation.log"
-    rc = run_bounded(cmd, flower_env(tmp_path / "flwr-home"), timeout=170, log=log)
-    assert rc == 0, tail(log)
-
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)  # as in every simulated client
-    try:
+    _simulate(tmp_path, cfg, "--round-weights", str(kept))
+    with _one_thread():
         clients, factory = synthetic_clients(CLIENTS, SCENES, DATA_SEED), model_factory(MODEL)
         val = synthetic_scenes(VAL, seed=999, **SYNTHETIC_KWARGS)
         run_federated(CFG, clients, val, tmp_path / "inprocess", factory)
@@ -123,5 +125,3 @@ def test_simulated_secagg_run_selects_as_the_plain_run_and_each_round_is_within_
             assert max_excess(weighted_average((r.weights, 1) for r in replies), mean, bound)[0] > 0
             assert row["secagg_clipped"] == 0
             before = after
-    finally:
-        torch.set_num_threads(threads)

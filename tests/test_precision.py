@@ -57,6 +57,42 @@ def test_bf16_eval_outputs_are_within_the_documented_tolerance_of_fp32(batch):
     assert float((ref.pi.softmax(-1) - low.pi.softmax(-1)).abs().max()) < 0.02
 
 
+def test_edge_attention_mixes_no_dtypes_in_bf16_and_sums_over_edges_in_fp32():
+    """An elementwise op over bf16 and fp32 operands runs several times slower than either
+    alone; the edge attention's forward and backward have none, and accumulate over edges
+    in fp32."""
+    from torch.utils._python_dispatch import TorchDispatchMode
+
+    from fltp.model.embedding import _attention_backward, _attention_forward
+
+    floats = {torch.float32, torch.bfloat16}
+
+    class MixedOps(TorchDispatchMode):
+        def __init__(self) -> None:
+            super().__init__()
+            self.found: list[str] = []
+
+        def __torch_dispatch__(self, func, types, args=(), kwargs=None):
+            dtypes = {a.dtype for a in args if isinstance(a, torch.Tensor)} & floats
+            if len(dtypes) > 1:
+                self.found.append(func.__name__)
+            return func(*args, **(kwargs or {}))
+
+    g = torch.Generator().manual_seed(0)
+    rows, edges, dim = 30, 200, 64
+    query, key, value = (torch.randn(n, dim, generator=g).bfloat16() for n in (rows, edges, edges))
+    index = torch.randint(0, rows, (edges,), generator=g)
+    with MixedOps() as mode:
+        out, alpha, keep = _attention_forward(query, key, value, index, 8, 0.1)
+        grads = _attention_backward(torch.randn(rows, dim, generator=g), query, key, value, index, alpha, keep, 8, 0.1)
+    assert mode.found == []
+    assert out.dtype == alpha.dtype == torch.float32
+    assert [t.dtype for t in grads] == [torch.bfloat16] * 3
+    ref, _, _ = _attention_forward(query.float(), key.float(), value.float(), index, 8, 0.0)
+    low, _, _ = _attention_forward(query, key, value, index, 8, 0.0)
+    assert float((ref - low).abs().max()) < 0.05 * float(ref.abs().max())
+
+
 def test_auto_stays_fp32_on_cpus_and_says_why(monkeypatch):
     """bf16 with HiVT's varying shapes measured slower than fp32 on an AMX CPU, so auto keeps
     fp32 there and names the flags it saw."""
