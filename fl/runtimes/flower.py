@@ -95,8 +95,8 @@ def record_weights(record: Any) -> OrderedDict[str, torch.Tensor]:
     """What :func:`weights_record` packed, as a CPU state dict (tensors own their memory)."""
     if LAYOUT_KEY not in record:
         raise WireError(f"weights record without its {LAYOUT_KEY!r} entry: the sender speaks another wire format")
-    layout = record[LAYOUT_KEY].numpy()
-    return _unpack(layout, {dtype: record[dtype].numpy() for dtype in _dtypes(layout)})
+    layout = _layout(record[LAYOUT_KEY].numpy())
+    return _unpack(layout, {dtype: record[dtype].numpy() for dtype in {d for _, d, _ in layout}})
 
 
 def arrays_weights(arrays: Sequence[np.ndarray]) -> OrderedDict[str, torch.Tensor]:
@@ -104,17 +104,18 @@ def arrays_weights(arrays: Sequence[np.ndarray]) -> OrderedDict[str, torch.Tenso
     legacy Flower ``Parameters`` carry them: numbered, without their names."""
     if not arrays:
         raise WireError("weights without their layout array: the sender speaks another wire format")
-    return _unpack(arrays[0], {a.dtype.str: a for a in arrays[1:]})
+    return _unpack(_layout(arrays[0]), {a.dtype.str: a for a in arrays[1:]})
 
 
-def _dtypes(layout: np.ndarray) -> set[str]:
-    return {d for _, d, _ in json.loads(layout.tobytes().decode())}
+def _layout(array: np.ndarray) -> list[tuple[str, str, list[int]]]:
+    """The (name, dtype, shape) entries of a packed layout array."""
+    return json.loads(array.tobytes().decode())
 
 
-def _unpack(layout: np.ndarray, flat: Mapping[str, np.ndarray]) -> OrderedDict[str, torch.Tensor]:
+def _unpack(layout: Sequence[tuple[str, str, list[int]]], flat: Mapping[str, np.ndarray]) -> OrderedDict[str, torch.Tensor]:
     offsets = dict.fromkeys(flat, 0)
     out: OrderedDict[str, torch.Tensor] = OrderedDict()
-    for name, dtype, shape in json.loads(layout.tobytes().decode()):
+    for name, dtype, shape in layout:
         n = int(np.prod(shape, dtype=np.int64))
         part = flat[dtype][offsets[dtype]: offsets[dtype] + n]
         offsets[dtype] += n
