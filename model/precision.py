@@ -104,6 +104,14 @@ def at_least_fp32(t: torch.Tensor) -> torch.Tensor:
     return t.float() if t.dtype in (torch.bfloat16, torch.float16) else t
 
 
+def suspended() -> contextlib.AbstractContextManager:
+    """A region without autocast (CPU and CUDA), for work that must keep its inputs' dtypes."""
+    stack = contextlib.ExitStack()
+    for kind in ("cpu", "cuda"):
+        stack.enter_context(torch.autocast(kind, enabled=False))
+    return stack
+
+
 AutocastState = tuple[tuple[str, bool, torch.dtype], ...]
 
 

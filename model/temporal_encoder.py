@@ -31,6 +31,18 @@ def _merge(x: Tensor) -> Tensor:
     return x.transpose(1, 2).reshape(b, length, h * d)
 
 
+def _split_heads(x: Tensor, num_heads: int) -> Tensor:
+    """[B, L, D] -> [B * H, L, D / H], contiguous, so that batched products need no copies."""
+    b, length, d = x.shape
+    return _heads(x, num_heads).contiguous().view(b * num_heads, length, d // num_heads)
+
+
+def _join_heads(x: Tensor, num_heads: int) -> Tensor:
+    """[B * H, L, d] -> [B, L, H * d]."""
+    bh, length, d = x.shape
+    return _merge(x.view(bh // num_heads, num_heads, length, d))
+
+
 def _project_qkv(h: Tensor, w_in: Tensor, b_in: Tensor, last_only: bool) -> tuple[Tensor, Tensor, Tensor]:
     """The packed q/k/v projection of h [B, L, D]; with ``last_only`` the query of the last row only."""
     d = h.shape[-1]
@@ -41,12 +53,11 @@ def _project_qkv(h: Tensor, w_in: Tensor, b_in: Tensor, last_only: bool) -> tupl
     return q, k, v
 
 
-def _attention_weights(q: Tensor, k: Tensor, causal: bool) -> Tensor:
-    """softmax(q k^T / sqrt(d)), causal: step i attends to steps <= i. [B, H, Lq, L]."""
-    scores = precision.at_least_fp32(torch.matmul(q, k.transpose(-2, -1))).mul_(q.shape[-1] ** -0.5)
+def _causal_softmax(scores: Tensor, causal: bool) -> Tensor:
+    """softmax over the last dim of ``scores`` [B, H, Lq, L], causal: row i sees columns <= i."""
     if causal:
-        length = k.shape[-2]
-        scores.add_(torch.full((length, length), float("-inf"), dtype=scores.dtype, device=q.device).triu_(1))
+        length = scores.shape[-1]
+        scores.add_(torch.full((length, length), float("-inf"), dtype=scores.dtype, device=scores.device).triu_(1))
     return torch.softmax(scores, dim=-1)
 
 
@@ -54,7 +65,15 @@ class _AttentionResidual(torch.autograd.Function):
     """``x + dropout(out_proj(attention(norm(x))))`` keeping ``x``, the q/k/v projections, the
     attention weights and the two dropout masks for the backward pass, which recomputes the
     layer norm and the attention output. With ``last_only`` only the last row is computed (it
-    attends to every row, as causal attention lets it)."""
+    attends to every row, as causal attention lets it).
+
+    Between the projections the attention runs in the projections' dtype, outside autocast,
+    with heads laid out [B * H, L, d] so that no batched product copies its operands: under
+    bf16 its [B * H, L, L] tensors (the layer's largest) stay bf16 and are never cast (the
+    softmax and the products accumulate in fp32 inside their kernels), and the softmax
+    backward's row sums come from the attention output (dO·O) in fp32. The 1/sqrt(d) and
+    dropout scales are applied to [B * H, L, d] tensors, never to the [B * H, L, L] ones, so
+    the backward pass makes three elementwise passes over the weights."""
 
     @staticmethod
     def forward(  # type: ignore[override]
@@ -62,15 +81,20 @@ class _AttentionResidual(torch.autograd.Function):
         eps: float, num_heads: int, p_attn: float, p_out: float, last_only: bool,
     ) -> Tensor:
         q, k, v = _project_qkv(F.layer_norm(x, x.shape[-1:], norm_w, norm_b, eps), w_in, b_in, last_only)
-        weights = _attention_weights(_heads(q, num_heads), _heads(k, num_heads), causal=not last_only)
-        keep = keep_mask(weights, p_attn) if p_attn > 0.0 else None
-        dropped = masked_scale(weights, keep, 1.0 / (1.0 - p_attn)) if keep is not None else weights
-        o = F.linear(_merge(torch.matmul(dropped, _heads(v, num_heads))), w_out, b_out)
-        del dropped
+        qh, kh, vh = (_split_heads(t, num_heads) for t in (q, k, v))
+        qh.mul_(qh.shape[-1] ** -0.5)
+        with precision.suspended():
+            weights = _causal_softmax(torch.bmm(qh, kh.transpose(1, 2)), causal=not last_only)
+            keep = keep_mask(weights, p_attn) if p_attn > 0.0 else None
+            z = torch.bmm(weights * keep.view(torch.uint8) if keep is not None else weights, vh)
+        if keep is not None:
+            z.mul_(1.0 / (1.0 - p_attn))
+        o = F.linear(_join_heads(z, num_heads), w_out, b_out)
+        del z
         mask = keep_mask(o, p_out) if p_out > 0.0 else None
         if mask is not None:
             o = masked_scale(o, mask, 1.0 / (1.0 - p_out))
-        ctx.save_for_backward(x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask, weights)
+        ctx.save_for_backward(x, norm_w, norm_b, w_in, w_out, qh, kh, vh, keep, mask, weights)
         ctx.eps, ctx.num_heads, ctx.p_attn, ctx.p_out, ctx.last_only = eps, num_heads, p_attn, p_out, last_only
         ctx.autocast = precision.capture()
         return (x[:, -1:] if last_only else x) + o
@@ -82,27 +106,30 @@ class _AttentionResidual(torch.autograd.Function):
 
     @staticmethod
     def _backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:
-        x, norm_w, norm_b, w_in, w_out, q, k, v, keep, mask, weights = ctx.saved_tensors
+        x, norm_w, norm_b, w_in, w_out, qh, kh, vh, keep, mask, weights = ctx.saved_tensors
         d, nh, last_only = x.shape[-1], ctx.num_heads, ctx.last_only
-        g_o = masked_scale(grad, mask, 1.0 / (1.0 - ctx.p_out)) if mask is not None else grad
-        qh, kh, vh = _heads(q, nh), _heads(k, nh), _heads(v, nh)
         s_attn = 1.0 / (1.0 - ctx.p_attn)
-        dropped = masked_scale(weights, keep, s_attn) if keep is not None else weights
+        g_o = masked_scale(grad, mask, 1.0 / (1.0 - ctx.p_out)) if mask is not None else grad
         g_rows = g_o.reshape(-1, d)
-        grad_w_out = g_rows.t() @ _merge(torch.matmul(dropped, vh)).reshape(-1, d)
         grad_b_out = g_rows.sum(dim=0)
-        g_a = _heads(g_o @ w_out, nh)
-        grad_v = _merge(torch.matmul(dropped.transpose(-2, -1), g_a))
-        del dropped
-        grad_w = precision.at_least_fp32(torch.matmul(g_a, vh.transpose(-2, -1)))  # softmax backward in fp32
+        g_z = _split_heads(g_o @ w_out, nh)
+        with precision.suspended():
+            dropped = weights * keep.view(torch.uint8) if keep is not None else weights
+            z = torch.bmm(dropped, vh)  # the attention output over s_attn
+            grad_v = torch.bmm(dropped.transpose(1, 2), g_z)
+            g_d = torch.bmm(g_z, vh.transpose(1, 2))  # d loss / d dropped, over s_attn
+            # softmax backward: w * (g - sum(g * w)), g = g_d * keep * s_attn; sum(g * w) = g_z . z * s_attn
+            row_dots = (precision.at_least_fp32(g_z) * precision.at_least_fp32(z)).sum(dim=-1, keepdim=True)
+            grad_s = g_d.mul_(dropped).addcmul_(weights, row_dots.to(weights.dtype), value=-1.0)  # over s_attn
+            del dropped, g_d, weights
+            grad_q = torch.bmm(grad_s, kh).mul_(s_attn * qh.shape[-1] ** -0.5)
+            grad_k = torch.bmm(grad_s.transpose(1, 2), qh).mul_(s_attn)
+            del grad_s
         if keep is not None:
-            grad_w = masked_scale(grad_w, keep, s_attn)
-        grad_s = weights * (grad_w - (grad_w * weights).sum(dim=-1, keepdim=True))
-        grad_s.mul_(qh.shape[-1] ** -0.5)
-        del weights, grad_w
-        grad_q = _merge(torch.matmul(grad_s, kh))
-        grad_k = _merge(torch.matmul(grad_s.transpose(-2, -1), qh))
-        del grad_s
+            z.mul_(s_attn)
+            grad_v.mul_(s_attn)
+        grad_w_out = g_rows.t() @ _join_heads(z, nh).reshape(-1, d)
+        grad_q, grad_k, grad_v = (_join_heads(t, nh) for t in (grad_q, grad_k, grad_v))
         with torch.enable_grad():
             leaf = x.detach().requires_grad_()
             h = F.layer_norm(leaf, (d,), norm_w, norm_b, ctx.eps)

@@ -288,7 +288,7 @@ def test_temporal_layer_matches_autograd(last_only: bool) -> None:
     """The CPU training path of a temporal layer (recomputing norms and attention in the
     backward pass) has the outputs and gradients of the plain composition, dropout included."""
     from fltp.model.embedding import dropout, feed_forward, keep_mask
-    from fltp.model.temporal_encoder import TemporalEncoderLayer, _attention_weights, _heads, _merge
+    from fltp.model.temporal_encoder import TemporalEncoderLayer, _heads, _merge
 
     torch.manual_seed(0)
     layer = TemporalEncoderLayer(16, num_heads=4, dropout=0.2).double().train()
@@ -309,7 +309,10 @@ def test_temporal_layer_matches_autograd(last_only: bool) -> None:
         q, k, v = torch.nn.functional.linear(layer.norm1(x), attn.in_proj_weight, attn.in_proj_bias).split(d, -1)
         if last_only:
             q = q[:, -1:]
-        w = _attention_weights(_heads(q, 4), _heads(k, 4), causal=not last_only)
+        scores = _heads(q, 4) @ _heads(k, 4).transpose(-2, -1) / 2.0  # sqrt of the head width 4
+        if not last_only:
+            scores = scores.masked_fill(torch.ones(6, 6, dtype=torch.bool).triu(1), float("-inf"))
+        w = torch.softmax(scores, dim=-1)
         w = w * keep_mask(w, 0.2) / 0.8
         o = dropout(attn.out_proj(_merge(w @ _heads(v, 4))), 0.2, True)
         y = (x[:, -1:] if last_only else x) + o
