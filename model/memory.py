@@ -12,6 +12,15 @@ environment before any tensor exists. The ``fltp`` command sets it first thing; 
 processes inherit it. Scripts that use fltp as a library can call
 :func:`apply_cpu_memory_settings` before they create tensors, or export the variable.
 A value the user already set is left alone (``THP_MEM_ALLOC_ENABLE=0`` turns it off).
+
+bf16 matrix products run on oneDNN, which compiles a kernel for each new matrix shape and
+keeps it in two caches of 1,024 entries each (oneDNN's own and ideep's), about 0.6 MB an
+entry whatever the shape's size. HiVT's shapes change with every batch (some 150 new ones a
+training step), so by default bf16 training grows by up to about 1 GB of kernels that are
+never used again (with 20 batches, 1,988 MB peak against fp32's 931). fltp caps both caches
+at 64 entries (about 40 MB), which still serves the repeats within one step: replaying one
+step's products through a 64-entry LRU misses 186 times where unbounded misses 153. fp32
+products run on MKL and are unaffected. (ideep crashes with a capacity of 0: set at least 1.)
 """
 
 from __future__ import annotations
@@ -19,7 +28,11 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping, MutableMapping
 
-CPU_MEMORY_ENV: Mapping[str, str] = {"THP_MEM_ALLOC_ENABLE": "1"}
+CPU_MEMORY_ENV: Mapping[str, str] = {
+    "THP_MEM_ALLOC_ENABLE": "1",
+    "ONEDNN_PRIMITIVE_CACHE_CAPACITY": "64",
+    "LRU_CACHE_CAPACITY": "64",
+}
 
 
 def cpu_memory_env(base: Mapping[str, str] | None = None) -> dict[str, str]:

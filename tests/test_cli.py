@@ -44,8 +44,9 @@ def test_command_sets_cpu_memory_defaults_but_keeps_the_users(monkeypatch):
     with pytest.raises(SystemExit):
         main(["--version"])
     assert os.environ["THP_MEM_ALLOC_ENABLE"] == "0"
-    assert cpu_memory_env({"PATH": "/bin"}) == {"PATH": "/bin", "THP_MEM_ALLOC_ENABLE": "1"}
-    assert cpu_memory_env({"THP_MEM_ALLOC_ENABLE": "0"}) == {"THP_MEM_ALLOC_ENABLE": "0"}
+    assert cpu_memory_env({"PATH": "/bin"})["PATH"] == "/bin"
+    assert cpu_memory_env({"PATH": "/bin"})["THP_MEM_ALLOC_ENABLE"] == "1"
+    assert cpu_memory_env({"THP_MEM_ALLOC_ENABLE": "0"})["THP_MEM_ALLOC_ENABLE"] == "0"
 
 
 def test_overrides_parse_toml_values():

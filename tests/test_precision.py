@@ -3,6 +3,10 @@ weights and losses, the auto rule, and the setting's way from the config to the 
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+
 import pytest
 import torch
 from fltp.fl import FederatedConfig, InMemoryClient, read_manifest, run_federated
@@ -134,3 +138,40 @@ def test_model_precision_reaches_the_run_and_its_manifest(tmp_path):
     clients = [InMemoryClient("a", synthetic_scenes(4, seed=1))]
     run_federated(cfg, clients, synthetic_scenes(4, seed=2), tmp_path / "run", tiny_model)
     assert read_manifest(tmp_path / "run")["precision"] == {"requested": "bf16", "used": "bf16", "reason": "requested"}
+
+
+_KERNEL_CACHE_PROBE = """
+import ctypes, torch
+torch.set_num_threads(1)
+libc = ctypes.CDLL("libc.so.6")
+def resident_mb():
+    libc.malloc_trim(0)
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * 4096 / 2**20
+w = torch.randn(32, 32, dtype=torch.bfloat16, requires_grad=True)
+for i in range(400):
+    if i == 100:
+        start = resident_mb()
+    x = torch.randn(500 + 7 * i, 32, dtype=torch.bfloat16, requires_grad=True)
+    torch.nn.functional.linear(x, w).sum().backward()
+print(resident_mb() - start)
+"""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc and glibc's malloc_trim")
+def test_process_settings_bound_the_kernels_bf16_keeps_per_matrix_shape():
+    """bf16 products of 300 new shapes (as HiVT's batches bring) leave the resident size flat
+    under fltp's process settings; without them oneDNN and ideep keep a kernel per shape."""
+    from fltp.model.memory import CPU_MEMORY_ENV, cpu_memory_env
+
+    plain = {k: v for k, v in os.environ.items() if k not in CPU_MEMORY_ENV}
+
+    def growth(env: dict[str, str]) -> float:
+        out = subprocess.run([sys.executable, "-c", _KERNEL_CACHE_PROBE], env=env, capture_output=True, text=True,
+                             check=True)
+        return float(out.stdout.split()[-1])
+
+    unbounded = growth(plain)
+    if unbounded < 150:
+        pytest.skip(f"this CPU's bf16 products keep no kernel per shape (grew {unbounded:.0f} MB without the settings)")
+    assert growth(cpu_memory_env(plain)) < 40
