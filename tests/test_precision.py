@@ -36,17 +36,21 @@ def _grads(model, batch, dtype):
 
 @pytest.mark.parametrize("dropout, similarity", [(0.0, 0.99), (0.1, 0.95)])
 def test_bf16_training_step_runs_through_the_custom_backward_passes(batch, dropout, similarity):
-    """The gradient in bf16 points where fp32's does (with dropout the masks are the same, but
-    bf16 flips some ReLU signs: 0.98 measured; two fp32 seeds agree at about 0.5)."""
-    torch.manual_seed(1)
-    model = HiVT(HiVTConfig.preset("hivt64", dropout=dropout)).train()
-    loss32, g32, _ = _grads(model, batch, "fp32")
-    loss16, g16, pred = _grads(model, batch, "bf16")
-    assert pred.loc.dtype == pred.scale.dtype == pred.pi.dtype == torch.float32  # losses and metrics in fp32
-    assert g16.dtype == torch.float32 and all(p.dtype == torch.float32 for p in model.parameters())
-    assert abs(loss16 - loss32) / loss32 < 1e-2
-    assert torch.nn.functional.cosine_similarity(g32, g16, dim=0) > similarity
-    assert not torch.equal(g32, g16)  # bf16 did run
+    """The gradient in bf16 points where fp32's does, for the median of three initialisations
+    (with dropout the masks are the same, but bf16 flips some ReLU signs: 0.98-0.998 measured
+    on 15 seeds, with one at 0.93; two fp32 seeds agree at about 0.5)."""
+    similarities = []
+    for seed in (1, 2, 3):
+        torch.manual_seed(seed)
+        model = HiVT(HiVTConfig.preset("hivt64", dropout=dropout)).train()
+        loss32, g32, _ = _grads(model, batch, "fp32")
+        loss16, g16, pred = _grads(model, batch, "bf16")
+        assert pred.loc.dtype == pred.scale.dtype == pred.pi.dtype == torch.float32  # losses and metrics in fp32
+        assert g16.dtype == torch.float32 and all(p.dtype == torch.float32 for p in model.parameters())
+        assert abs(loss16 - loss32) / loss32 < 1e-2
+        assert not torch.equal(g32, g16)  # bf16 did run
+        similarities.append(float(torch.nn.functional.cosine_similarity(g32, g16, dim=0)))
+    assert sorted(similarities)[1] > similarity
 
 
 def test_bf16_eval_outputs_are_within_the_documented_tolerance_of_fp32(batch):
