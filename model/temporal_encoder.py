@@ -5,8 +5,8 @@ Under autograd on the CPU each layer's attention half runs as one function,
 :class:`_AttentionResidual`, whose backward pass recomputes the layer norm and the
 attention output instead of keeping them (recomputing the attention weights too would save
 35 MB more at 2% of the speed); its feed-forward half is :func:`~.embedding.feed_forward`.
-Inference, and training on other devices, use torch's fused scaled-dot-product attention.
-The last layer computes only the class token, the one row the encoder returns.
+Inference on the CPU uses the same attention without autograd; other devices use torch's
+fused scaled-dot-product attention. The last layer computes only the class token, the one row the encoder returns.
 """
 
 from __future__ import annotations
@@ -61,6 +61,23 @@ def _causal_softmax(scores: Tensor, causal: bool) -> Tensor:
     return torch.softmax(scores, dim=-1)
 
 
+def _scaled_heads(q: Tensor, k: Tensor, v: Tensor, num_heads: int) -> tuple[Tensor, Tensor, Tensor]:
+    """q, k, v [B, L, D] as [B * H, L, d] heads, q scaled by 1/sqrt(d)."""
+    qh, kh, vh = (_split_heads(t, num_heads) for t in (q, k, v))
+    return qh.mul_(qh.shape[-1] ** -0.5), kh, vh
+
+
+def _attention(qh: Tensor, kh: Tensor, vh: Tensor, causal: bool, p_drop: float) -> tuple[Tensor, Tensor, Tensor | None]:
+    """softmax(q k^T) v over [B * H, L, d] heads (q already scaled), dropout ``p_drop`` on the
+    weights: (output [B * H, Lq, d], weights [B * H, Lq, L], keep mask or None)."""
+    weights = _causal_softmax(torch.bmm(qh, kh.transpose(1, 2)), causal)
+    keep = keep_mask(weights, p_drop) if p_drop > 0.0 else None
+    z = torch.bmm(weights * keep.view(torch.uint8) if keep is not None else weights, vh)
+    if keep is not None:
+        z.mul_(1.0 / (1.0 - p_drop))
+    return z, weights, keep
+
+
 class _AttentionResidual(torch.autograd.Function):
     """``x + dropout(out_proj(attention(norm(x))))`` keeping ``x``, the q/k/v projections, the
     attention weights and the two dropout masks for the backward pass, which recomputes the
@@ -81,14 +98,9 @@ class _AttentionResidual(torch.autograd.Function):
         eps: float, num_heads: int, p_attn: float, p_out: float, last_only: bool,
     ) -> Tensor:
         q, k, v = _project_qkv(F.layer_norm(x, x.shape[-1:], norm_w, norm_b, eps), w_in, b_in, last_only)
-        qh, kh, vh = (_split_heads(t, num_heads) for t in (q, k, v))
-        qh.mul_(qh.shape[-1] ** -0.5)
+        qh, kh, vh = _scaled_heads(q, k, v, num_heads)
         with precision.suspended():
-            weights = _causal_softmax(torch.bmm(qh, kh.transpose(1, 2)), causal=not last_only)
-            keep = keep_mask(weights, p_attn) if p_attn > 0.0 else None
-            z = torch.bmm(weights * keep.view(torch.uint8) if keep is not None else weights, vh)
-        if keep is not None:
-            z.mul_(1.0 / (1.0 - p_attn))
+            z, weights, keep = _attention(qh, kh, vh, not last_only, p_attn)
         o = F.linear(_join_heads(z, num_heads), w_out, b_out)
         del z
         mask = keep_mask(o, p_out) if p_out > 0.0 else None
@@ -156,7 +168,9 @@ class _AttentionResidual(torch.autograd.Function):
 
 class _SelfAttention(nn.Module):
     """The parameters of ``nn.MultiheadAttention`` (packed q/k/v projection, output
-    projection), applied with fused scaled-dot-product attention."""
+    projection). On the CPU the attention is :func:`_attention` (for HiVT's 21 steps and
+    8-wide heads about twice as fast as torch's fused scaled-dot-product attention, which
+    other devices use)."""
 
     def __init__(self, embed_dim: int, num_heads: int, dropout: float) -> None:
         super().__init__()
@@ -177,10 +191,14 @@ class _SelfAttention(nn.Module):
         (which attends to every row, as causal attention lets it)."""
         p, h = (self.dropout if self.training else 0.0), self.num_heads
         q, k, v = _project_qkv(x, self.in_proj_weight, self.in_proj_bias, last_only)
-        out = F.scaled_dot_product_attention(
-            _heads(q, h), _heads(k, h), _heads(v, h), dropout_p=p, is_causal=not last_only
-        )
-        return self.out_proj(_merge(out))
+        if x.device.type != "cpu":
+            out = F.scaled_dot_product_attention(
+                _heads(q, h), _heads(k, h), _heads(v, h), dropout_p=p, is_causal=not last_only
+            )
+            return self.out_proj(_merge(out))
+        with precision.suspended():
+            z = _attention(*_scaled_heads(q, k, v, h), not last_only, p)[0]
+        return self.out_proj(_join_heads(z, h))
 
 
 class TemporalEncoderLayer(nn.Module):

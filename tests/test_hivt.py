@@ -324,11 +324,25 @@ def test_temporal_layer_matches_autograd(last_only: bool) -> None:
     assert torch.allclose(out, ref)
     for a, b in zip(grads, ref_grads):
         assert torch.allclose(a, b)
-    with torch.no_grad():  # inference: torch's fused attention, the same values
+    with torch.no_grad():  # inference: the same attention without autograd, the same values
         layer.eval()
         fused = layer(x, last_only=last_only)
     layer.eval()
     assert torch.allclose(fused, layer(x, last_only=last_only))
+
+
+@pytest.mark.parametrize("last_only", [False, True])
+def test_cpu_attention_matches_the_fused_attention_other_devices_use(last_only: bool) -> None:
+    from fltp.model.temporal_encoder import _attention, _heads, _join_heads, _merge, _scaled_heads
+
+    torch.manual_seed(0)
+    q, k, v = (torch.randn(5, 7, 16, dtype=torch.float64) for _ in range(3))
+    if last_only:
+        q = q[:, -1:]
+    ours = _join_heads(_attention(*_scaled_heads(q, k, v, 4), not last_only, 0.0)[0], 4)
+    fused = torch.nn.functional.scaled_dot_product_attention(_heads(q, 4), _heads(k, 4), _heads(v, 4),
+                                                             is_causal=not last_only)
+    assert torch.allclose(ours, _merge(fused))
 
 
 def test_segment_softmax_matches_dense() -> None:
