@@ -92,15 +92,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", type=Path)
     args = p.parse_args(argv)
-    torch.set_num_threads(args.threads)
     from fltp.fl.run_dir import cpu_model
+    from fltp.model.memory import CPU_MEMORY_ENV, apply_cpu_memory_settings
     from fltp.model.precision import cpu_flags
+
+    apply_cpu_memory_settings()  # the fltp command's process settings, before any tensor exists
+    torch.set_num_threads(args.threads)
 
     fp32, bf16 = train_both(args)
     result = {
         "cpu": cpu_model(), "cpu_bf16_flags": sorted(f for f in cpu_flags() if "bf16" in f), "threads": args.threads,
         "steps": args.steps, "batch_size": args.batch_size, "embed_dim": args.embed_dim, "torch": torch.__version__,
-        "schedule": "alternating steps", "fp32": fp32, "bf16": bf16,
+        "schedule": "alternating steps", "process_settings": dict(CPU_MEMORY_ENV), "fp32": fp32, "bf16": bf16,
         "relative_loss_gap": abs(bf16["last_losses_mean"] - fp32["last_losses_mean"]) / abs(fp32["last_losses_mean"]),
         "min_fde_ratio": bf16["val_min_fde"] / fp32["val_min_fde"],
         "speedup": fp32["step_s"] / bf16["step_s"],
