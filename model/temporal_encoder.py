@@ -54,7 +54,7 @@ def _project_qkv(h: Tensor, w_in: Tensor, b_in: Tensor, last_only: bool) -> tupl
 
 
 def _causal_softmax(scores: Tensor, causal: bool) -> Tensor:
-    """softmax over the last dim of ``scores`` [..., L, L] (in place), causal: row i sees columns <= i."""
+    """softmax over the last dim of ``scores`` [..., Lq, L] (in place), causal: row i sees columns <= i."""
     if causal:
         length = scores.shape[-1]
         scores.add_(torch.full((length, length), float("-inf"), dtype=scores.dtype, device=scores.device).triu_(1))
