@@ -6,7 +6,8 @@ Under autograd on the CPU each layer's attention half runs as one function,
 attention output instead of keeping them (recomputing the attention weights too would save
 35 MB more at 2% of the speed); its feed-forward half is :func:`~.embedding.feed_forward`.
 Inference on the CPU uses the same attention without autograd; other devices use torch's
-fused scaled-dot-product attention. The last layer computes only the class token, the one row the encoder returns.
+fused scaled-dot-product attention. The last layer computes only the class token, the one
+row the encoder returns.
 """
 
 from __future__ import annotations
@@ -53,11 +54,15 @@ def _project_qkv(h: Tensor, w_in: Tensor, b_in: Tensor, last_only: bool) -> tupl
     return q, k, v
 
 
+def _future_mask(length: int, dtype: torch.dtype = torch.float32, device: torch.device | None = None) -> Tensor:
+    """[L, L]: 0 on and below the diagonal, -inf above (step i sees steps <= i)."""
+    return torch.full((length, length), float("-inf"), dtype=dtype, device=device).triu_(1)
+
+
 def _causal_softmax(scores: Tensor, causal: bool) -> Tensor:
     """softmax over the last dim of ``scores`` [..., Lq, L] (in place), causal: row i sees columns <= i."""
     if causal:
-        length = scores.shape[-1]
-        scores.add_(torch.full((length, length), float("-inf"), dtype=scores.dtype, device=scores.device).triu_(1))
+        scores.add_(_future_mask(scores.shape[-1], scores.dtype, scores.device))
     return torch.softmax(scores, dim=-1)
 
 
@@ -276,4 +281,4 @@ class TemporalEncoder(nn.Module):
     @staticmethod
     def generate_square_subsequent_mask(seq_len: int) -> Tensor:
         """[L, L] 0 on and below the diagonal, -inf above."""
-        return torch.full((seq_len, seq_len), float("-inf")).triu(1)
+        return _future_mask(seq_len)
