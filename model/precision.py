@@ -12,6 +12,7 @@ forward's dtypes.
 from __future__ import annotations
 
 import contextlib
+import warnings
 from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
@@ -54,7 +55,8 @@ class Precision:
 
 def resolve_precision(requested: str, device: str | torch.device = "cpu") -> Precision:
     """``auto``: bf16 on a CUDA device that supports it, else fp32. fp16 needs CUDA (CPUs
-    have no fast fp16 matmuls).
+    have no fast fp16 matmuls). ``bf16`` on a CPU without bf16 units runs, with a warning
+    that it is emulated there.
 
     On CPUs ``auto`` stays fp32 even where the CPU reports AMX-BF16 or AVX512-BF16: there
     oneDNN builds a kernel for every new matrix shape, and HiVT's shapes (agents, edges)
@@ -75,6 +77,11 @@ def resolve_precision(requested: str, device: str | torch.device = "cpu") -> Pre
         return Precision("fp32", requested, f"no {' or '.join(BF16_CPU_FLAGS)} on this CPU")
     if requested == "fp16" and kind != "cuda":
         raise PrecisionError(f"precision 'fp16' needs a CUDA device (got {kind}); use 'bf16' on a CPU")
+    if requested == "bf16" and kind == "cpu" and not any(f in cpu_flags() for f in BF16_CPU_FLAGS):
+        reason = (f"requested, but this CPU has no {' or '.join(BF16_CPU_FLAGS)}: bf16 runs emulated, about "
+                  "10x slower than fp32 on an AVX2 CPU (precision = \"auto\" picks fp32 here)")
+        warnings.warn(f"precision 'bf16': {reason}", stacklevel=2)
+        return Precision(requested, requested, reason)
     return Precision(requested, requested, "requested")
 
 

@@ -103,13 +103,17 @@ def test_edge_attention_mixes_no_dtypes_in_bf16_and_sums_over_edges_in_fp32():
 
 def test_auto_stays_fp32_on_cpus_and_says_why(monkeypatch):
     """bf16 with HiVT's varying shapes measured slower than fp32 on an AMX CPU, so auto keeps
-    fp32 there and names the flags it saw."""
+    fp32 there and names the flags it saw; bf16 asked for on a CPU without bf16 units runs,
+    with a warning that it is emulated."""
     monkeypatch.setattr(prec, "cpu_flags", lambda: frozenset({"avx2", "amx_bf16"}))
     got = prec.resolve_precision("auto", "cpu")
     assert got.name == "fp32" and "amx_bf16" in got.reason and "slower" in got.reason
+    assert prec.resolve_precision("bf16", "cpu").reason == "requested"
     monkeypatch.setattr(prec, "cpu_flags", lambda: frozenset({"avx2"}))
     assert "no amx_bf16 or avx512_bf16" in prec.resolve_precision("auto", "cpu").reason
-    assert prec.resolve_precision("bf16", "cpu").name == "bf16"
+    with pytest.warns(UserWarning, match="emulated"):
+        emulated = prec.resolve_precision("bf16", "cpu")
+    assert emulated.name == "bf16" and "no amx_bf16 or avx512_bf16" in emulated.reason
     with pytest.raises(prec.PrecisionError, match="'fp16' needs a CUDA device"):
         prec.resolve_precision("fp16", "cpu")
     with pytest.raises(prec.PrecisionError, match="not one of"):
@@ -132,7 +136,8 @@ def test_a_bf16_local_update_keeps_fp32_weights_and_differs_from_fp32():
     assert m16["min_fde"] == pytest.approx(m32["min_fde"], rel=0.05)
 
 
-def test_model_precision_reaches_the_run_and_its_manifest(tmp_path):
+def test_model_precision_reaches_the_run_and_its_manifest(tmp_path, monkeypatch):
+    monkeypatch.setattr(prec, "cpu_flags", lambda: frozenset({"avx512_bf16"}))  # no emulation warning
     doc = {"model": {"preset": "hivt64", "embed_dim": 16, "num_heads": 2, "precision": "bf16"}, "fl": {"rounds": 1}}
     config = config_from_dict(doc)
     assert config.fl.precision == "bf16" and config.hivt_config().embed_dim == 16
