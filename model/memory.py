@@ -21,18 +21,34 @@ never used again (with 20 batches, 1,988 MB peak against fp32's 931). fltp caps 
 at 64 entries (about 40 MB), which still serves the repeats within one step: replaying one
 step's products through a 64-entry LRU misses 186 times where unbounded misses 153. fp32
 products run on MKL and are unaffected. (ideep crashes with a capacity of 0: set at least 1.)
+
+glibc serves allocations above a threshold with fresh ``mmap`` pages and returns the free
+top of its heap to the system beyond another, so every large activation of every step used
+to arrive as new pages that the kernel faults in and zeroes: allocating an 18 MB tensor
+took 2-3 ms against 1 ms for filling it. fltp serves tensors of up to 32 MiB (glibc's
+largest threshold) from the heap and keeps up to 1 GiB of its free top
+(``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_TRIM_THRESHOLD_``), so freed activations are reused:
+a HiVT-64 training step runs about 1.1x faster at the same peak resident size; the process
+keeps its peak memory until it exits. glibc reads these at process start, so
+:func:`apply_cpu_memory_settings` also sets them in this process with ``mallopt``.
 """
 
 from __future__ import annotations
 
+import ctypes
 import os
+import platform
 from collections.abc import Mapping, MutableMapping
 
 CPU_MEMORY_ENV: Mapping[str, str] = {
     "THP_MEM_ALLOC_ENABLE": "1",
     "ONEDNN_PRIMITIVE_CACHE_CAPACITY": "64",
     "LRU_CACHE_CAPACITY": "64",
+    "MALLOC_MMAP_THRESHOLD_": str(32 << 20),
+    "MALLOC_TRIM_THRESHOLD_": str(1 << 30),
 }
+#: glibc's ``mallopt`` parameter of each allocator variable
+_MALLOPT_PARAMS: Mapping[str, int] = {"MALLOC_TRIM_THRESHOLD_": -1, "MALLOC_MMAP_THRESHOLD_": -3}
 
 
 def cpu_memory_env(base: Mapping[str, str] | None = None) -> dict[str, str]:
@@ -45,8 +61,25 @@ def cpu_memory_env(base: Mapping[str, str] | None = None) -> dict[str, str]:
 
 
 def apply_cpu_memory_settings(environ: MutableMapping[str, str] | None = None) -> None:
-    """Add fltp's settings to this process's environment where it has none. They take effect
-    in this process only if no torch CPU tensor has been allocated yet; children inherit them."""
+    """Add fltp's settings to this process's environment where it has none; children inherit
+    them. In this process torch's take effect only if no CPU tensor has been allocated yet,
+    the allocator's at once."""
     target = os.environ if environ is None else environ
     for key, value in CPU_MEMORY_ENV.items():
         target.setdefault(key, value)
+    if environ is None:
+        _set_allocator(os.environ)
+
+
+def _set_allocator(environ: Mapping[str, str]) -> None:
+    """Give this process's glibc allocator the thresholds in ``environ`` (which it read only
+    at start); values that are not whole numbers are ignored, as glibc ignores them."""
+    if platform.system() != "Linux" or platform.libc_ver()[0] != "glibc":
+        return
+    mallopt = getattr(ctypes.CDLL(None), "mallopt", None)
+    if mallopt is None:
+        return
+    for key, param in _MALLOPT_PARAMS.items():
+        value = environ.get(key, "")
+        if value.isdigit() and int(value) < 2**31:
+            mallopt(param, int(value))
