@@ -35,7 +35,8 @@ def _faults_per_tensor(env: dict[str, str], mode: str = "env") -> float:
 @pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="the settings are glibc's allocator's")
 def test_the_allocator_settings_reuse_freed_tensors_in_this_process_and_in_children():
     plain = {k: v for k, v in os.environ.items() if k not in CPU_MEMORY_ENV}
-    without = _faults_per_tensor(dict(cpu_memory_env(plain), MALLOC_MMAP_THRESHOLD_="", MALLOC_TRIM_THRESHOLD_=""))
+    huge_pages_only = {k: v for k, v in cpu_memory_env(plain).items() if not k.startswith("MALLOC_")}
+    without = _faults_per_tensor(huge_pages_only)
     if without < 2:
         pytest.skip(f"this allocator reuses freed tensors without the settings ({without:.1f} page faults a tensor)")
     assert _faults_per_tensor(cpu_memory_env(plain)) < 1  # a child started with the settings
