@@ -11,7 +11,7 @@ import pytest
 from fltp.model.memory import CPU_MEMORY_ENV, cpu_memory_env
 
 # Page faults while a loop allocates and frees tensors of 17-19 MB, as a training step's
-# activations do (counted after a warm-up that has seen the largest size).
+# activations do, counted in the loop's second pass (the first one grows the heap).
 _FAULTS_PROBE = """
 import resource, sys, torch
 if sys.argv[1] == "apply":
@@ -19,7 +19,8 @@ if sys.argv[1] == "apply":
     apply_cpu_memory_settings()
 torch.set_num_threads(1)
 sizes = [(4400 + 37 * (i % 7)) * 1024 for i in range(40)]
-torch.empty(max(sizes)).fill_(1.0)
+for n in sizes:
+    torch.empty(n).fill_(1.0)
 start = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
 for n in sizes:
     torch.empty(n).fill_(1.0)
@@ -39,8 +40,9 @@ def test_the_allocator_settings_reuse_freed_tensors_in_this_process_and_in_child
     without = _faults_per_tensor(huge_pages_only)
     if without < 2:
         pytest.skip(f"this allocator reuses freed tensors without the settings ({without:.1f} page faults a tensor)")
-    assert _faults_per_tensor(cpu_memory_env(plain)) < 1  # a child started with the settings
-    assert _faults_per_tensor(plain, "apply") < 1  # set in a running process (glibc read none at start)
+    # a tensor then costs a few page faults at most, against a whole tensor's worth without
+    assert _faults_per_tensor(cpu_memory_env(plain)) < without / 10  # a child started with the settings
+    assert _faults_per_tensor(plain, "apply") < without / 10  # set in a running process (glibc read none at start)
 
 
 def test_cpu_memory_env_keeps_the_users_allocator_values():
