@@ -44,6 +44,14 @@ def cpu_flags() -> frozenset[str]:
     return frozenset()
 
 
+def bf16_cpu_units() -> list[str]:
+    """Which of :data:`BF16_CPU_FLAGS` this CPU reports (empty: bf16 would run emulated)."""
+    return [f for f in BF16_CPU_FLAGS if f in cpu_flags()]
+
+
+_NO_BF16_UNITS = f"no {' or '.join(BF16_CPU_FLAGS)}"
+
+
 @dataclass(frozen=True)
 class Precision:
     """The precision a run uses, and why."""
@@ -70,15 +78,15 @@ def resolve_precision(requested: str, device: str | torch.device = "cpu") -> Pre
             ok = torch.cuda.is_available() and torch.cuda.is_bf16_supported()
             return Precision("bf16" if ok else "fp32", requested,
                              "the CUDA device supports bf16" if ok else "the CUDA device lacks bf16")
-        found = [f for f in BF16_CPU_FLAGS if f in cpu_flags()]
+        found = bf16_cpu_units()
         if found:
             return Precision("fp32", requested, f"the CPU reports {', '.join(found)}, but bf16 training with HiVT's "
                              "varying batch shapes measured slower than fp32 on such CPUs")
-        return Precision("fp32", requested, f"no {' or '.join(BF16_CPU_FLAGS)} on this CPU")
+        return Precision("fp32", requested, f"{_NO_BF16_UNITS} on this CPU")
     if requested == "fp16" and kind != "cuda":
         raise PrecisionError(f"precision 'fp16' needs a CUDA device (got {kind}); use 'bf16' on a CPU")
-    if requested == "bf16" and kind == "cpu" and not any(f in cpu_flags() for f in BF16_CPU_FLAGS):
-        reason = (f"requested, but this CPU has no {' or '.join(BF16_CPU_FLAGS)}: bf16 runs emulated, about "
+    if requested == "bf16" and kind == "cpu" and not bf16_cpu_units():
+        reason = (f"requested, but this CPU has {_NO_BF16_UNITS}: bf16 runs emulated, about "
                   "10x slower than fp32 on an AVX2 CPU (precision = \"auto\" picks fp32 here)")
         warnings.warn(f"precision 'bf16': {reason}", stacklevel=2)
         return Precision(requested, requested, reason)
