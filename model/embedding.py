@@ -197,15 +197,28 @@ def _attention_forward(
     alpha = segment_softmax(score, index, query.shape[0])
     keep = keep_mask(alpha, p_drop) if p_drop > 0.0 else None
     weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
-    msg = value * _per_channel(weights, head_dim, value.dtype)
+    msg = _scale_channels(value, _per_channel(weights, head_dim, value.dtype))
     out = torch.zeros(query.shape, dtype=precision.accumulation_dtype(query.dtype), device=query.device)
     return out.index_add_(0, index, msg.to(out.dtype)), alpha, keep
 
 
 def _per_channel(per_head: Tensor, head_dim: int, dtype: torch.dtype) -> Tensor:
-    """[E, H] per-head factors as [E, H * head_dim] in ``dtype``: a same-shape product with
-    an [E, D] tensor runs several times faster in bf16 than a broadcast over [E, H, 1]."""
-    return per_head.to(dtype).repeat_interleave(head_dim, dim=1)
+    """[E, H] per-head factors in ``dtype``, laid out for :func:`_scale_channels`: in fp32 as
+    [E, H, 1], broadcast over each head's channels (twice as fast as repeating them); in half
+    types as [E, H * head_dim], since in bf16 a same-shape product runs several times faster
+    than a broadcast."""
+    factors = per_head.to(dtype)
+    if dtype == torch.float32:
+        return factors.unsqueeze(-1)
+    return factors.repeat_interleave(head_dim, dim=1)
+
+
+def _scale_channels(x: Tensor, factors: Tensor) -> Tensor:
+    """x [E, D] times :func:`_per_channel` factors -> [E, D]."""
+    if factors.dim() == 3:
+        e, h, _ = factors.shape
+        return (factors * x.view(e, h, x.shape[1] // h)).view(x.shape)
+    return x * factors
 
 
 def _attention_backward(
@@ -219,7 +232,7 @@ def _attention_backward(
     weights = masked_scale(alpha, keep, 1.0 / (1.0 - p_drop)) if keep is not None else alpha
     # per-edge products in the values' dtype (bf16 under autocast), sums over edges in fp32
     g = grad.to(value.dtype).index_select(0, index)
-    grad_value = g * _per_channel(weights, head_dim, value.dtype)
+    grad_value = _scale_channels(g, _per_channel(weights, head_dim, value.dtype))
     grad_weights = precision.at_least_fp32(g * value).view(e, h, head_dim).sum(dim=-1)  # [E, H]
     del g
     if keep is not None:
@@ -228,8 +241,8 @@ def _attention_backward(
     t = alpha * grad_weights
     seg = torch.zeros((query.shape[0], h), dtype=t.dtype, device=t.device).index_add_(0, index, t)
     grad_score = _per_channel((t - alpha * seg.index_select(0, index)).div_(math.sqrt(head_dim)), head_dim, key.dtype)
-    grad_key = query.index_select(0, index) * grad_score
-    from_keys = key * grad_score
+    grad_key = _scale_channels(query.index_select(0, index), grad_score)
+    from_keys = _scale_channels(key, grad_score)
     del grad_score
     acc = precision.accumulation_dtype(query.dtype)
     grad_query = torch.zeros(query.shape, dtype=acc, device=query.device).index_add_(0, index, from_keys.to(acc))

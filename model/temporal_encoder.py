@@ -72,12 +72,25 @@ def _scaled_heads(q: Tensor, k: Tensor, v: Tensor, num_heads: int) -> tuple[Tens
     return qh.mul_(qh.shape[-1] ** -0.5), kh, vh
 
 
+def _bmm(a: Tensor, b: Tensor) -> Tensor:
+    """Batched ``a @ b`` ([B, M, K] x [B, K, N]) in the form the CPU runs fastest for HiVT's
+    heads: a product over K = 1 as a broadcast (4x faster than ``bmm``), and in fp32 one whose
+    output rows are narrower than its columns (N = d = 8 < M = L = 21) as the transpose of
+    ``b^T a^T`` (MKL's batched products are 1.7-2x faster writing 21-wide rows than 8-wide
+    ones). The result may be a transposed view."""
+    if a.shape[-1] == 1:
+        return a * b
+    if a.dtype == torch.float32 and b.shape[-1] < a.shape[-2]:
+        return torch.bmm(b.transpose(1, 2), a.transpose(1, 2)).transpose(1, 2)
+    return torch.bmm(a, b)
+
+
 def _attention(qh: Tensor, kh: Tensor, vh: Tensor, causal: bool, p_drop: float) -> tuple[Tensor, Tensor, Tensor | None]:
     """softmax(q k^T) v over [B * H, L, d] heads (q already scaled), dropout ``p_drop`` on the
     weights: (output [B * H, Lq, d], weights [B * H, Lq, L], keep mask or None)."""
     weights = _causal_softmax(torch.bmm(qh, kh.transpose(1, 2)), causal)
     keep = keep_mask(weights, p_drop) if p_drop > 0.0 else None
-    z = torch.bmm(weights * keep.view(torch.uint8) if keep is not None else weights, vh)
+    z = _bmm(weights * keep.view(torch.uint8) if keep is not None else weights, vh)
     if keep is not None:
         z.mul_(1.0 / (1.0 - p_drop))
     return z, weights, keep
@@ -132,15 +145,15 @@ class _AttentionResidual(torch.autograd.Function):
         g_z = _split_heads(g_o @ w_out, nh)
         with precision.suspended():
             dropped = weights * keep.view(torch.uint8) if keep is not None else weights
-            z = torch.bmm(dropped, vh)  # the attention output over s_attn
-            grad_v = torch.bmm(dropped.transpose(1, 2), g_z)
+            z = _bmm(dropped, vh)  # the attention output over s_attn
+            grad_v = _bmm(dropped.transpose(1, 2), g_z)
             g_d = torch.bmm(g_z, vh.transpose(1, 2))  # d loss / d dropped, over s_attn
             # softmax backward: w * (g - sum(g * w)), g = g_d * keep * s_attn; sum(g * w) = g_z . z * s_attn
             row_dots = (precision.at_least_fp32(g_z) * precision.at_least_fp32(z)).sum(dim=-1, keepdim=True)
             grad_s = g_d.mul_(dropped).addcmul_(weights, row_dots.to(weights.dtype), value=-1.0)  # over s_attn
             del dropped, g_d, weights
-            grad_q = torch.bmm(grad_s, kh).mul_(s_attn * qh.shape[-1] ** -0.5)
-            grad_k = torch.bmm(grad_s.transpose(1, 2), qh).mul_(s_attn)
+            grad_q = _bmm(grad_s, kh).mul_(s_attn * qh.shape[-1] ** -0.5)
+            grad_k = _bmm(grad_s.transpose(1, 2), qh).mul_(s_attn)
             del grad_s
         if keep is not None:
             z.mul_(s_attn)

@@ -283,21 +283,27 @@ def test_fused_dropouts_match_autograd() -> None:
         assert torch.allclose(out, ref) and torch.allclose(gx, gref)
 
 
+#: (dtype, allclose tolerances): fp64 checks the mathematics; fp32 the products and broadcasts
+#: that the CPU paths choose for fp32 only (transposed batched products, per-head broadcasts)
+DTYPE_TOLERANCES = [(torch.float64, {}), (torch.float32, {"rtol": 1e-4, "atol": 1e-5})]
+
+
+@pytest.mark.parametrize("dtype,tol", DTYPE_TOLERANCES)
 @pytest.mark.parametrize("last_only", [False, True])
-def test_temporal_layer_matches_autograd(last_only: bool) -> None:
+def test_temporal_layer_matches_autograd(last_only: bool, dtype: torch.dtype, tol: dict) -> None:
     """The CPU training path of a temporal layer (recomputing norms and attention in the
     backward pass) has the outputs and gradients of the plain composition, dropout included."""
     from fltp.model.embedding import dropout, feed_forward, keep_mask
     from fltp.model.temporal_encoder import TemporalEncoderLayer, _heads, _merge
 
     torch.manual_seed(0)
-    layer = TemporalEncoderLayer(16, num_heads=4, dropout=0.2).double().train()
+    layer = TemporalEncoderLayer(16, num_heads=4, dropout=0.2).to(dtype).train()
     with torch.no_grad():
         for norm in (layer.norm1, layer.norm2):
             norm.weight.uniform_(0.5, 1.5)
             norm.bias.normal_()
         layer.self_attn.in_proj_bias.normal_()
-    x = torch.randn(3, 6, 16, dtype=torch.float64, requires_grad=True)
+    x = torch.randn(3, 6, 16, dtype=dtype, requires_grad=True)
     wrt = (x, *layer.parameters())
     torch.manual_seed(7)
     out = layer(x, last_only=last_only)
@@ -321,14 +327,14 @@ def test_temporal_layer_matches_autograd(last_only: bool) -> None:
     torch.manual_seed(7)
     ref = reference(x)
     ref_grads = torch.autograd.grad(ref, wrt, g)
-    assert torch.allclose(out, ref)
+    assert torch.allclose(out, ref, **tol)
     for a, b in zip(grads, ref_grads):
-        assert torch.allclose(a, b)
+        assert torch.allclose(a, b, **tol)
     with torch.no_grad():  # inference: the same attention without autograd, the same values
         layer.eval()
         fused = layer(x, last_only=last_only)
     layer.eval()
-    assert torch.allclose(fused, layer(x, last_only=last_only))
+    assert torch.allclose(fused, layer(x, last_only=last_only), **tol)
 
 
 @pytest.mark.parametrize("last_only", [False, True])
@@ -369,8 +375,9 @@ def _reference_edge_attention(q, k, v, index, heads: int, p: float):
     return torch.zeros_like(q).index_add(0, index, msg)
 
 
+@pytest.mark.parametrize("dtype,tol", DTYPE_TOLERANCES)
 @pytest.mark.parametrize("keep", [True, False])
-def test_edge_attention_gradients(keep: bool) -> None:
+def test_edge_attention_gradients(keep: bool, dtype: torch.dtype, tol: dict) -> None:
     """Both backward paths (activations kept, or recomputed) have the plain composition's gradients."""
     from fltp.model.embedding import embedded_edge_attention
 
@@ -378,22 +385,23 @@ def test_edge_attention_gradients(keep: bool) -> None:
         return k_ * 1.0, v_ * 1.0
 
     torch.manual_seed(0)
-    q = torch.randn(6, 8, dtype=torch.float64, requires_grad=True)
-    k, v = (torch.randn(30, 8, dtype=torch.float64, requires_grad=True) for _ in range(2))
+    q = torch.randn(6, 8, dtype=dtype, requires_grad=True)
+    k, v = (torch.randn(30, 8, dtype=dtype, requires_grad=True) for _ in range(2))
     index = torch.randint(0, 5, (30,))  # row 5 gets no edges
     attend = lambda a, b, c, p: embedded_edge_attention(identity, [], (b, c), a, index, 2, p, True, keep)  # noqa: E731
-    assert torch.autograd.gradcheck(lambda a, b, c: attend(a, b, c, 0.0), (q, k, v))
+    if dtype == torch.float64:
+        assert torch.autograd.gradcheck(lambda a, b, c: attend(a, b, c, 0.0), (q, k, v))
 
-    g = torch.randn(6, 8, dtype=torch.float64)
+    g = torch.randn(6, 8, dtype=dtype)
     torch.manual_seed(4)
     out = attend(q, k, v, 0.25)
     grads = torch.autograd.grad(out, (q, k, v), g)
     torch.manual_seed(4)
     ref = _reference_edge_attention(q, k, v, index, 2, 0.25)
     ref_grads = torch.autograd.grad(ref, (q, k, v), g)
-    assert torch.allclose(out, ref)
+    assert torch.allclose(out, ref, **tol)
     for a, b in zip(grads, ref_grads):
-        assert torch.allclose(a, b)
+        assert torch.allclose(a, b, **tol)
 
 
 @pytest.mark.parametrize("keep", [True, False])
