@@ -5,7 +5,8 @@ Each model is measured in a fresh process (so ``peak_rss_mb`` is that model's ow
 a few warm-up steps, then the median over ``--steps`` steps of a full training step (forward,
 HiVT loss, backward, AdamW) and of an inference pass. With ``--repeat N`` the models run N
 times each, alternately, and the best speed and the worst peak RSS are reported (all runs
-are listed too). With ``--official-repo`` the official HiVT (torch_geometric; its
+are listed too), besides the ratio of each of our runs to the official run after it and the
+median of those ratios. With ``--official-repo`` the official HiVT (torch_geometric; its
 interpreter given by ``--official-python``) is measured on the same scenes in the same run,
 since timings on a shared machine are only comparable side by side.
 
@@ -237,6 +238,13 @@ def main(argv: list[str] | None = None) -> int:
         result["official"] = {k: round(v, 2) if isinstance(v, float) else v for k, v in off.items() if k != "model"}
         result["train_speedup"] = round(ours["train_scenes_per_s"] / off["train_scenes_per_s"], 2)
         result["infer_speedup"] = round(ours["infer_scenes_per_s"] / off["infer_scenes_per_s"], 2)
+        # each run of ours over the official run right after it: on a host whose speed drifts
+        # within minutes the median of these pairs is steadier than the ratio of two bests
+        for metric in ("train", "infer"):
+            key = f"{metric}_scenes_per_s"
+            pairs = [a[key] / b[key] for a, b in zip(runs["ours"], runs["official"])]
+            result[f"{metric}_speedup_pairs"] = [round(r, 3) for r in pairs]
+            result[f"{metric}_speedup_median_pair"] = round(statistics.median(pairs), 3)
         if runs["official_plain"]:
             plain = best("official_plain")
             result["official"]["plain_process"] = {
