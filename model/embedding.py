@@ -421,6 +421,41 @@ def recompute(fn: Callable[..., Tensor], *args: Tensor) -> Tensor:
     return fn(*args)
 
 
+#: inputs at most this many features wide go through :class:`_NarrowLinear` (HiVT's 2-D vectors)
+NARROW_INPUT = 4
+
+
+class _NarrowLinear(torch.autograd.Function):
+    """``F.linear`` of an input only a few features wide, whose backward pass computes the
+    weight gradient [D, C] as the transpose of ``x^T g``: on the CPU a product writing rows
+    C = 2 wide runs about 5x slower than its transpose (HiVT's first embedding layers)."""
+
+    @staticmethod
+    def forward(ctx, x: Tensor, weight: Tensor, bias: Tensor) -> Tensor:  # type: ignore[override]
+        ctx.save_for_backward(x, weight)
+        return F.linear(x, weight, bias)
+
+    @staticmethod
+    def backward(ctx, grad: Tensor) -> tuple[Tensor | None, ...]:  # type: ignore[override]
+        x, weight = ctx.saved_tensors
+        rows = grad.reshape(-1, grad.shape[-1])
+        grad_x = grad @ weight if ctx.needs_input_grad[0] else None
+        grad_w = (x.reshape(-1, x.shape[-1]).t() @ rows).t() if ctx.needs_input_grad[1] else None
+        grad_b = rows.sum(dim=0) if ctx.needs_input_grad[2] else None
+        return grad_x, grad_w, grad_b
+
+
+def linear(x: Tensor, lin: nn.Linear) -> Tensor:
+    """``lin(x)``; for a narrow input under autograd, through :class:`_NarrowLinear` (not under
+    autocast, where torch's own linear casts the operands and their gradients)."""
+    if (
+        lin.in_features <= NARROW_INPUT and lin.bias is not None and torch.is_grad_enabled()
+        and not torch.is_autocast_enabled(x.device.type)
+    ):
+        return _NarrowLinear.apply(x, lin.weight, lin.bias)
+    return lin(x)
+
+
 class SingleInputEmbedding(nn.Module):
     """HiVT's ``SingleInputEmbedding``: Linear-LN-ReLU-Linear-LN-ReLU-Linear-LN."""
 
@@ -439,7 +474,11 @@ class SingleInputEmbedding(nn.Module):
         self.apply(init_weights)
 
     def forward(self, x: Tensor) -> Tensor:
-        return self.embed(x)
+        first, *rest = self.embed
+        x = linear(x, first)
+        for layer in rest:
+            x = layer(x)
+        return x
 
 
 class MultipleInputEmbedding(nn.Module):
@@ -473,7 +512,7 @@ class MultipleInputEmbedding(nn.Module):
         out: Tensor | None = categorical
         for branch, x in zip(self.module_list, continuous_inputs):
             lin0, norm, _, lin1 = branch
-            hidden = F.relu(norm(lin0(x)))
+            hidden = F.relu(norm(linear(x, lin0)))
             # accumulate the branch sum in the matmul: out + hidden @ W^T (+ b), in hidden's dtype
             # (bf16 under autocast: a sum of mixed dtypes is slow and the matmul would cast it)
             if out is None:

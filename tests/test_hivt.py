@@ -285,7 +285,33 @@ def test_fused_dropouts_match_autograd() -> None:
 
 #: (dtype, allclose tolerances): fp64 checks the mathematics; fp32 the products and broadcasts
 #: that the CPU paths choose for fp32 only (transposed batched products, per-head broadcasts)
-DTYPE_TOLERANCES = [(torch.float64, {}), (torch.float32, {"rtol": 1e-4, "atol": 1e-5})]
+DTYPE_TOLERANCES = [
+    pytest.param(torch.float64, {}, id="fp64"),
+    pytest.param(torch.float32, {"rtol": 1e-4, "atol": 1e-5}, id="fp32"),
+]
+
+
+@pytest.mark.parametrize("dtype,tol", DTYPE_TOLERANCES)
+@pytest.mark.parametrize("input_grad", [False, True])
+def test_narrow_linear_matches_autograd(input_grad: bool, dtype: torch.dtype, tol: dict) -> None:
+    """The first layer of an embedding (2-D inputs) has torch's linear gradients, its weight
+    gradient computed transposed; under autocast torch's own linear runs."""
+    from fltp.model.embedding import linear
+
+    torch.manual_seed(0)
+    lin = torch.nn.Linear(2, 16).to(dtype)
+    x = torch.randn(3, 5, 2, dtype=dtype, requires_grad=input_grad)
+    g = torch.randn(3, 5, 16, dtype=dtype)
+    out = linear(x, lin)
+    assert type(out.grad_fn).__name__ == "_NarrowLinearBackward"
+    wrt = (lin.weight, lin.bias, *((x,) if input_grad else ()))
+    grads = torch.autograd.grad(out, wrt, g)
+    ref = torch.nn.functional.linear(x, lin.weight, lin.bias)
+    assert torch.allclose(out, ref, **tol)
+    for a, b in zip(grads, torch.autograd.grad(ref, wrt, g)):
+        assert a.shape == b.shape and torch.allclose(a, b, **tol)
+    with torch.autocast("cpu", dtype=torch.bfloat16):
+        assert linear(x.float(), lin.float()).dtype == torch.bfloat16
 
 
 @pytest.mark.parametrize("dtype,tol", DTYPE_TOLERANCES)
