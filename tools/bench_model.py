@@ -236,12 +236,11 @@ def main(argv: list[str] | None = None) -> int:
     if args.official_repo:
         off = best("official")
         result["official"] = {k: round(v, 2) if isinstance(v, float) else v for k, v in off.items() if k != "model"}
-        result["train_speedup"] = round(ours["train_scenes_per_s"] / off["train_scenes_per_s"], 2)
-        result["infer_speedup"] = round(ours["infer_scenes_per_s"] / off["infer_scenes_per_s"], 2)
-        # each run of ours over the official run right after it: on a host whose speed drifts
-        # within minutes the median of these pairs is steadier than the ratio of two bests
+        # the ratio of the bests, and each run of ours over the official run right after it: on a
+        # host whose speed drifts within minutes the median of these pairs is the steadier one
         for metric in ("train", "infer"):
             key = f"{metric}_scenes_per_s"
+            result[f"{metric}_speedup"] = round(ours[key] / off[key], 2)
             pairs = [a[key] / b[key] for a, b in zip(runs["ours"], runs["official"])]
             result[f"{metric}_speedup_pairs"] = [round(r, 3) for r in pairs]
             result[f"{metric}_speedup_median_pair"] = round(statistics.median(pairs), 3)
