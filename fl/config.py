@@ -65,6 +65,7 @@ FIELD_HELP: dict[str, str] = {
     "precision": "fp32, bf16, fp16 (CUDA) or auto: the forward passes of training, queries and evaluation (set it as [model] precision)",
     "unresponsive": "probability that a selected or queried client does not answer in a round (drawn per client and round from the seed)",
     "progress": "show a progress bar over rounds",
+    "init": "start from these weights (a run directory or a checkpoint) instead of a fresh model; \"\" = fresh",
     "compression": "how clients encode their uploads: none, fp16, int8 or topk (with error feedback)",
     "topk_fraction": "the share of each tensor's entries a topk upload sends",
     "privacy": (
@@ -119,6 +120,8 @@ class FederatedConfig:
     topk_fraction: float = 0.01
     privacy: PrivacyConfig = field(default_factory=PrivacyConfig)
     secagg: SecAggConfig = field(default_factory=SecAggConfig)
+    #: w_0 from trained weights (a run directory or a checkpoint); "" = a fresh model (the paper's regime)
+    init: str = ""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "strategy_params", dict(self.strategy_params))
@@ -136,6 +139,8 @@ class FederatedConfig:
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"[fl] {name} must be a number, got {value!r}")
             object.__setattr__(self, name, float(value))
+        if not isinstance(self.init, str):
+            raise ValueError(f"[fl] init must be a path (a run directory or a checkpoint) or \"\", got {self.init!r}")
         if not isinstance(self.progress, bool):
             raise ValueError(f"[fl] progress must be true or false, got {self.progress!r}")
         if self.rounds < 1:

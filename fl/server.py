@@ -71,6 +71,7 @@ from .run_dir import (
 from .runtimes import InProcessRuntime, Runtime
 from .runtimes.inprocess import ModelFactory
 from .strategies import Strategy
+from .warm_start import check_init_unchanged, load_init
 
 log = logging.getLogger(__name__)
 
@@ -170,6 +171,11 @@ class FederatedServer:
         self.runtime = runtime
         self.model = initial_model(model_factory, config.seed).to(self.device)
         self.weights: OrderedDict[str, Tensor] = cpu_state(self.model)
+        #: where w_0 came from (``[fl] init``): None for a fresh model
+        self.init: dict[str, Any] | None = None
+        if config.init:
+            self.weights, self.init = load_init(config.init, self.weights)
+            self.model.load_state_dict(self.weights)
         self.model_bytes = state_bytes(self.weights)
         self.validation = validation
         val_scenes: Sequence[Scene] = (
@@ -520,19 +526,21 @@ def run_federated(
     own_runtime = runtime is None
     runtime = runtime or InProcessRuntime(model_factory, workers=config.workers)
     try:
-        server = FederatedServer(config, pool, validation, model_factory, runtime, strategy)
-        resumed_from = 0
-        manifest: dict[str, Any]
-        if resume and ckpt_file.exists():
-            state = load_checkpoint(ckpt_file)
+        state = load_checkpoint(ckpt_file) if resume and ckpt_file.exists() else None
+        if state is not None:  # before the server is built: a changed [fl] init must be named as a change
             diff = _config_differences(state["config"], config.to_dict())
             if diff:
                 raise ValueError(
                     f"{run_dir}: cannot resume with a different config; changed: {', '.join(diff)} "
                     f"(only {', '.join(sorted(RESUMABLE_CHANGES))} may change)"
                 )
+        server = FederatedServer(config, pool, validation, model_factory, runtime, strategy)
+        resumed_from = 0
+        manifest: dict[str, Any]
+        if state is not None:
             manifest = read_manifest(run_dir) if (run_dir / "manifest.json").exists() else {}
             _check_data(run_dir, manifest, pool, server.validation_ids)
+            check_init_unchanged(run_dir, manifest, server.init)
             server.load_state(state)
             resumed_from = server.round
             manifest.setdefault("resumed", []).append(
@@ -547,6 +555,7 @@ def run_federated(
                 "config": config.to_dict(),
                 "strategy": {"name": server.strategy.name, "class": type(server.strategy).__name__, "params": server.strategy.params()},
                 "seeds": {"seed": config.seed, "init": derive_seed(config.seed, 0, "init")},
+                "init": server.init,
                 "model": {"class": type(server.model).__name__, "parameters": sum(p.numel() for p in server.model.parameters()), "bytes": server.model_bytes},
                 "precision": _precision_record(config.precision, server.device),
                 "data": {"validation_scenes": len(server.validation_ids),  # completed after round 1
