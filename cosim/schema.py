@@ -17,6 +17,12 @@ from ..model.scene import STEP_SECONDS, TOTAL_STEPS
 #: SUMO's step length in every co-simulation: one step is one 10 Hz sample of a scene.
 STEP_LENGTH: Final = STEP_SECONDS
 WINDOW_SECONDS: Final = TOTAL_STEPS * STEP_SECONDS  # 5 s: 20 observed + 30 future steps
+#: SUMO options that give a fleet traffic of its own: every departure shifted by a seeded
+#: offset of up to 30 s (the routes loaded at once: shifted departures are no longer sorted,
+#: which SUMO's incremental loading needs). A scenario with fixed routes otherwise starts
+#: alike under every seed, and two seeds' egos record the same first scenes (a pretraining
+#: fleet must not)
+OWN_TRAFFIC_ARGS: Final = ("--random-depart-offset", "30", "--route-steps", "0")
 
 
 class CosimError(ValueError):

@@ -7,28 +7,35 @@ schedule, run directory and resume).
   a fresh AdamW state, exactly as a federated client's update.
 * :func:`run_centralised`: all training data pooled into one client trained every round (a
   round is E epochs over the pooled set).
-* :func:`run_constant_velocity`: no training; the constant-velocity extrapolation
-  (``fltp.model.ConstantVelocity``) scored on the validation set by the same metric code,
+* :func:`run_pretrained`: no training; the model of ``[fl] init`` scored as it is (the start
+  every adapting label must improve on), written like the non-learned baselines.
+* :func:`run_reference_baseline`: no federated training; a non-learned predictor
+  (:data:`REFERENCE_BASELINES`: constant velocity, lane following, or nearest neighbour fitted
+  on the training clients' scenes) scored on the validation set by the same metric code,
   written as a run directory whose only row is round 0, so reports draw it as a line.
 """
 
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from fltp.model import ConstantVelocity
+from fltp.model import ConstantVelocity, LaneFollowing, NearestNeighbour, Scene
+from torch import nn
 
 from .clients import ClientData, PooledClient, fingerprint
 from .config import FederatedConfig
-from .local_update import evaluate
+from .local_update import cpu_state, evaluate
 from .run_dir import RUN_FORMAT, package_versions, write_manifest, write_rounds
-from .server import REFERENCE_METRICS, ModelFactory, RunResult, Validation, run_federated
+from .server import REFERENCE_METRICS, ModelFactory, RunResult, Validation, initial_model, run_federated
+from .warm_start import load_init
 
 POOLED_ID = "centralised"
+#: the non-learned baselines, each a run of its own
+REFERENCE_BASELINES = ("constant_velocity", "lane_following", "nearest_neighbour")
 
 
 def run_local_only(
@@ -58,27 +65,88 @@ def run_centralised(
     return run_federated(cfg, [pooled], validation, run_dir, model_factory, resume, **kwargs)
 
 
-def run_constant_velocity(
-    config: FederatedConfig, validation: Sequence[Any], run_dir: str | Path, on_start: Callable[[], None] | None = None
+def reference_model(name: str, training: Iterable[Scene] | None = None) -> tuple[nn.Module, dict[str, Any]]:
+    """The baseline ``name`` ready to predict (nearest neighbour fitted on ``training``), and
+    the parameters its manifest records."""
+    if name == "constant_velocity":
+        return ConstantVelocity(), {}
+    if name == "lane_following":
+        return LaneFollowing(), {}
+    if name == "nearest_neighbour":
+        model = NearestNeighbour().fit(training if training is not None else [])
+        return model, {"k": model.k, "max_trajectories": model.max_trajectories, "seed": model.seed,
+                       "training_scenes": model.scenes_seen, "trajectories": model.num_trajectories}
+    raise ValueError(f"reference baseline {name!r} is not one of {', '.join(REFERENCE_BASELINES)}")
+
+
+def run_reference_baseline(
+    name: str,
+    config: FederatedConfig,
+    validation: Sequence[Any],
+    run_dir: str | Path,
+    on_start: Callable[[], None] | None = None,
+    training: Iterable[Scene] | None = None,
 ) -> RunResult:
-    """Score the constant-velocity baseline on ``validation`` into ``run_dir`` (round 0 only);
-    ``on_start`` runs once the checks have passed, before anything is written."""
+    """Score the non-learned baseline ``name`` on ``validation`` into ``run_dir`` (round 0
+    only); ``training`` fits nearest neighbour. ``on_start`` runs once the checks (and the
+    fit) have passed, before anything is written."""
     if not validation:
-        raise ValueError("baseline = \"constant_velocity\" needs a validation set to score; the data gave none")
-    run_dir = Path(run_dir)
-    scored = evaluate(ConstantVelocity(), None, list(validation), config.eval_batch_size, config.device)
+        raise ValueError(f"baseline = \"{name}\" needs a validation set to score; the data gave none")
+    model, params = reference_model(name, training)
+
+    def score(predictor: nn.Module) -> dict[str, float]:  # it has no uncertainty to score
+        scored = evaluate(predictor, None, list(validation), config.eval_batch_size, config.device)
+        return {k: scored[k] for k in REFERENCE_METRICS}
+
+    metrics = score(model)
+    cv = metrics if name == "constant_velocity" else score(ConstantVelocity())  # the line every run carries
     if on_start is not None:
         on_start()
-    metrics = {k: scored[k] for k in REFERENCE_METRICS}  # it has no uncertainty to score
-    row = {"round": 0, "strategy": "constant_velocity", **{f"val_{k}": v for k, v in metrics.items()},
-           **{f"cv_{k}": v for k, v in metrics.items()}}
+    return _write_round_zero(run_dir, config, name, model, params, metrics, cv, validation)
+
+
+def run_pretrained(
+    config: FederatedConfig,
+    validation: Sequence[Any],
+    run_dir: str | Path,
+    model_factory: ModelFactory,
+    on_start: Callable[[], None] | None = None,
+) -> RunResult:
+    """Score the start model of ``[fl] init`` without adaptation, as the server scores a
+    run's round 0 (same precision and metrics, uncertainty included): the line every
+    adapting label must improve on."""
+    if not config.init:
+        raise ValueError("baseline = \"pretrained\" scores the model of [fl] init; set [fl] init to a run or checkpoint")
+    if not validation:
+        raise ValueError("baseline = \"pretrained\" needs a validation set to score; the data gave none")
+    model = initial_model(model_factory, config.seed)
+    weights, record = load_init(config.init, cpu_state(model))
+    metrics = evaluate(model, weights, list(validation), config.eval_batch_size, config.device,
+                       precision=config.precision, suite=config.eval_metrics)
+    cv = evaluate(ConstantVelocity(), None, list(validation), config.eval_batch_size, config.device)
+    if on_start is not None:
+        on_start()
+    return _write_round_zero(run_dir, config, "pretrained", model, {}, metrics,
+                             {k: cv[k] for k in REFERENCE_METRICS}, validation, init=record)
+
+
+def _write_round_zero(
+    run_dir: str | Path, config: FederatedConfig, name: str, model: nn.Module, params: dict[str, Any],
+    metrics: dict[str, float], cv: dict[str, float], validation: Sequence[Any], **extra: Any,
+) -> RunResult:
+    """A run directory whose only row is round 0: a fixed predictor scored once, which
+    reports draw as a line."""
+    run_dir = Path(run_dir)
+    row = {"round": 0, "strategy": name, **{f"val_{k}": v for k, v in metrics.items()},
+           **{f"cv_{k}": v for k, v in cv.items()}}
     write_manifest(run_dir, {
         "format": RUN_FORMAT,
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
         "config": config.to_dict(),
-        "strategy": {"name": "constant_velocity", "class": ConstantVelocity.__name__, "params": {}},
+        "strategy": {"name": name, "class": type(model).__name__, "params": params},
         "data": {"validation_scenes": len(validation),
                  "validation_fingerprint": fingerprint([], [s.scene_id for s in validation])},
+        **extra,
         "versions": package_versions(),
     })
     write_rounds(run_dir, [row])

@@ -208,3 +208,17 @@ def fingerprint(infos: Sequence[ClientInfo], validation_ids: Sequence[str], extr
     for k, v in sorted((extra or {}).items()):
         h.update(f"|{k}={v}".encode())
     return h.hexdigest()[:16]
+
+
+def scene_digests(scenes: Iterable[Scene]) -> set[str]:
+    """Content hashes of scenes (where the ego stood, when, and every track), so that two
+    datasets can be checked for shared scenes whatever their scene ids say."""
+    out = set()
+    for scene in scenes:
+        h = hashlib.sha1(usedforsecurity=False)
+        h.update(scene.origin.numpy().tobytes())
+        h.update(f"{scene.theta:.6f}:{scene.timestamp:.3f}".encode())
+        h.update(scene.positions.numpy().tobytes())
+        h.update(scene.padding_mask.numpy().tobytes())
+        out.add(h.hexdigest())
+    return out

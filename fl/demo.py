@@ -1,11 +1,17 @@
 """``fltp demo --out DIR``: the main job end to end in minutes on a small CPU.
 
-A shipped SUMO scenario runs with an ego fleet that records per-ego datasets; then FLTP,
-ALFLTP-AU, ALFLTP-NLL and the local-only baseline train a small HiVT on them with the
-recipe of :mod:`fltp.fl.recipe`, the constant-velocity baseline is scored on the same
-held-out egos, and a report compares them (curves with the constant-velocity line,
-selection heatmaps, a table with each model's ratio to constant velocity, a scene with its
-predicted modes, the fleet's data).
+A fleet operator deploys a model trained on data collected beforehand, and federated rounds
+adapt it as the fleet's traffic drifts. So the demo records two fleets of a shipped SUMO
+scenario: a short pretraining fleet (another seed, departures of its own, no drift
+schedule), on which a small
+HiVT is trained centrally, and the drifting demo fleet, whose egos keep their own datasets.
+From the pretrained model FLTP, ALFLTP-AU, ALFLTP-NLL, the local-only and the centralised
+baselines adapt on the demo fleet with the recipe of :mod:`fltp.fl.recipe`; the pretrained
+model itself (no adaptation) and the non-learned baselines (constant velocity, lane
+following, nearest neighbour) are scored on the same held-out egos, and a report compares
+them (curves with the reference lines, selection heatmaps, a table with each model's ratio to
+constant velocity, a scene with its predicted modes, the fleet's data). ``--from-scratch``
+trains every label from a fresh model instead, the paper's regime.
 """
 
 from __future__ import annotations
@@ -18,25 +24,35 @@ import os
 from pathlib import Path
 from typing import Any
 
-from .recipe import CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
+from .recipe import ADAPTATION, CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
 
 log = logging.getLogger(__name__)
 
-#: sized to finish in 4.5 to 6 minutes on 2 CPU cores after set-up, two runs at a time (README)
+#: sized to finish within 8 minutes on 2 CPU cores after set-up, two runs at a time (README)
 DEMO_DEFAULTS: dict[str, Any] = {
     "scenario": "grid", "egos": 20, "duration": 300.0, "stride": 1.0, "rounds": 6, "seed": 0,
+    "pretrain_duration": 300.0, "pretrain_rounds": 6,
 }
+#: the pretraining fleet's seed is the demo's plus this: a fleet disjoint from the demo's
+PRETRAIN_SEED_OFFSET = 1000
 #: two egos train per round for E = 4 epochs: with a budget of minutes, FedAvg progresses by
 #: the local steps of a round, so few clients over many rounds learn more than many over few
 DEMO_FL = {**FAST_TRAINING, "f1": 0.06, "f2": 0.15, "epochs": 4, "eval_every": 2}
+#: from the pretrained model: the same sampling at the recipe's adaptation rates
+ADAPT_FL = {**DEMO_FL, **ADAPTATION, "eval_every": 1}
 DEMO_RUNS = (
     ("Constant velocity", {}, "constant_velocity"),
-    ("Centralised", {"rounds": 6, "epochs": 1, "eval_every": 1}, "centralised"),
+    ("Lane following", {}, "lane_following"),
+    ("Nearest neighbour", {}, "nearest_neighbour"),
+    ("Pretrained", {}, "pretrained"),
+    ("Centralised", {"epochs": 1}, "centralised"),
     ("FLTP", {"strategy": "fltp"}, ""),
     ("ALFLTP-AU", {"strategy": "alfltp", "strategy_params": {"metric": "au"}}, ""),
     ("ALFLTP-NLL", {"strategy": "alfltp", "strategy_params": {"metric": "nll"}}, ""),
     ("Client 0 w/o FL", {"strategy": "fltp"}, "local_only"),
 )
+#: the baselines that train nothing: scored here, in this process
+UNTRAINED = ("constant_velocity", "lane_following", "nearest_neighbour", "pretrained")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -44,7 +60,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "demo", help="the main job: a SUMO fleet, four strategies, a report (minutes on a CPU)",
         formatter_class=argparse.RawDescriptionHelpFormatter,
         description=__doc__,
-        epilog="examples:\n  fltp demo --out runs/demo\n  fltp demo --out runs/demo --scenario town --egos 16 --rounds 10",
+        epilog="examples:\n  fltp demo --out runs/demo\n  fltp demo --out runs/demo --scenario town --egos 16 --rounds 10\n"
+               "  fltp demo --out runs/demo-scratch --from-scratch",
     )
     p.add_argument("--out", required=True, help="folder for the recording, the runs and the report")
     p.add_argument("--scenario", default=DEMO_DEFAULTS["scenario"], help="shipped scenario (default grid)")
@@ -52,6 +69,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=float, default=DEMO_DEFAULTS["duration"], help="simulated seconds (default 300)")
     p.add_argument("--rounds", type=int, default=DEMO_DEFAULTS["rounds"], help="federated rounds (default 6)")
     p.add_argument("--seed", type=int, default=DEMO_DEFAULTS["seed"])
+    p.add_argument("--from-scratch", action="store_true",
+                   help="no pretraining: every label trains from a fresh model (the paper's regime)")
     p.add_argument("--device", default="cpu")
     p.add_argument("--workers", type=int, default=None,
                    help="runs trained at once, each with cores / workers torch threads (default: 2 on a CPU "
@@ -85,40 +104,49 @@ def _train(task: dict[str, Any]) -> dict[str, Any]:
 
 def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: float = 300.0, rounds: int = 6,
              seed: int = 0, device: str = "cpu", stride: float = 1.0, progress: bool = True,
-             workers: int | None = None) -> Path:
-    """Record, train every strategy (``workers`` runs at once, :func:`default_workers` if
-    None), report; returns the report's path. Resumable: a finished recording or run is kept
-    and skipped when run again."""
+             workers: int | None = None, from_scratch: bool = False,
+             pretrain_duration: float = DEMO_DEFAULTS["pretrain_duration"],
+             pretrain_rounds: int = DEMO_DEFAULTS["pretrain_rounds"]) -> Path:
+    """Record, pretrain (unless ``from_scratch``), adapt or train every label (``workers``
+    runs at once, :func:`default_workers` if None), report; returns the report's path.
+    Resumable: a finished recording or run is kept and skipped when run again."""
     from tqdm.auto import tqdm
 
+    from fltp.cosim.fleet import record_fleet
+    from fltp.cosim.schema import OWN_TRAFFIC_ARGS, FleetConfig
+
     from .experiment import config_from_dict, run_experiment
-    from .run_dir import is_run_dir
     from .report import write_report
+    from .run_dir import is_run_dir
     from .study.runner import make_executor
 
     out = Path(out)
-    from fltp.cosim.fleet import record_fleet
-    from fltp.cosim.schema import FleetConfig
-
     recording = record_fleet(out / "recording", FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride),
                              duration, progress=progress)
     data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
     data_json = json.dumps(data, sort_keys=True)
     clients, validation = _recording(data_json)  # read once per process, shared by its runs
     workers = default_workers(device) if workers is None else max(1, workers)
+    fl_base = DEMO_FL if from_scratch else ADAPT_FL
+    pretraining = FleetConfig(scenario=scenario, egos=egos, stride=stride, seed=seed + PRETRAIN_SEED_OFFSET,
+                              schedule_strength=0.0, sumo_args=OWN_TRAFFIC_ARGS)
+    init = "" if from_scratch else str(_pretrain(out, pretraining, pretrain_duration, pretrain_rounds, seed, device,
+                                                 progress, validation))
     run_dirs, tasks = [], []
     for label, fl_table, baseline in DEMO_RUNS:
+        if from_scratch and baseline == "pretrained":
+            continue
         run_dir = out / "runs" / label.lower().replace(" ", "-").replace("/", "")
         doc = {
             "name": label, "baseline": baseline,
             "data": data,
             "model": dict(CENTRALISED_MODEL if baseline == "centralised" else SMALL_MODEL),
-            "fl": {**DEMO_FL, "rounds": rounds, **fl_table, "seed": seed, "device": device,
+            "fl": {**fl_base, "rounds": rounds, **fl_table, "seed": seed, "device": device, "init": init,
                    "progress": progress and workers == 1},  # one bar per run only when they run in turn
         }
         done = is_run_dir(run_dir)
         run_dirs.append(run_dir)
-        if baseline == "constant_velocity":
+        if baseline in UNTRAINED:
             if not done:  # nothing trained: one evaluation, here
                 run_experiment(config_from_dict(doc, where="demo"), run_dir, clients=clients, validation=validation)
             continue
@@ -128,10 +156,37 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
         for result in executor.map(_train, tasks):
             bar.update()
             bar.set_postfix_str(result["name"])
-    fltp_run = run_dirs[[label for label, _, _ in DEMO_RUNS].index("FLTP")]
+    fltp_run = run_dirs[[label for label, _, b in DEMO_RUNS if not (from_scratch and b == "pretrained")].index("FLTP")]
     extra = _scene_section(out, fltp_run, recording, validation, device)
-    return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds",
-                        extra_sections=extra)
+    regime = "from scratch" if from_scratch else "from a model pretrained on a separate fleet"
+    return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds, "
+                        f"{regime}", extra_sections=extra)
+
+
+def _pretrain(out: Path, fleet: Any, duration: float, rounds: int, seed: int, device: str, progress: bool,
+              validation: list) -> Path:
+    """The centralised model every label starts from, trained for ``rounds`` epochs on a fleet
+    of its own that shares no scene with the validation egos."""
+    from fltp.cosim.fleet import record_fleet
+
+    from .clients import scene_digests
+    from .experiment import config_from_dict, run_experiment
+    from .run_dir import is_run_dir
+
+    recording = record_fleet(out / "pretrain-recording", fleet, duration, progress=progress)
+    data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.0, "min_scenes": 1}
+    clients, _ = _recording(json.dumps(data, sort_keys=True))
+    shared = scene_digests(s for c in clients for s in c.scenes()) & scene_digests(validation)
+    if shared:
+        raise ValueError(f"{recording}: the pretraining fleet shares {len(shared)} scene(s) with the demo's validation egos")
+    run_dir = out / "pretrain"
+    doc = {"name": "Pretraining", "baseline": "centralised", "data": data, "model": dict(CENTRALISED_MODEL),
+           "fl": {**FAST_TRAINING, "rounds": rounds, "epochs": 1, "eval_every": 0,
+                  "seed": seed, "device": device, "progress": progress}}
+    # a finished run resumes to nothing: it is read back
+    run_experiment(config_from_dict(doc, where="demo"), run_dir, resume=is_run_dir(run_dir), clients=clients,
+                   validation=[])
+    return run_dir
 
 
 def _scene_section(out: Path, run_dir: Path, recording: Path, validation: list, device: str) -> list[str]:
@@ -169,6 +224,6 @@ def _demo(args: argparse.Namespace) -> int:
 
     resolve_device(args.device)
     path = run_demo(args.out, args.scenario, args.egos, args.duration, args.rounds, args.seed, args.device,
-                    progress=not getattr(args, "quiet", False), workers=args.workers)
+                    progress=not getattr(args, "quiet", False), workers=args.workers, from_scratch=args.from_scratch)
     print(f"demo report: {path}")
     return 0

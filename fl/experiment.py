@@ -3,7 +3,8 @@ validation set and a model, then run into a run directory.
 
 ```toml
 name = "ALFLTP-AU"          # label in reports (default: from the strategy)
-baseline = ""               # "", "local_only", "centralised" or "constant_velocity"
+baseline = ""               # "", "local_only", "centralised", "constant_velocity", "lane_following",
+                            # "nearest_neighbour" or "pretrained" (the [fl] init model, not adapted)
 
 [data]
 source = "sumo"             # synthetic | sumo | argoverse | av2
@@ -39,7 +40,7 @@ from typing import Any, Mapping, Sequence
 from fltp.model import Scene, atomic_write_text, synthetic_scenes
 from fltp.model.hivt import HiVT, HiVTConfig
 
-from .baselines import run_centralised, run_constant_velocity, run_local_only
+from .baselines import run_centralised, run_local_only, run_pretrained, run_reference_baseline
 from .clients import ClientData, ClientPool, InMemoryClient, LazyClient
 from .config import FederatedConfig
 from .report import EXPERIMENT_FILE, write_report
@@ -55,7 +56,7 @@ log = logging.getLogger(__name__)
 
 TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim")
 RUNTIMES = ("inprocess", "flower-simulation")
-BASELINES = ("", "local_only", "centralised", "constant_velocity")
+BASELINES = ("", "local_only", "centralised", "constant_velocity", "lane_following", "nearest_neighbour", "pretrained")
 SOURCES = ("synthetic", "sumo", "argoverse", "av2", "sumo-online")
 #: the sources read from a scene cache and a partition manifest (fltp argoverse|av2 prepare|partition)
 CACHED_SOURCES = ("argoverse", "av2")
@@ -87,6 +88,7 @@ class DataConfig:
     # sumo: a recording folder ('fltp simulate --out DIR'); egos held out for validation
     dir: str = ""
     validation_fraction: float = 0.2
+    min_validation_egos: int = 2  # with validation_fraction > 0, at least this many egos with scenes are held out
     min_scenes: int = 1  # clients with fewer scenes are left out
     # argoverse, av2: a partition manifest ('fltp argoverse|av2 partition') and the validation cache
     partition: str = ""
@@ -99,6 +101,9 @@ class DataConfig:
             raise ValueError(f"[data] source {self.source!r} is not one of {', '.join(SOURCES)}{_nearest(self.source, SOURCES)}")
         if not 0.0 <= self.validation_fraction < 1.0:
             raise ValueError(f"[data] validation_fraction must be in [0, 1), got {self.validation_fraction}")
+        if isinstance(self.min_validation_egos, bool) or not isinstance(self.min_validation_egos, int) \
+                or self.min_validation_egos < 0:
+            raise ValueError(f"[data] min_validation_egos must be an integer >= 0, got {self.min_validation_egos!r}")
         if self.source == "sumo" and not self.dir:
             raise ValueError("[data] source = \"sumo\" needs dir = a recording folder (make one with 'fltp simulate ... --out DIR')")
         if self.source in CACHED_SOURCES and not (self.partition and self.cache):
@@ -128,9 +133,12 @@ class ExperimentConfig:
 
     def __post_init__(self) -> None:
         if self.baseline not in BASELINES:
-            raise ValueError(f"baseline {self.baseline!r} is not one of local_only, centralised, constant_velocity{_nearest(self.baseline, BASELINES)}")
+            raise ValueError(f"baseline {self.baseline!r} is not one of {', '.join(b for b in BASELINES if b)}{_nearest(self.baseline, BASELINES)}")
         if self.runtime not in RUNTIMES:
             raise ValueError(f"runtime {self.runtime!r} is not one of {', '.join(RUNTIMES)}{_nearest(self.runtime, RUNTIMES)}")
+        if self.baseline == "pretrained" and not self.fl.init:
+            raise ValueError("baseline = \"pretrained\" scores the model of [fl] init: set [fl] init to a run directory "
+                             "or a checkpoint")
         if self.runtime != "inprocess" and self.baseline:
             raise ValueError(f"baseline {self.baseline!r} runs on the inprocess runtime only (runtime = {self.runtime!r})")
         if self.runtime == "inprocess" and self.fl.secagg.enabled:
@@ -239,9 +247,27 @@ def write_config(path: str | os.PathLike[str], config: ExperimentConfig) -> None
 # ----------------------------------------------------------------------------- data sources
 
 
+def _rank(client_id: str, seed: int) -> int:
+    """A client's stable draw in [0, 10000) from (seed, id): the validation split's order."""
+    return zlib.crc32(f"{seed}:{client_id}".encode()) % 10_000
+
+
 def _held_out(client_id: str, fraction: float, seed: int) -> bool:
-    """Whether a client belongs to the validation side: a stable hash of (seed, id)."""
-    return (zlib.crc32(f"{seed}:{client_id}".encode()) % 10_000) < fraction * 10_000
+    """Whether a client belongs to the validation side by its draw alone."""
+    return _rank(client_id, seed) < fraction * 10_000
+
+
+def held_out_egos(sizes: Mapping[str, int], fraction: float, seed: int, minimum: int) -> set[str]:
+    """The egos held out for validation: those whose draw falls into ``fraction``, topped up
+    with the next egos in draw order (among those with scenes) until ``minimum`` of them hold
+    scenes, so that a small fleet or an unlucky hash never leaves a seed without validation
+    egos. None with ``fraction = 0``."""
+    if fraction <= 0:
+        return set()
+    ranked = sorted(sizes, key=lambda e: (_rank(e, seed), e))
+    held = {e for e in ranked if _held_out(e, fraction, seed)}
+    missing = minimum - sum(1 for e in held if sizes[e] > 0)
+    return held | set([e for e in ranked if e not in held and sizes[e] > 0][: max(0, missing)])
 
 
 def synthetic_data(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
@@ -268,8 +294,10 @@ def sumo_recording(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
                     ", ".join(unread[:5]))
     clients: list[ClientData] = []
     validation: list[Scene] = []
+    held = held_out_egos({ego: ds.num_scenes for ego, ds in datasets.items()}, cfg.validation_fraction, cfg.seed,
+                         cfg.min_validation_egos)
     for ego, ds in datasets.items():
-        if _held_out(ego, cfg.validation_fraction, cfg.seed):
+        if ego in held:
             validation.extend(ds.scenes())
         elif ds.num_scenes >= cfg.min_scenes:
             clients.append(LazyClient(ego, ds.num_scenes, ds.scenes))
@@ -374,8 +402,13 @@ def _run_checked(
         result = run_local_only(fl, chosen, val, out, factory, resume, on_start=start, **kwargs)
     elif config.baseline == "centralised":
         result = run_centralised(fl, pool, val, out, factory, resume, on_start=start, **kwargs)
-    elif config.baseline == "constant_velocity":
-        result = run_constant_velocity(fl, val, out, on_start=start)
+    elif config.baseline in ("constant_velocity", "lane_following"):
+        result = run_reference_baseline(config.baseline, fl, val, out, on_start=start)
+    elif config.baseline == "pretrained":
+        result = run_pretrained(fl, val, out, factory, on_start=start)
+    elif config.baseline == "nearest_neighbour":
+        training = (s for c in pool for s in c.scenes())  # read client by client while fitting
+        result = run_reference_baseline(config.baseline, fl, val, out, on_start=start, training=training)
     elif config.runtime == "flower-simulation":
         start()
         result = _flower_simulation(config, clients, val, out, resume)

@@ -23,6 +23,7 @@ from .experiment import (
     ExperimentConfig,
     _held_out,
     check_resume_config,
+    held_out_egos,
     run_experiment,
     write_config,
 )
@@ -41,7 +42,7 @@ class FleetPool:
     replays_rounds = True
 
     def __init__(self, fleet: Any, warmup: float, advance: float, validation_fraction: float, seed: int,
-                 min_scenes: int = 1, log_path: Path | None = None) -> None:
+                 min_scenes: int = 1, log_path: Path | None = None, min_validation_egos: int = 2) -> None:
         self.fleet = fleet
         self.advance_s = float(advance)
         self.fraction = validation_fraction
@@ -51,13 +52,16 @@ class FleetPool:
         self._round = 1
         self._rows: list[dict[str, Any]] = []
         fleet.advance(warmup)
+        #: the warm-up's egos held out (at least ``min_validation_egos`` with scenes); later egos by their draw
+        self.held = held_out_egos({ego: ds.num_scenes for ego, ds in fleet.clients().items()}, validation_fraction,
+                                  seed, min_validation_egos)
         self.validation: list[Scene] = [
             s for ego, ds in fleet.clients().items() if self._held(ego) for s in ds.scenes()
         ]
         self._log(1)
 
     def _held(self, ego: str) -> bool:
-        return _held_out(ego, self.fraction, self.seed)
+        return ego in self.held or _held_out(ego, self.fraction, self.seed)
 
     def _log(self, round_num: int) -> None:
         for ego, ds in self.fleet.clients().items():
@@ -130,7 +134,8 @@ def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False, 
             write_config(out / "config.toml", config)  # the run directory's marker, before SUMO writes
         with Fleet(fleet_cfg, out=out / "fleet") as fleet:
             pool = FleetPool(fleet, warmup, advance, config.data.validation_fraction, config.data.seed,
-                             int(table.get("min_scenes", 1)), log_path=out / "clients.csv")
+                             int(table.get("min_scenes", 1)), log_path=out / "clients.csv",
+                             min_validation_egos=config.data.min_validation_egos)
             if not pool.validation:
                 log.warning("no held-out ego recorded a scene during the warm-up; evaluation is off")
             return run_experiment(config, out, resume=resume, clients=pool, validation=pool.validation, **kwargs)

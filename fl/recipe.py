@@ -37,3 +37,6 @@ FAST_TRAINING: Final[dict[str, Any]] = {
     "batch_size": 16, "lr": 3e-3, "lr_schedule": "cosine", "warmup_rounds": 1, "output_lr_scale": 10.0,
     "weight_decay": 1e-4,
 }
+#: the [fl] fields that adapt a pretrained model ([fl] init): a lower peak without warm-up,
+#: and no boost of the output layer, which the pretraining has already grown
+ADAPTATION: Final[dict[str, Any]] = {**FAST_TRAINING, "lr": 1e-3, "warmup_rounds": 0, "output_lr_scale": 1.0}

@@ -8,7 +8,8 @@ beside the paper's own numbers where the label is one of the paper's.
 The constant-velocity baseline is on every displacement curve and in every table: a
 ``constant_velocity`` run is drawn as a horizontal line, and where no such run is given, the
 ``cv_*`` metrics every run records at round 0 (on its own validation set) make the line.
-Its NLL is left blank: the baseline has no uncertainty to score.
+Its NLL is left blank: the baseline has no uncertainty to score (nor have lane following and
+nearest neighbour; the pretrained start model, also a round-0 line, has one).
 """
 
 from __future__ import annotations
@@ -85,7 +86,8 @@ def _paper_label(cfg: Mapping[str, Any]) -> str:
         return f"ALFLTP-{metric}(f2={float(cfg.get('f2', 0)):.2f})"
     names = {"fltp": "FLTP", "uniform": "FedAvg-uniform", "power_of_choice": "Power-of-Choice",
              "loss_softmax": "Loss-softmax", "epistemic": "Epistemic", "oort": "Oort", "fixed": "Client 0 w/o FL",
-             "constant_velocity": CV_LABEL}
+             "constant_velocity": CV_LABEL, "lane_following": "Lane following",
+             "nearest_neighbour": "Nearest neighbour", "pretrained": "Pretrained"}
     return names.get(lower, strategy)
 
 
@@ -227,7 +229,9 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
     shown = TABLE_METRICS + (AV2_TABLE_METRICS if records_av2([r for runs in groups.values() for r in runs]) else ())
     rows = []
     for label, runs in groups.items():
-        evaluated = sorted(set.intersection(*[set(r.rounds.dropna(subset=["val_min_fde"])["round"]) for r in runs]) or {0})
+        evaluated = sorted(set.intersection(*[set(r.rounds.dropna(subset=["val_min_fde"])["round"]) for r in runs]))
+        if not evaluated:  # a run without validation (a pretraining run): nothing to tabulate
+            continue
         wanted = [r for r in (rounds or []) if r in evaluated] or [evaluated[-1]]
         for rnd in wanted:
             row = {"model": label, "round": int(rnd), "seeds": len(runs)}
@@ -238,8 +242,6 @@ def summary_table(groups: dict[str, list[Run]], rounds: Sequence[int] | None = N
             ref = paper[(paper["model"] == label) & ((paper["round"] == rnd) | paper["round"].isna())]
             for m in TABLE_METRICS:
                 row[f"paper_{m}"] = float(ref[m].iloc[0]) if len(ref) else math.nan
-            if _untrained(runs):
-                row["nll"] = math.nan
             row.update(_cost(runs, rnd))
             rows.append(row)
     reference = cv_reference([r for runs in groups.values() for r in runs])

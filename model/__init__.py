@@ -4,8 +4,10 @@ from .checkpoint import CheckpointError, import_hivt_checkpoint, load_model, sav
 from .constant_velocity import ConstantVelocity, constant_velocity_prediction
 from .errors import FltpError
 from .hivt import HiVT, HiVTConfig
+from .lane_following import LaneFollowing, lane_following_prediction
 from .losses import LossTerms, hivt_loss
 from .metrics import ForecastMetrics, TargetMetrics, TargetValues, target_values
+from .nearest_neighbour import NearestNeighbour
 from .outputs import Prediction
 from .preprocess import Lane, Lanes, scene_from_world
 from .scene import (
@@ -26,8 +28,8 @@ from .synthetic import synthetic_scene, synthetic_scenes
 
 __all__ = [
     "FUTURE_STEPS", "HISTORY_STEPS", "LOCAL_RADIUS", "TOTAL_STEPS", "TURN_LEFT", "TURN_NONE", "TURN_RIGHT",
-    "CheckpointError", "ConstantVelocity", "FltpError", "HiVT", "HiVTConfig", "Lane", "Lanes", "LossTerms", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_torch_save", "atomic_write_bytes", "atomic_write_text", "collate",
+    "CheckpointError", "ConstantVelocity", "FltpError", "HiVT", "HiVTConfig", "Lane", "LaneFollowing", "Lanes", "LossTerms", "NearestNeighbour", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_torch_save", "atomic_write_bytes", "atomic_write_text", "collate",
     "load_batch", "load_scenes", "save_scenes", "scene_from_world", "synthetic_scene", "synthetic_scenes",
     "ForecastMetrics", "TargetMetrics", "TargetValues", "hivt_loss", "import_hivt_checkpoint", "load_model", "save_model",
-    "constant_velocity_prediction", "target_values",
+    "constant_velocity_prediction", "lane_following_prediction", "target_values",
 ]

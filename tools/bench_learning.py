@@ -9,6 +9,11 @@ constant-velocity baseline and trained on, with the recipe of ``fltp.fl.recipe``
 * ``fltp``: FLTP, floor(f1 C) egos per round;
 * ``local_only``: the first training ego alone ("Client 0 w/o FL") for as many rounds.
 
+With ``--init``, the pretrained regime too: a second recording of the grid (seed
+``--record-seed`` + 1000, no drift schedule) trains the centralised recipe model of each
+seed (``pretrain``), and FLTP adapts it on the first recording for ``--init-rounds`` rounds
+at the recipe's adaptation rates (``fltp_init``), beside the from-scratch figures.
+
 Every number is the validation set's target-agent metric of the final model. Each trained
 run repeats for every seed of ``--seeds`` (the initial model, the shuffling, the dropout
 masks and FLTP's draws; the recording stays the same): a single seed moves minFDE by up to a
@@ -18,7 +23,7 @@ beside it. The runs go ``--workers`` at a time, in processes sharing the cores; 
 an interrupted bench continues. Targets, on the medians: centralised minFDE <= 0.6 x constant
 velocity's, FLTP <= 0.75 x.
 
-Usage: ``python tools/bench_learning.py --json OUT.json [--seeds 0,1,2] [--recording DIR] [--out DIR]``
+Usage: ``python tools/bench_learning.py --json OUT.json [--seeds 0,1,2] [--init] [--recording DIR] [--out DIR]``
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ import statistics
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -39,8 +45,9 @@ METRICS = ("min_ade", "min_fde", "mr", "brier_min_fde")
 TARGETS = {"centralised": 0.6, "fltp": 0.75}
 
 
-def data_config(recording: Path) -> dict[str, Any]:
-    return {"source": "sumo", "dir": str(recording), "seed": 0, "validation_fraction": 0.2, "min_scenes": 4}
+def data_config(recording: Path, validation_fraction: float = 0.2) -> dict[str, Any]:
+    return {"source": "sumo", "dir": str(recording), "seed": 0, "validation_fraction": validation_fraction,
+            "min_scenes": 4}
 
 
 def train(task: dict[str, Any]) -> dict[str, Any]:
@@ -53,20 +60,28 @@ def train(task: dict[str, Any]) -> dict[str, Any]:
     out = Path(task["out"])
     t = time.perf_counter()
     result = run_experiment(config, out, resume=(out / "rounds.csv").is_file(), clients=clients, validation=validation)
+    if not validation:  # a pretraining run: nothing held out to score
+        return {"key": task["key"], "seed": task["seed"], "seconds": time.perf_counter() - t, **dict.fromkeys(METRICS)}
     round_seconds = [r["seconds"] for r in result.history if r.get("round", 0) > 0 and math.isfinite(r.get("seconds", math.nan))]
     seconds = sum(round_seconds) if round_seconds else time.perf_counter() - t
     metrics = {m: result.final_metrics.get(m) for m in METRICS}
     print(f"{task['key']} seed {task['seed']}: minFDE {metrics['min_fde']:.3f} m in {seconds:.0f} s", flush=True)
-    return {"key": task["key"], "seed": task["seed"], "seconds": seconds, **metrics}
+    return {"key": task["key"], "seed": task["seed"], "seconds": seconds, **metrics,
+            "start_min_fde": result.initial_metrics.get("min_fde")}
 
 
 def run_plans(args: argparse.Namespace) -> dict[str, tuple[str, dict[str, Any]]]:
     """run key -> (baseline, [fl] fields)."""
+    from fltp.fl.recipe import ADAPTATION
+
     return {
         "cv": ("constant_velocity", {"rounds": 1}),
         "centralised": ("centralised", {"rounds": args.central_rounds, "epochs": args.central_epochs}),
         "fltp": ("", {"strategy": "fltp", "rounds": args.rounds, "epochs": args.epochs, "f1": args.f1}),
         "local_only": ("local_only", {"rounds": args.rounds, "epochs": args.epochs}),
+        "pretrain": ("centralised", {"rounds": args.central_rounds, "epochs": args.central_epochs}),
+        "fltp_init": ("", {**ADAPTATION, "strategy": "fltp", "rounds": args.init_rounds, "epochs": args.epochs,
+                           "f1": args.f1}),
     }
 
 
@@ -92,7 +107,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--duration", type=float, default=600.0)
     p.add_argument("--stride", type=float, default=1.0)
     p.add_argument("--record-seed", type=int, default=0, help="the recording's seed")
-    p.add_argument("--seeds", default="0", help="comma-separated training seeds; medians over them are reported")
+    p.add_argument("--seeds", default="0,1,2", help="comma-separated training seeds; medians over them are reported")
+    p.add_argument("--init", action="store_true",
+                   help="also pretrain centrally on a second recording and adapt it with FLTP (fltp_init)")
+    p.add_argument("--init-rounds", type=int, default=20, help="FLTP rounds from the pretrained start")
     p.add_argument("--central-rounds", type=int, default=8, help="centralised rounds (E epochs over the pool each)")
     p.add_argument("--central-epochs", type=int, default=1)
     p.add_argument("--rounds", type=int, default=60, help="FLTP and local-only rounds")
@@ -105,10 +123,10 @@ def main(argv: list[str] | None = None) -> int:
                    help="comma-separated subset of cv,centralised,fltp,local_only (cv is always scored)")
     args = p.parse_args(argv)
     plans = run_plans(args)
-    wanted = {"cv", *args.runs.split(",")}
+    wanted = {"cv", *args.runs.split(","), *(("pretrain", "fltp_init") if args.init else ())}
     unknown = wanted - set(plans)
     if unknown:
-        p.error(f"--runs: unknown {', '.join(sorted(unknown))} (choose from {', '.join(plans)})")
+        p.error(f"--runs: unknown {', '.join(sorted(unknown))} (choose from cv,centralised,fltp,local_only)")
     try:
         seeds = sorted({int(s) for s in args.seeds.split(",")})
     except ValueError:
@@ -125,29 +143,45 @@ def main(argv: list[str] | None = None) -> int:
         t0 = time.perf_counter()
         fleet = FleetConfig(scenario="grid", egos=args.egos, stride=args.stride, seed=args.record_seed)
         recording = args.recording or record_fleet(out / "recording", fleet, args.duration, progress=True)
+        pretraining = None
+        if args.init:
+            pretraining = record_fleet(out / "pretrain-recording", replace(fleet, seed=args.record_seed + 1000,
+                                                                           schedule_strength=0.0),
+                                       args.duration, progress=True)
         record_seconds = time.perf_counter() - t0
         data = data_config(recording)
-        tasks = []
-        for key, (baseline, fl) in plans.items():
-            for seed in seeds if key != "cv" else seeds[:1]:
-                if key in wanted:
-                    model = CENTRALISED_MODEL if key == "centralised" else SMALL_MODEL
-                    config = {"name": key, "baseline": baseline, "data": data, "model": dict(model),
-                              "fl": {**FAST_TRAINING, "seed": seed, "progress": False, **fl, "eval_every": fl["rounds"]}}
-                    tasks.append({"key": key, "seed": seed, "config": config, "out": str(out / "runs" / f"{key}_s{seed}")})
-        tasks.sort(key=lambda t: t["key"] == "cv")  # the long runs first, the trivial one last
+
+        def task(key: str, seed: int) -> dict[str, Any]:
+            baseline, fl = plans[key]
+            model = CENTRALISED_MODEL if key in ("centralised", "pretrain") else SMALL_MODEL
+            init = {"init": str(out / "runs" / f"pretrain_s{seed}")} if key == "fltp_init" else {}
+            config = {"name": key, "baseline": baseline, "model": dict(model),
+                      "data": data_config(pretraining, 0.0) if key == "pretrain" else data,
+                      "fl": {**FAST_TRAINING, "seed": seed, "progress": False, **fl, **init, "eval_every": fl["rounds"]}}
+            return {"key": key, "seed": seed, "config": config, "out": str(out / "runs" / f"{key}_s{seed}")}
+
+        first = [task(k, s) for k in plans if k in wanted and k != "fltp_init" for s in (seeds if k != "cv" else seeds[:1])]
+        first.sort(key=lambda t: t["key"] == "cv")  # the long runs first, the trivial one last
         executor = make_executor("local", args.workers)
         t1 = time.perf_counter()
-        results = list(executor.map(train, tasks))
+        results = list(executor.map(train, first))
+        if args.init:  # from the pretrained models, once they exist
+            results += list(executor.map(train, [task("fltp_init", s) for s in seeds]))
         train_wall = time.perf_counter() - t1
         training_egos, validation_scenes, training_scenes = describe(data)
     summary: dict[str, Any] = {}
     for key in plans:
-        if key in wanted:
+        if key == "pretrain" and key in wanted:  # scored only through fltp_init's start
+            summary["pretrain_seconds"] = sum(r["seconds"] for r in results if r["key"] == key)
+        elif key in wanted:
             summary.update(summarise(results, key))
+    if "fltp_init" in wanted:  # the pretrained model before adaptation, on the same validation egos
+        starts = [r["start_min_fde"] for r in results if r["key"] == "fltp_init"]
+        summary["pretrained_min_fde"] = statistics.median(starts)
+        summary["pretrained_min_fde_range"] = [min(starts), max(starts)]
     cv = summary["cv_min_fde"]
-    for key in ("centralised", "fltp", "local_only"):
-        if key in wanted:
+    for key in ("centralised", "fltp", "local_only", "fltp_init", "pretrained"):
+        if f"{key}_min_fde" in summary:
             summary[f"{key}_over_cv_min_fde"] = summary[f"{key}_min_fde"] / cv
             summary[f"{key}_over_cv_min_fde_range"] = [v / cv for v in summary[f"{key}_min_fde_range"]]
     for key, target in TARGETS.items():
@@ -169,6 +203,7 @@ def main(argv: list[str] | None = None) -> int:
                       "seed": args.record_seed, "reused": bool(args.recording)},
         "fl": {"rounds": args.rounds, "epochs": args.epochs, "f1": args.f1, "central_rounds": args.central_rounds,
                "central_epochs": args.central_epochs, **FAST_TRAINING},
+        "init": {"rounds": args.init_rounds, **plans["fltp_init"][1]} if args.init else None,
         "model": SMALL_MODEL,
         "centralised_model": CENTRALISED_MODEL,
         "cores": os.cpu_count(),

@@ -3,21 +3,25 @@ quantities (final value, area under the curve, rounds to a target, instability),
 over seeds, paired differences against the reference, participation and selection.
 
 All tables are pandas frames and are written as CSV. The pairs of a comparison are the
-(cell, seed)s in which both labels finished; a constant-velocity run (round 0 only) counts
-at every round, as the fixed predictor it is.
+(cell, seed)s in which both labels finished; a run of a fixed predictor (round 0 only: a
+non-learned baseline, or the pretrained start model scored without adaptation) counts at
+every round, as the fixed predictor it is.
 """
 
 from __future__ import annotations
 
+import logging
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from ..config import FederatedConfig
 from ..local_update import AV2_K1_METRICS
 from ..run_dir import read_rounds
 from . import stats
@@ -30,6 +34,18 @@ ROUND_METRICS = ("val_min_ade", "val_min_fde", "val_mr", "val_nll", "val_brier_m
 AV2_ROUND_METRICS = tuple(f"val_{m}" for m in AV2_K1_METRICS)
 #: lower is better for every metric the study compares
 DISPLACEMENT = ("val_min_ade", "val_min_fde", "val_mr")
+#: baselines that learn nothing from the fleet: the floor a trained model has to beat
+NON_LEARNED = ("constant_velocity", "lane_following", "nearest_neighbour")
+#: the baseline that scores the start model without adaptation: a trained-model reference
+START_MODEL = "pretrained"
+#: baselines whose runs are round 0 only and count at every round
+FIXED = (*NON_LEARNED, START_MODEL)
+#: [cosim] warmup and advance of an online run when unset (as in fl/online.py)
+ONLINE_WARMUP, ONLINE_ADVANCE = 120.0, 30.0
+#: a run has recovered from a drift event once its minFDE is within this share of the pre-event value
+RECOVERY_TOLERANCE = 0.05
+
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -122,12 +138,71 @@ def instability(df: pd.DataFrame, metric: str) -> float:
     return float(np.abs(np.diff(values)).mean() / abs(values.mean()))
 
 
+def recovery_rounds(curve: pd.Series, event_round: int, tolerance: float = RECOVERY_TOLERANCE) -> tuple[float, bool]:
+    """Rounds after a drift event until the curve (index = round, values = minFDE) is back
+    within ``tolerance`` of its pre-event value (its last value at or before
+    ``event_round``), and whether that went unseen (censored): a curve that never comes back
+    gives the rounds from the event to its last evaluated round, censored. NaN (censored)
+    where the curve has no value at or before the event or none after it."""
+    curve = curve.dropna().sort_index()
+    before, after = curve[curve.index <= event_round], curve[curve.index > event_round]
+    if before.empty or after.empty:
+        return math.nan, True
+    back = after[after <= (1.0 + tolerance) * float(before.iloc[-1])]
+    if len(back):
+        return float(back.index[0] - event_round), False
+    return float(after.index[-1] - event_round), True
+
+
+@cache
+def drift_times(scenario: str) -> tuple[float, ...]:
+    """The simulated times (s) at which a scenario's drift schedule changes the traffic:
+    every event's ``at`` and, for an event that ends, its ``until``. A scenario that cannot
+    be loaded here (a folder of another machine) gives none, with a warning."""
+    from fltp.scenarios.registry import ScenarioError, load_scenario
+
+    try:
+        events = load_scenario(scenario).schedule
+    except ScenarioError as exc:
+        log.warning("no drift events for scenario %r: %s", scenario, exc)
+        return ()
+    times = {float(e.at) for e in events} | {float(e.params["until"]) for e in events if "until" in e.params}
+    return tuple(sorted(times))
+
+
+def event_rounds(run_doc: Mapping[str, Any]) -> list[int]:
+    """The rounds after which a drift event reaches an online run's training data: round r
+    trains on a fleet that has simulated ``warmup + (r - 1) * advance`` seconds, so an event
+    at time t falls after round ``floor((t - warmup) / advance) + 1``, the last round whose
+    data predates it. Only events a later round sees count (not those during the warm-up,
+    which shape every round's data, nor those after the last round); events falling after
+    the same round are one. Recorded (non-online) runs have no rounds-to-time mapping: none."""
+    cosim = run_doc.get("cosim") or {}
+    if run_doc.get("data", {}).get("source") != "sumo-online" or not cosim.get("schedule", True) \
+            or float(cosim.get("schedule_strength", 1.0)) <= 0 or "scenario" not in cosim:
+        return []
+    warmup = float(cosim.get("warmup", ONLINE_WARMUP))
+    advance = float(cosim.get("advance", ONLINE_ADVANCE))
+    last = int(run_doc.get("fl", {}).get("rounds", FederatedConfig.rounds))
+    rounds = {math.floor((t - warmup) / advance) + 1 for t in drift_times(str(cosim["scenario"])) if t >= warmup}
+    return sorted(r for r in rounds if r < last)
+
+
 def quantities(data: StudyData) -> pd.DataFrame:
     """Per run: final value of each metric, area under each curve, rounds to each target
     (default target for a displacement metric: its (cell, seed)'s constant-velocity value,
-    so "rounds to beat constant velocity"), instability of L_reg and of minFDE."""
+    so "rounds to beat constant velocity"), instability of L_reg and of minFDE, and for a
+    learned model final minFDE against the best non-learned baseline and the pretrained start
+    model of its (cell, seed) (:func:`against_baselines`). An online run with drift events
+    (:func:`event_rounds`) adds the rounds it takes to recover from an event, the mean over
+    the schedule's events (each event weighs alike; an unrecovered one counts its rounds to
+    the end), and the share of its events it did not recover from by the end. An online run
+    validates on the scenes its held-out egos recorded during the warm-up, so this measures
+    how long the drifted training data take to stop hurting the model on the pre-drift
+    fleet."""
     spec = data.study.spec
     final = data.final_round
+    docs = {run.run_id: run.doc for run in data.study.runs}
     cv = data.meta[data.meta["baseline"] == "constant_velocity"]
     cv_value = {(m["cell"], m["seed"]): data.rounds[m["run_id"]] for _, m in cv.iterrows()}
     rows = []
@@ -142,7 +217,7 @@ def quantities(data: StudyData) -> pd.DataFrame:
             target = spec.targets.get(metric)
             if target is None and (meta["cell"], meta["seed"]) in cv_value:
                 target = value_at(cv_value[(meta["cell"], meta["seed"])], metric, 0)
-            if target is not None and meta["baseline"] != "constant_velocity":
+            if target is not None and meta["baseline"] not in FIXED:
                 reached = rounds_to(df, metric, target)
                 out[f"rounds_to_target:{metric}"] = reached  # NaN where never reached: see reached_target
                 out[f"reached_target:{metric}"] = float(math.isfinite(reached))
@@ -150,8 +225,55 @@ def quantities(data: StudyData) -> pd.DataFrame:
             out[f"instability:{metric}"] = instability(df, metric)
         for col in ("download_bytes", "upload_bytes", "client_seconds", "seconds"):
             out[f"total:{col}"] = float(df[col].sum()) if col in df else math.nan
+        events = event_rounds(docs.get(meta["run_id"], {})) if meta["baseline"] not in FIXED else []
+        recoveries = [recovery_rounds(_curve(df, "val_min_fde", first=0), e) for e in events]
+        recoveries = [(r, c) for r, c in recoveries if math.isfinite(r)]
+        if recoveries:
+            out["recovery_rounds:val_min_fde"] = float(np.mean([r for r, _ in recoveries]))
+            out["recovery_censored:val_min_fde"] = float(np.mean([c for _, c in recoveries]))
         rows += [{**base, "quantity": k, "value": v} for k, v in out.items()]
-    return pd.DataFrame(rows)
+    table = pd.DataFrame(rows)
+    if table.empty:
+        return table
+    finals = table[table["quantity"] == "final:val_min_fde"]
+    against = against_baselines(finals.rename(columns={"value": "val_min_fde"}))
+    extra = [against[[*data.meta.columns, column]].rename(columns={column: "value"})
+             .assign(quantity=f"{column}:val_min_fde").dropna(subset=["value"])
+             for column in ("ratio_best_baseline", "vs_pretrained")]
+    return pd.concat([table, *extra], ignore_index=True)
+
+
+def values_at_round(data: StudyData, metric: str, round_num: int) -> pd.DataFrame:
+    """Every finished run's ``metric`` at ``round_num`` (a fixed predictor: its one value):
+    the run's meta columns and a column named ``metric``."""
+    values = [value_at(data.rounds[m["run_id"]], metric, round_num) for _, m in data.meta.iterrows()]
+    return data.meta.assign(**{metric: values})
+
+
+def against_baselines(values: pd.DataFrame, metric: str = "val_min_fde") -> pd.DataFrame:
+    """For every learned label (any baseline but a non-learned one) of each (cell, seed):
+    ``ratio_best_baseline`` = its ``metric`` / the lowest of the non-learned baselines'
+    there (below 1: it beats every one), with ``best_baseline`` naming that baseline's
+    label; and, except for the start model itself, ``vs_pretrained`` = (value - the
+    pretrained start model's) / the start model's, its gain from adapting (below 0: better).
+    NaN where the (cell, seed) has no such run."""
+    def best(group: pd.DataFrame) -> pd.Series:
+        fixed = group[group["baseline"].isin(NON_LEARNED)].dropna(subset=[metric])
+        start = group.loc[group["baseline"] == START_MODEL, metric].dropna()
+        row = fixed.loc[fixed[metric].idxmin()] if len(fixed) else None
+        return pd.Series({"best_value": row[metric] if row is not None else math.nan,
+                          "best_baseline": row["label"] if row is not None else None,
+                          "start_value": float(start.mean()) if len(start) else math.nan})
+
+    learned = values[~values["baseline"].isin(NON_LEARNED)]
+    if learned.empty:
+        return learned.assign(best_baseline=None, ratio_best_baseline=math.nan, vs_pretrained=math.nan)
+    refs = values.groupby(["cell", "seed"]).apply(best, include_groups=False).reset_index()
+    out = learned.merge(refs, on=["cell", "seed"], how="left")
+    out["ratio_best_baseline"] = out[metric] / out["best_value"]
+    gain = (out[metric] - out["start_value"]) / out["start_value"]
+    out["vs_pretrained"] = gain.where(out["baseline"] != START_MODEL)
+    return out.drop(columns=["best_value", "start_value"])
 
 
 # ----------------------------------------------------------------------------- summaries
@@ -184,7 +306,8 @@ def summarise(tidy: pd.DataFrame, per_run: pd.DataFrame, final_round: int, round
 
 #: the per-run quantities compared against the reference
 COMPARED = ("final:val_min_fde", "final:val_min_ade", "final:val_mr", "final:val_nll", "final:val_brier_min_fde",
-            "auc:val_min_fde", "auc:train_reg", "instability:train_reg", "rounds_to_target:val_min_fde")
+            "auc:val_min_fde", "auc:train_reg", "instability:train_reg", "rounds_to_target:val_min_fde",
+            "recovery_rounds:val_min_fde")
 
 
 def pair_values(per_run: pd.DataFrame, quantity: str, label: str, reference: str,
@@ -199,22 +322,37 @@ def pair_values(per_run: pd.DataFrame, quantity: str, label: str, reference: str
     return both.reset_index()
 
 
+def differences(pairs: pd.DataFrame, relative: bool = False) -> np.ndarray:
+    """The paired differences x - ref (relative: divided by |ref|)."""
+    d = (pairs["x"] - pairs["ref"]).to_numpy(dtype=float)
+    return d / pairs["ref"].abs().to_numpy(dtype=float) if relative else d
+
+
 def compare(pairs: pd.DataFrame, seed: int = 0, relative: bool = False) -> dict[str, float]:
     """Mean paired difference (x - ref; relative: / ref), its bootstrap interval, Wilcoxon p."""
-    d = (pairs["x"] - pairs["ref"]).to_numpy(dtype=float)
-    if relative:
-        d = d / pairs["ref"].abs().to_numpy(dtype=float)
+    d = differences(pairs, relative)
     b = stats.bootstrap_interval(d, seed=seed)
     return {"n": len(d), "mean_diff": b.mean, "ci_low": b.low, "ci_high": b.high, "p_wilcoxon": stats.wilcoxon_p(d),
             "p_min": stats.smallest_wilcoxon_p(len(d))}
 
 
+def family_alpha(pvalues: Sequence[float], alpha: float = stats.ALPHA) -> float:
+    """The per-test level of a Holm family for its minimum detectable effects: alpha / m,
+    m = the tests Holm counts (finite p). Holm rejects the smallest p at this level and the
+    others at up to alpha, so it is the conservative (Bonferroni) bound of every step."""
+    m = int(np.isfinite(np.asarray(pvalues, dtype=float)).sum())
+    return alpha / max(m, 1)
+
+
 def paired_table(per_run: pd.DataFrame, labels: Sequence[str], reference: str, cells: Sequence[str], seed: int = 0) -> pd.DataFrame:
     """paired.csv: every label against the reference, per cell and quantity; Holm-adjusted
-    across the labels x cells of one quantity (one family per quantity)."""
+    across the labels x cells of one quantity (one family per quantity). ``mde`` is the
+    minimum detectable effect at 80% power and the family's alpha / m
+    (:func:`family_alpha`, :func:`~fltp.fl.study.stats.minimum_detectable_effect`);
+    ``mde_relative`` = ``mde`` / |reference mean|, on the scale of the forest plot."""
     rows = []
     for quantity in COMPARED:
-        family = []
+        family, diffs = [], []
         for cell in cells:
             for label in labels:
                 if label == reference:
@@ -225,11 +363,16 @@ def paired_table(per_run: pd.DataFrame, labels: Sequence[str], reference: str, c
                 family.append({"quantity": quantity, "cell": cell, "label": label, "reference": reference,
                                "reference_mean": float(pairs["ref"].mean()), "mean": float(pairs["x"].mean()),
                                **compare(pairs, seed)})
-        for row, p in zip(family, stats.holm([r["p_wilcoxon"] for r in family])):
+                diffs.append(differences(pairs))
+        pvalues = [r["p_wilcoxon"] for r in family]
+        alpha = family_alpha(pvalues)
+        for row, p, d in zip(family, stats.holm(pvalues), diffs):
             row["p_holm"] = p
+            row["mde"] = stats.minimum_detectable_effect(d, alpha)
+            row["mde_relative"] = row["mde"] / abs(row["reference_mean"]) if row["reference_mean"] else math.nan
         rows += family
     cols = ["quantity", "cell", "label", "reference", "n", "mean", "reference_mean", "mean_diff", "ci_low", "ci_high",
-            "p_wilcoxon", "p_holm", "p_min"]
+            "p_wilcoxon", "p_holm", "p_min", "mde", "mde_relative"]
     return pd.DataFrame(rows, columns=cols)
 
 

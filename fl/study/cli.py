@@ -51,17 +51,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "claims), runs.csv, summary.csv, paired.csv and plots. The same command again resumes a killed study.",
         epilog="examples:\n  fltp study examples/study_quick.toml --out runs/study-quick --workers 2\n"
         "  fltp study examples/study_selection.toml --out runs/study --executor ray\n"
-        "  fltp study my.toml --out runs/smoke --quick",
+        "  fltp study my.toml --out runs/smoke --quick\n"
+        "  fltp study examples/study_selection.toml --out runs/study --workers 2 --dry-run",
     )
     p.add_argument("spec", help="study spec (TOML: the base experiment plus [study])")
     p.add_argument("--out", required=True, help="study folder (new, empty, or this study's to resume)")
     p.add_argument("--workers", type=int, default=1, help="runs at once (local executor; default 1)")
-    p.add_argument("--threads", type=int, help="torch threads per run (default: cores / workers; ray: 1)")
+    p.add_argument("--threads", type=int,
+                   help="torch threads per run: sets [study] threads (default 1), which a resume cannot change")
     p.add_argument("--executor", choices=("local", "ray"), default="local",
                    help="local processes, or Ray tasks (RAY_ADDRESS for a cluster; the folder must be shared)")
     p.add_argument("--quick", action="store_true",
                    help="a smoke test: 2 seeds, each factor's first level, 2 rounds, recordings of <= 120 s")
     p.add_argument("--report-only", action="store_true", help="write the report of the finished runs, run nothing")
+    p.add_argument("--dry-run", action="store_true",
+                   help="print the runs, recordings and an estimated wall time (from a short timed probe); write nothing")
     p.set_defaults(func=_study)
 
 
@@ -82,14 +86,21 @@ def _study(args: argparse.Namespace) -> int:
         raise StudySpecError(f"{path}: not valid TOML ({exc})") from exc
     if args.quick:
         doc = quick_document(doc)
+    if args.threads is not None:
+        doc.setdefault("study", {})["threads"] = args.threads
     spec = parse_spec(doc, str(path))
+    if args.dry_run:
+        from .estimate import describe, estimate, probe
+
+        print("\n".join(describe(estimate(spec, args.workers, probe(spec)))))
+        return 0
     study = Study(spec, tomli_w.dumps(doc), args.out)
     if args.report_only:
         if not (study.out / SPEC_FILE).is_file():
             raise ValueError(f"{study.out}: no study here to report on (no {SPEC_FILE})")
     else:
         study.check_folder()
-        manifest = study.execute(make_executor(args.executor, args.workers, args.threads),
+        manifest = study.execute(make_executor(args.executor, args.workers, spec.threads),
                                  progress=not getattr(args, "quiet", False))
         failed = [r for r in manifest["runs"] if r["status"] != "done"]
         if failed:

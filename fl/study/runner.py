@@ -7,10 +7,14 @@ The study folder::
     DIR/study.json              the manifest: runs, their status and seconds, the pairing proof
     DIR/recordings/HASH/        the fleet every strategy of a (cell, seed) trains and validates on,
                                 named by its [cosim] table: cells that differ elsewhere share it
+    DIR/pretrain/seedS/         with [study.pretrain]: the centralised run on the pretraining
+                                fleet whose model every label of seed S starts from
     DIR/runs/CELL/seedS/LABEL/  one run directory per run, plus study_run.json once finished
 
 Running the same command again resumes: finished runs (``study_run.json``) are skipped, a
-half-finished run resumes from its checkpoint, a missing recording is made.
+half-finished run resumes from its checkpoint, a missing recording is made. Every run uses
+``[study] threads`` torch threads whatever the executor and its worker count, so how a study
+is launched does not change its numbers.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import os
 import time
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -106,6 +111,8 @@ def _threaded(fn: Callable[[dict[str, Any]], dict[str, Any]], threads: int, task
 
 
 def make_executor(kind: str, workers: int, threads: int | None = None) -> LocalExecutor | RayExecutor:
+    """An executor of ``workers`` runs at once; ``threads`` per run (default: the cores shared
+    out, 1 on Ray). Study runs set their own threads from the spec on top of this."""
     if kind not in EXECUTORS:
         raise ValueError(f"--executor {kind!r}: choose local or ray")
     if threads is None:
@@ -135,11 +142,14 @@ def record_task(task: dict[str, Any]) -> dict[str, Any]:
 
 
 def run_task(task: dict[str, Any]) -> dict[str, Any]:
-    """Run (or resume) one run directory (a worker's entry point); never raises."""
+    """Run (or resume) one run directory (a worker's entry point), with the study's torch
+    threads; never raises."""
     from ..experiment import run_experiment
     from ..online import run_online
 
     out = Path(task["run_dir"])
+    if "threads" in task:
+        _set_threads(int(task["threads"]))
     t0 = time.perf_counter()
     try:
         config = experiment_config(task["doc"])
@@ -175,13 +185,17 @@ class Study:
         self.spec = spec
         self.spec_text = spec_text
         self.out = Path(out).resolve()
-        self.runs: list[RunSpec] = spec.runs(str(self.out / "recordings"))
+        self.runs: list[RunSpec] = spec.runs(str(self.out / "recordings"), str(self.out / "pretrain"))
+        #: one centralised run per seed whose model every label of the seed starts from
+        self.pretrain_runs: list[RunSpec] = spec.pretrain_runs(str(self.out / "recordings"))
         self._prior_wall = 0.0
         #: run id -> its study_run.json (None: not finished), read once; this process's own
         #: finished runs are added as they return, so the manifest after each run reads nothing
         self._markers: dict[str, dict[str, Any] | None] = {}
 
     def run_dir(self, run: RunSpec) -> Path:
+        if run.entry.label == "Pretraining" and run in self.pretrain_runs:
+            return self.out / "pretrain" / f"seed{run.seed}"
         return self.out / "runs" / run.run_id
 
     def finished(self, run: RunSpec) -> dict[str, Any] | None:
@@ -214,7 +228,7 @@ class Study:
 
     def recording_tasks(self) -> list[dict[str, Any]]:
         tasks: dict[str, dict[str, Any]] = {}
-        for run in self.runs:
+        for run in [*self.pretrain_runs, *self.runs]:
             if not run.recording or run.recording in tasks:
                 continue
             if read_json(Path(run.recording) / RECORDING_MARKER):
@@ -253,8 +267,40 @@ class Study:
 
     # --- running ---
 
-    def run_tasks(self) -> list[dict[str, Any]]:
-        return [{"run_id": r.run_id, "run_dir": str(self.run_dir(r)), "doc": r.doc} for r in self.runs if not self.finished(r)]
+    def run_tasks(self, runs: Sequence[RunSpec] | None = None) -> list[dict[str, Any]]:
+        return [{"run_id": self._task_id(r), "run_dir": str(self.run_dir(r)), "doc": r.doc, "threads": self.spec.threads}
+                for r in (self.runs if runs is None else runs) if not self.finished(r)]
+
+    def _task_id(self, run: RunSpec) -> str:
+        return os.path.relpath(self.run_dir(run), self.out) if run in self.pretrain_runs else run.run_id
+
+    def check_pretraining_disjoint(self) -> None:
+        """Refuse a pretraining fleet that shares a scene with any run's validation set
+        (content hashes, not ids: two fleets name their scenes alike)."""
+        from ..clients import scene_digests
+        from ..experiment import build_data
+
+        if not self.pretrain_runs:
+            return
+        validation: dict[str, tuple[str, set[str]]] = {}  # data document -> (where, digests)
+        for run in self.runs:
+            data = run.doc.get("data", {})
+            key = json.dumps(data, sort_keys=True, default=str)
+            if key not in validation and data.get("source") != "sumo-online":
+                _, scenes = build_data(experiment_config(run.doc).data)
+                validation[key] = (f"{data.get('dir') or data.get('source')} (cell {run.cell.name}, seed {run.seed})",
+                                   scene_digests(scenes))
+        for run in self.pretrain_runs:
+            clients, _ = build_data(experiment_config(run.doc).data)
+            pretraining = scene_digests(s for c in clients for s in c.scenes())  # type: ignore[union-attr]
+            for where, digests in validation.values():
+                shared = len(pretraining & digests)
+                if shared:
+                    source = run.doc["data"].get("dir") or run.doc["data"].get("source")
+                    raise ValueError(
+                        f"[study.pretrain]: the pretraining fleet of seed {run.seed} ({source}) shares {shared} scene(s) "
+                        f"with the validation egos of {where}; pretrain on a disjoint fleet (another seed_offset, "
+                        "scenario or dir)")
 
     def execute(self, executor: LocalExecutor | RayExecutor, progress: bool = True) -> dict[str, Any]:
         """Make what is missing, then run what is not finished; the manifest after each."""
@@ -276,8 +322,20 @@ class Study:
                             log.error("recording %s failed: %s", result["key"], result["error"])
                         bar.update()
             self.make_partitions()
+            self.check_pretraining_disjoint()
+            pretraining = [t for t in self.run_tasks(self.pretrain_runs) if t["doc"].get("data", {}).get("dir") not in failed]
+            if pretraining:
+                with tqdm(total=len(pretraining), desc="pretraining", unit="run", disable=not progress) as bar:
+                    for result in executor.map(run_task, pretraining):
+                        if result["status"] != "done":
+                            failed[result["run_id"]] = result["error"]
+                            log.error("pretraining %s failed: %s", result["run_id"], result["error"])
+                        bar.update()
+            unready = {str(self.out / "pretrain" / f"seed{r.seed}") for r in self.pretrain_runs
+                       if not read_json(self.run_dir(r) / RUN_MARKER)}
             pending = self.run_tasks()
-            tasks = [t for t in pending if t["doc"].get("data", {}).get("dir") not in failed]  # its recording failed
+            tasks = [t for t in pending if t["doc"].get("data", {}).get("dir") not in failed  # its recording failed
+                     and t["doc"].get("fl", {}).get("init") not in unready]  # or its pretraining did
             done = len(self.runs) - len(pending)
             with tqdm(total=len(self.runs), initial=done, desc="study runs", unit="run", disable=not progress) as bar:
                 for result in executor.map(run_task, tasks):
@@ -332,6 +390,9 @@ class Study:
             "labels": self.spec.labels, "reference": self.spec.reference, "seeds": list(self.spec.seeds),
             "factors": {k: list(v) for k, v in self.spec.factors},
             "cells": [c.name for c in self.spec.cells()],
+            "threads": self.spec.threads,
+            "regime": "pretrained" if self.pretrain_runs else "from scratch",
+            "pretrain": [self._pretrain_record(r) for r in self.pretrain_runs],
             "runs": runs,
             "pairing": {"paired": all(p["paired"] for p in pairs) and seeds_distinct, "seeds_distinct": seeds_distinct,
                         "pairs": pairs},
@@ -342,6 +403,14 @@ class Study:
         }
         atomic_write_text(self.out / MANIFEST_FILE, json.dumps(manifest, indent=1, default=str))
         return manifest
+
+
+    def _pretrain_record(self, run: RunSpec) -> dict[str, Any]:
+        marker = read_json(self.run_dir(run) / RUN_MARKER)
+        return {"seed": run.seed, "run_dir": os.path.relpath(self.run_dir(run), self.out),
+                "recording": run.recording and os.path.relpath(run.recording, self.out),
+                "status": "done" if marker else "todo", "seconds": marker.get("seconds") if marker else None,
+                "data_fingerprint": marker.get("data_fingerprint") if marker else None}
 
 
 def _seeds_distinct(pairs: Iterable[Mapping[str, Any]]) -> bool:
@@ -359,4 +428,5 @@ def _study_doc(spec: StudySpec) -> dict[str, Any]:
     return {"labels": spec.labels, "seeds": list(spec.seeds), "factors": {k: list(v) for k, v in spec.factors},
             "strategies": [{"label": e.label, "fl": dict(e.fl), "baseline": e.baseline, "model": dict(e.model)}
                            for e in spec.strategies],
-            "reference": spec.reference, "metric": spec.metric, "rounds": list(spec.rounds), "targets": dict(spec.targets)}
+            "reference": spec.reference, "metric": spec.metric, "rounds": list(spec.rounds), "targets": dict(spec.targets),
+            "threads": spec.threads, "pretrain": asdict(spec.pretrain) if spec.pretrain else None}

@@ -41,7 +41,9 @@ from typing import Any
 
 from ..experiment import BASELINES, CACHED_SOURCES, TOP_KEYS, ExperimentConfig, config_from_dict
 
-STUDY_KEYS = ("seeds", "strategies", "factors", "reference", "rounds", "targets", "metric")
+STUDY_KEYS = ("seeds", "strategies", "factors", "reference", "rounds", "targets", "metric", "threads", "pretrain")
+#: the keys of [study.pretrain]
+PRETRAIN_KEYS = ("seed_offset", "drift", "duration", "rounds", "epochs", "dir", "cosim", "data", "fl", "model")
 STRATEGY_KEYS = ("label", "fl", "baseline", "baseline_client", "model")
 #: the drift factor's named levels: the scale of the scenario's schedule
 DRIFT_LEVELS = {"none": 0.0, "mild": 0.5, "strong": 1.0}
@@ -60,7 +62,9 @@ FACTORS: dict[str, str] = {
     "noise_multiplier": "fl.privacy.noise_multiplier",
 }
 #: the short strategy forms that are baselines, and their labels
-BASELINE_LABELS = {"local_only": "Local only", "centralised": "Centralised", "constant_velocity": "Constant velocity"}
+BASELINE_LABELS = {"local_only": "Local only", "centralised": "Centralised", "constant_velocity": "Constant velocity",
+                   "lane_following": "Lane following", "nearest_neighbour": "Nearest neighbour",
+                   "pretrained": "Pretrained"}
 #: the short strategy forms and their labels (any other strategy name is its own label)
 STRATEGY_LABELS = {
     "fltp": "FLTP", "alfltp-au": "ALFLTP-AU", "alfltp-nll": "ALFLTP-NLL", "uniform": "FedAvg-uniform",
@@ -137,6 +141,56 @@ class RunSpec:
 
 
 @dataclass(frozen=True)
+class PretrainSpec:
+    """``[study.pretrain]``: a centralised run per seed on a pretraining fleet disjoint from
+    every cell's, whose final model is every label's w_0 (``[fl] init``) for that seed.
+
+    By default the fleet is the study's own [cosim] with seed ``seed + seed_offset``, seeded
+    departures of its own (:data:`~fltp.cosim.schema.OWN_TRAFFIC_ARGS`) and no drift schedule; ``cosim`` and ``data`` override its tables (``cosim = {scenario =
+    "town"}`` pretrains on another scenario), ``dir`` pretrains on a given recording. The
+    pretraining run is ``rounds`` rounds of ``epochs`` epochs over the pooled fleet, with the
+    study's [fl] and [model] under the ``fl`` and ``model`` overrides (the architecture must
+    stay the study's: only its weights are carried over)."""
+
+    seed_offset: int = 1000
+    drift: Any = "none"
+    duration: float | None = None
+    rounds: int = 8
+    epochs: int = 1
+    dir: str = ""
+    cosim: Mapping[str, Any] = field(default_factory=dict)
+    data: Mapping[str, Any] = field(default_factory=dict)
+    fl: Mapping[str, Any] = field(default_factory=dict)
+    model: Mapping[str, Any] = field(default_factory=dict)
+
+    def document(self, base: Mapping[str, Any], seed: int) -> dict[str, Any]:
+        """The pretraining run's experiment for ``seed``: every scene of its fleet trains."""
+        doc = copy_document(base)
+        data = {**doc.get("data", {}), "seed": int(seed) + self.seed_offset, "validation_fraction": 0.0,
+                "validation_scenes": 0, **dict(self.data)}
+        if self.dir:
+            data.update(source="sumo", dir=self.dir)
+            doc.pop("cosim", None)
+        elif doc.get("cosim"):
+            from fltp.cosim.schema import OWN_TRAFFIC_ARGS
+
+            own = {"sumo_args": [*doc["cosim"].get("sumo_args", []), *OWN_TRAFFIC_ARGS]}
+            doc["cosim"] = {**doc["cosim"], **own, **dict(self.cosim), "seed": int(seed) + self.seed_offset}
+            apply_factor(doc, "drift", self.drift)
+            if self.duration is not None:
+                doc["cosim"]["duration"] = float(self.duration)
+        if data.get("source") != "synthetic":
+            data.pop("validation_scenes")
+        doc["data"] = data
+        doc["name"], doc["baseline"] = "Pretraining", "centralised"
+        doc["fl"] = {**doc.get("fl", {}), "rounds": self.rounds, "epochs": self.epochs, "eval_every": 0,
+                     "seed": int(seed), **dict(self.fl), "progress": False}
+        doc["fl"].pop("init", None)
+        doc["model"] = {**doc.get("model", {}), **dict(self.model)}
+        return doc
+
+
+@dataclass(frozen=True)
 class StudySpec:
     """A parsed, validated study."""
 
@@ -148,6 +202,9 @@ class StudySpec:
     metric: str = "val_min_fde"
     rounds: tuple[int, ...] = ()
     targets: Mapping[str, float] = field(default_factory=dict)
+    #: torch threads of every run, whatever the executor: numerics follow the thread count
+    threads: int = 1
+    pretrain: PretrainSpec | None = None
 
     @property
     def labels(self) -> list[str]:
@@ -162,15 +219,32 @@ class StudySpec:
         data = doc.get("data", {})
         return data.get("source") == "sumo" and bool(doc.get("cosim")) and not data.get("dir")
 
-    def runs(self, recordings_root: str = "recordings") -> list[RunSpec]:
-        """Every (cell, seed, strategy), cells outermost, in spec order."""
+    def runs(self, recordings_root: str = "recordings", pretrain_root: str = "pretrain") -> list[RunSpec]:
+        """Every (cell, seed, strategy), cells outermost, in spec order; with [study.pretrain]
+        each starts from its seed's pretraining run in ``pretrain_root/seedS``."""
         out: list[RunSpec] = []
         for cell in self.cells():
             for seed in self.seeds:
                 shared = cell_document(self.base, cell, seed)
+                if self.pretrain is not None:
+                    _set(shared, "fl.init", f"{pretrain_root}/seed{seed}")
                 recording = f"{recordings_root}/{fleet_key(shared)}" if self.records_fleets(shared) else ""
                 for entry in self.strategies:
                     out.append(RunSpec(cell, seed, entry, run_document(shared, entry, recording), recording))
+        return out
+
+    def pretrain_runs(self, recordings_root: str = "recordings") -> list[RunSpec]:
+        """One pretraining run per seed (none without [study.pretrain]); run id ``seedS``."""
+        if self.pretrain is None:
+            return []
+        out = []
+        for seed in self.seeds:
+            doc = self.pretrain.document(self.base, seed)
+            recording = f"{recordings_root}/{fleet_key(doc)}" if self.records_fleets(doc) else ""
+            if recording:
+                doc["data"] = {**doc["data"], "dir": recording}
+            entry = StrategyEntry("Pretraining", baseline="centralised")
+            out.append(RunSpec(Cell((("pretrain", "centralised"),)), seed, entry, doc, recording))
         return out
 
 
@@ -370,6 +444,14 @@ def parse_spec(doc: Mapping[str, Any], where: str = "study spec") -> StudySpec:
         raise StudySpecError(f"[study] metric {metric!r}: choose one of {', '.join(HEADLINE_METRICS)}"
                              f"{_nearest(metric, HEADLINE_METRICS)}")
     base = {k: v for k, v in doc.items() if k != "study"}
+    threads = study.get("threads", 1)
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise StudySpecError(f"[study] threads: torch threads per run, an integer >= 1, got {threads!r}")
+    pretrain = _pretrain(study.get("pretrain"))
+    if pretrain is None and any(e.baseline == "pretrained" for e in entries):
+        raise StudySpecError("[study] strategies: \"pretrained\" scores the start model, and needs [study.pretrain]")
+    if pretrain is not None and not any(e.baseline == "pretrained" for e in entries):
+        entries = (*entries, StrategyEntry(BASELINE_LABELS["pretrained"], baseline="pretrained"))
     factors = _factors(study.get("factors", {}))
     if any(name == "partition" for name, _ in factors) and base.get("data", {}).get("source") not in CACHED_SOURCES:
         raise StudySpecError("[study.factors] partition: partitions are of Argoverse data; set [data] source = "
@@ -377,17 +459,49 @@ def parse_spec(doc: Mapping[str, Any], where: str = "study spec") -> StudySpec:
     spec = StudySpec(
         base=base, strategies=entries, seeds=_seeds(study.get("seeds", 5)), factors=factors,
         reference=reference, metric=metric, rounds=tuple(rounds),
-        targets={str(k): float(v) for k, v in targets.items()},
+        targets={str(k): float(v) for k, v in targets.items()}, threads=threads, pretrain=pretrain,
     )
     _check_runs(spec)
     return spec
 
 
+def _pretrain(table: Any) -> PretrainSpec | None:
+    """[study.pretrain] as a :class:`PretrainSpec` (None where the table is absent)."""
+    if table is None:
+        return None
+    if not isinstance(table, Mapping):
+        raise StudySpecError(f"[study] pretrain: a table [study.pretrain] (e.g. rounds = 8), got {table!r}")
+    for key in table:
+        if key not in PRETRAIN_KEYS:
+            raise StudySpecError(f"[study.pretrain]: unknown key {key!r}{_nearest(key, PRETRAIN_KEYS)} "
+                                 f"(valid: {', '.join(PRETRAIN_KEYS)})")
+    for key in ("cosim", "data", "fl", "model"):
+        if not isinstance(table.get(key, {}), Mapping):
+            raise StudySpecError(f"[study.pretrain] {key}: a table of [{key}] keys, got {table[key]!r}")
+    for key in ("seed_offset", "rounds", "epochs"):
+        value = table.get(key, 1)
+        if isinstance(value, bool) or not isinstance(value, int) or value < (0 if key == "seed_offset" else 1):
+            raise StudySpecError(f"[study.pretrain] {key}: an integer >= {0 if key == 'seed_offset' else 1}, got {value!r}")
+    drift = table.get("drift", "none")
+    if isinstance(drift, str) and drift not in DRIFT_LEVELS:
+        raise StudySpecError(f"[study.pretrain] drift: one of {', '.join(DRIFT_LEVELS)} or a number >= 0, got {drift!r}")
+    return PretrainSpec(**{k: dict(v) if isinstance(v, Mapping) else v for k, v in table.items()})
+
+
 def _check_runs(spec: StudySpec) -> None:
     """Build each distinct experiment once; an error names the cell and the label."""
     seed = spec.seeds[0]
+    for run in spec.pretrain_runs("recordings"):
+        doc = {**run.doc, "data": {**run.doc["data"], "dir": run.doc["data"].get("dir") or "recording"}} \
+            if run.doc["data"].get("source") == "sumo" else run.doc
+        try:
+            experiment_config(doc)
+        except (ValueError, TypeError) as exc:
+            raise StudySpecError(f"[study.pretrain]: {exc}") from exc
     for cell in spec.cells():
         shared = cell_document(spec.base, cell, seed)
+        if spec.pretrain is not None:
+            _set(shared, "fl.init", "pretrain")
         for entry in spec.strategies:
             doc = run_document(shared, entry, "recording" if spec.records_fleets(shared) else "")
             try:

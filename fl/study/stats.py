@@ -1,7 +1,8 @@
 """The study's statistics: intervals over seeds, paired comparisons, multiplicity, fairness.
 
 Intervals and tests come from scipy (``stats.t``, ``stats.bootstrap``, ``stats.wilcoxon``);
-Holm's step-down adjustment, which scipy does not provide, is the few lines below.
+Holm's step-down adjustment, which scipy does not provide, is the few lines below, and so is
+the minimum detectable effect of a paired comparison (the paired-t power approximation).
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ import numpy as np
 from scipy import stats
 
 CONFIDENCE = 0.95
+#: the level of every test and claim of a study (before Holm)
+ALPHA = 0.05
 BOOTSTRAP_RESAMPLES = 4999
 
 
@@ -76,6 +79,26 @@ def smallest_wilcoxon_p(n: int) -> float:
     (all differences of one sign): 2 / 2^n. With 5 pairs it is 0.0625, so no 5-seed
     comparison can reach p < 0.05 on its own."""
     return min(1.0, 2.0 / 2.0**n) if n > 0 else math.nan
+
+
+def minimum_detectable_effect(differences: Sequence[float], alpha: float, power: float = 0.8) -> float:
+    """The smallest true mean difference a two-sided paired test at level ``alpha`` detects
+    with probability ``power``, from the observed spread s_d of the n paired differences:
+    (t_{1-alpha/2, n-1} + t_{power, n-1}) * s_d / sqrt(n), the standard paired-t
+    approximation (it ignores the chance of rejecting on the wrong side and treats s_d as
+    the true spread; at n = 10 the exact noncentral-t power is 0.799). It says how large
+    an effect a "no difference" could have hidden. The signed-rank test the study reports
+    needs somewhat more (its efficiency relative to t is 0.955 for normal differences, at
+    least 0.864 for any) and cannot reject at all below 6 pairs. NaN below 2 pairs or when
+    every difference is the same: then the spread, and so the power, is not estimable."""
+    d = _finite(differences)
+    if d.size < 2:
+        return math.nan
+    if float(np.ptp(d)) == 0.0:
+        return math.nan
+    spread = float(d.std(ddof=1))
+    dof = d.size - 1
+    return float((stats.t.ppf(1.0 - alpha / 2.0, dof) + stats.t.ppf(power, dof)) * spread / math.sqrt(d.size))
 
 
 def holm(pvalues: Sequence[float]) -> list[float]:
