@@ -24,22 +24,22 @@ import os
 from pathlib import Path
 from typing import Any
 
-from .recipe import ADAPTATION, CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
+from .recipe import ADAPTATION, ADAPTED_MODEL, CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
 
 log = logging.getLogger(__name__)
 
 #: sized to finish within 8 minutes on 2 CPU cores after set-up, two runs at a time (README)
 DEMO_DEFAULTS: dict[str, Any] = {
     "scenario": "grid", "egos": 20, "duration": 300.0, "stride": 1.0, "rounds": 6, "seed": 0,
-    "pretrain_duration": 300.0, "pretrain_rounds": 6,
+    "pretrain_duration": 600.0, "pretrain_rounds": 5,
 }
 #: the pretraining fleet's seed is the demo's plus this: a fleet disjoint from the demo's
 PRETRAIN_SEED_OFFSET = 1000
 #: two egos train per round for E = 4 epochs: with a budget of minutes, FedAvg progresses by
 #: the local steps of a round, so few clients over many rounds learn more than many over few
 DEMO_FL = {**FAST_TRAINING, "f1": 0.06, "f2": 0.15, "epochs": 4, "eval_every": 2}
-#: from the pretrained model: the same sampling at the recipe's adaptation rates
-ADAPT_FL = {**DEMO_FL, **ADAPTATION, "eval_every": 1}
+#: from the pretrained model: E = 4 over a tenth of the egos a round at the recipe's adaptation rates
+ADAPT_FL = {**DEMO_FL, **ADAPTATION, "f1": 0.1, "eval_every": 1}
 DEMO_RUNS = (
     ("Constant velocity", {}, "constant_velocity"),
     ("Lane following", {}, "lane_following"),
@@ -140,7 +140,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
         doc = {
             "name": label, "baseline": baseline,
             "data": data,
-            "model": dict(CENTRALISED_MODEL if baseline == "centralised" else SMALL_MODEL),
+            "model": dict(CENTRALISED_MODEL if baseline == "centralised" else SMALL_MODEL if from_scratch else ADAPTED_MODEL),
             "fl": {**fl_base, "rounds": rounds, **fl_table, "seed": seed, "device": device, "init": init,
                    "progress": progress and workers == 1},  # one bar per run only when they run in turn
         }

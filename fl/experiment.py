@@ -57,7 +57,7 @@ log = logging.getLogger(__name__)
 TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim")
 RUNTIMES = ("inprocess", "flower-simulation")
 BASELINES = ("", "local_only", "centralised", "constant_velocity", "lane_following", "nearest_neighbour", "pretrained")
-SOURCES = ("synthetic", "sumo", "argoverse", "av2", "sumo-online")
+SOURCES = ("synthetic", "sumo", "argoverse", "av2", "sumo-online", "sumo-replay")
 #: the sources read from a scene cache and a partition manifest (fltp argoverse|av2 prepare|partition)
 CACHED_SOURCES = ("argoverse", "av2")
 
@@ -78,6 +78,7 @@ class DataConfig:
     """Where the clients' data and the validation set come from."""
 
     #: synthetic | sumo (a recording) | argoverse (v1.1) | av2 (Argoverse 2) | sumo-online (the live [cosim] fleet of 'fltp run')
+    #: | sumo-replay (the recording in dir replayed on the [cosim] warmup/advance clock: fltp.fl.replay)
     source: str = "synthetic"
     # synthetic: generated scenes, client sizes drawn in [scenes_min, scenes_max]
     clients: int = 8
@@ -104,8 +105,8 @@ class DataConfig:
         if isinstance(self.min_validation_egos, bool) or not isinstance(self.min_validation_egos, int) \
                 or self.min_validation_egos < 0:
             raise ValueError(f"[data] min_validation_egos must be an integer >= 0, got {self.min_validation_egos!r}")
-        if self.source == "sumo" and not self.dir:
-            raise ValueError("[data] source = \"sumo\" needs dir = a recording folder (make one with 'fltp simulate ... --out DIR')")
+        if self.source in ("sumo", "sumo-replay") and not self.dir:
+            raise ValueError(f"[data] source = \"{self.source}\" needs dir = a recording folder (make one with 'fltp simulate ... --out DIR')")
         if self.source in CACHED_SOURCES and not (self.partition and self.cache):
             raise ValueError(f"[data] source = \"{self.source}\" needs partition and cache "
                              f"(see 'fltp {self.source} prepare|partition')")
@@ -325,8 +326,8 @@ def argoverse_data(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
 
 
 def build_data(cfg: DataConfig) -> tuple[list[ClientData] | ClientPool, list[Scene]]:
-    if cfg.source == "sumo-online":
-        raise ValueError("[data] source = \"sumo-online\" takes its clients from a live fleet: use 'fltp run', not 'fltp train'")
+    if cfg.source in ("sumo-online", "sumo-replay"):
+        raise ValueError(f"[data] source = \"{cfg.source}\" gives its clients round by round: use 'fltp run', not 'fltp train'")
     if cfg.source == "synthetic":
         return synthetic_data(cfg)
     if cfg.source == "sumo":
@@ -392,7 +393,8 @@ def _run_checked(
         write_config(out / "config.toml", config)
         atomic_write_text(out / EXPERIMENT_FILE, json.dumps({"label": config.name, "baseline": config.baseline}, indent=1))
 
-    fl, val = config.fl, list(validation or [])
+    # a rolling validation (fltp.fl.replay) stays itself: the server scores each round on its window
+    fl, val = config.fl, validation if hasattr(validation, "at_round") else list(validation or [])
     if config.baseline:
         pool = list(clients.available(1)) if hasattr(clients, "available") else list(clients)  # type: ignore[union-attr]
     if config.baseline == "local_only":

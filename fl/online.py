@@ -3,8 +3,9 @@
 Before round ``r`` the fleet has simulated ``warmup + (r - 1) * advance`` seconds; each
 ego's dataset (and so K_c) has grown, egos that left the network are no longer available,
 and vehicles equipped meanwhile are new clients. A share of egos is held out: the scenes
-they recorded during the warm-up are the validation set. ``clients.csv`` in the run
-directory logs every client's size and availability per round.
+they recorded during the warm-up are the validation set, every round (a replayed fleet,
+:mod:`fltp.fl.replay`, scores each round on its held-out egos' recent scenes instead).
+``clients.csv`` in the run directory logs every client's size and availability per round.
 """
 
 from __future__ import annotations
@@ -32,7 +33,10 @@ from .server import RunResult
 
 log = logging.getLogger(__name__)
 
-ONLINE_KEYS = ("warmup", "advance", "min_scenes")
+#: the [cosim] keys of the clock and the clients, not of the fleet (eval_window: replay only)
+ONLINE_KEYS = ("warmup", "advance", "min_scenes", "eval_window")
+#: seconds simulated before round 1, and between rounds, when [cosim] leaves them unset
+DEFAULT_WARMUP, DEFAULT_ADVANCE = 120.0, 30.0
 
 
 class FleetPool:
@@ -110,7 +114,8 @@ def fleet_config(table: dict[str, Any]):
 
 def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False, **kwargs: Any) -> RunResult:
     """Simulate and train interleaved. Resuming re-simulates the same fleet (same seed, same
-    datasets) up to the checkpointed round, then goes on.
+    datasets) up to the checkpointed round, then goes on. ``[data] source = "sumo-replay"``
+    replays a recording instead (:func:`fltp.fl.replay.run_replay`).
 
     The run directory, the resume config and [cosim] are checked before the simulation
     writes its recording into ``out/fleet``; ``kwargs`` go to
@@ -118,11 +123,16 @@ def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False, 
     from fltp.cosim.fleet import Fleet
     from fltp.scenarios.registry import load_scenario
 
+    if config.data.source == "sumo-replay":
+        from .replay import run_replay
+
+        return run_replay(config, out, resume=resume, **kwargs)
     if config.data.source != "sumo-online":
-        raise ValueError(f"'fltp run' trains on the live fleet of [cosim]: set [data] source = \"sumo-online\" (got {config.data.source!r})")
+        raise ValueError(f"'fltp run' trains on the live fleet of [cosim]: set [data] source = \"sumo-online\" "
+                         f"(or \"sumo-replay\" with dir = a recording to replay; got {config.data.source!r})")
     table = dict(config.cosim)
-    warmup = float(table.get("warmup", 120.0))
-    advance = float(table.get("advance", 30.0))
+    warmup = float(table.get("warmup", DEFAULT_WARMUP))
+    advance = float(table.get("advance", DEFAULT_ADVANCE))
     fleet_cfg = fleet_config(table)
     load_scenario(fleet_cfg.scenario)  # an unknown or broken scenario is refused before anything is written
     out = Path(out)

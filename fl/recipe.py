@@ -37,6 +37,12 @@ FAST_TRAINING: Final[dict[str, Any]] = {
     "batch_size": 16, "lr": 3e-3, "lr_schedule": "cosine", "warmup_rounds": 1, "output_lr_scale": 10.0,
     "weight_decay": 1e-4,
 }
-#: the [fl] fields that adapt a pretrained model ([fl] init): a lower peak without warm-up,
-#: and no boost of the output layer, which the pretraining has already grown
-ADAPTATION: Final[dict[str, Any]] = {**FAST_TRAINING, "lr": 1e-3, "warmup_rounds": 0, "output_lr_scale": 1.0}
+#: the [fl] fields that adapt a pretrained model ([fl] init): a tenth of the peak, no warm-up
+#: and no boost of the output layer, which the pretraining has grown already. Measured on the
+#: demo's fleet from a model pretrained on another (seed 0): FedAvg over a tenth or more of
+#: the egos at 1e-4 to 3e-4 with E = 1 ended 1-2% above its start after 6 rounds, with E = 4
+#: at 3e-4 1% below it; the centralised run at 3e-4 6% below
+ADAPTATION: Final[dict[str, Any]] = {**FAST_TRAINING, "lr": 3e-4, "warmup_rounds": 0, "output_lr_scale": 1.0}
+#: the [model] fields of adapting runs: the pretraining's (no dropout); dropout switched on
+#: for the adaptation alone moved the model away from its start (+4% minFDE in 6 rounds)
+ADAPTED_MODEL: Final[dict[str, Any]] = CENTRALISED_MODEL

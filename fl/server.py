@@ -15,7 +15,8 @@ One round (Algorithms 1 and 2):
    where none passes keeps the previous global model. Under ``[fl.secagg]`` the runtime
    returns only the K_c-weighted mean update (SecAgg+, :mod:`fltp.fl.runtimes.secagg`)
    and per-client statistics, and the server adds the mean to the global model;
-5. every ``eval_every`` rounds the global model is evaluated on the validation set;
+5. every ``eval_every`` rounds the global model is evaluated on the validation set (a
+   rolling one, whose scenes move with the rounds: on that round's scenes);
 6. the round is appended to ``rounds.csv`` and an atomic checkpoint is written (global
    weights, strategy state, RNG states, the round log), so a killed run resumes where it
    stopped and ends with the same weights as an uninterrupted one.
@@ -184,10 +185,13 @@ class FederatedServer:
         self.validation_ids = [s.scene_id for s in val_scenes]
         self.validation_fingerprint = fingerprint([], self.validation_ids)
         self.has_validation = bool(self.validation_ids)
+        #: a validation set that moves with the rounds (a replayed fleet's rolling window,
+        #: :class:`fltp.fl.replay.RollingValidation`): round r is scored on ``at_round(r)``
+        self.rolling: Callable[[int], Sequence[Scene]] | None = getattr(validation, "at_round", None)
         # small sets are collated once: evaluation runs many times over the same scenes
         self.validation_batches = (
             list(batches(val_scenes, config.eval_batch_size))
-            if 0 < len(val_scenes) <= PRECOLLATE_MAX_SCENES
+            if 0 < len(val_scenes) <= PRECOLLATE_MAX_SCENES and self.rolling is None
             else []
         )
         del val_scenes
@@ -201,11 +205,16 @@ class FederatedServer:
 
     # --- evaluation ---
 
-    def evaluate(self, model: nn.Module | None = None) -> dict[str, float]:
-        """Metrics of the global model (or of ``model``, as it is) on the validation set."""
+    def evaluate(self, model: nn.Module | None = None, round_num: int | None = None) -> dict[str, float]:
+        """Metrics of the global model (or of ``model``, as it is) on the validation set, or
+        on round ``round_num``'s scenes of a rolling one (none where its window is empty)."""
         if not self.has_validation:
             return {}
-        if self.validation_batches:
+        if self.rolling is not None and round_num is not None:
+            data = self.rolling(round_num)
+            if not data:
+                return {}
+        elif self.validation_batches:
             data: Any = self.validation_batches
         else:
             data = self.validation.scenes() if _is_client(self.validation) else self.validation  # type: ignore[union-attr]
@@ -214,10 +223,10 @@ class FederatedServer:
         return evaluate(self.model, self.weights, data, self.config.eval_batch_size, str(self.device),
                         precision=self.config.precision, suite=self.config.eval_metrics)
 
-    def evaluate_reference(self) -> dict[str, float]:
+    def evaluate_reference(self, round_num: int | None = None) -> dict[str, float]:
         """The constant-velocity baseline on the validation set: the line a model must beat
         (displacement metrics only; the baseline has no uncertainty to score)."""
-        metrics = self.evaluate(ConstantVelocity())
+        metrics = self.evaluate(ConstantVelocity(), round_num)
         return {k: metrics[k] for k in REFERENCE_METRICS if k in metrics}
 
     def _due(self, round_num: int) -> bool:
@@ -349,7 +358,7 @@ class FederatedServer:
                        else {"epsilon": self.dp.accountant.epsilon(), "dp_clip": self.dp.clip})
         self.strategy.observe_train(round_num, trained_stats, trained_scenes)
 
-        metrics = self.evaluate() if self._due(round_num) else {}
+        metrics = self.evaluate(round_num=round_num) if self._due(round_num) else {}
         reg, cls = _mean(regs), _mean(clss)
         row: dict[str, Any] = {
             "round": round_num,
@@ -567,8 +576,8 @@ def run_federated(
         write_manifest(run_dir, manifest)
         initial: dict[str, float] = {}
         if server.round == 0 and config.eval_every > 0 and server.has_validation:
-            initial = server.evaluate()
-            reference = server.evaluate_reference()
+            initial = server.evaluate(round_num=0)
+            reference = server.evaluate_reference(round_num=0)
             server.history.append({"round": 0, "strategy": server.strategy_label, **{f"val_{k}": v for k, v in initial.items()},
                                    **{f"cv_{k}": v for k, v in reference.items()}})
         elif server.history and server.history[0].get("round") == 0:

@@ -42,6 +42,8 @@ START_MODEL = "pretrained"
 FIXED = (*NON_LEARNED, START_MODEL)
 #: [cosim] warmup and advance of an online run when unset (as in fl/online.py)
 ONLINE_WARMUP, ONLINE_ADVANCE = 120.0, 30.0
+#: the data sources whose rounds run on the online clock: a live fleet, or a recording replayed on it
+ONLINE_SOURCES = ("sumo-online", "sumo-replay")
 #: a run has recovered from a drift event once its minFDE is within this share of the pre-event value
 RECOVERY_TOLERANCE = 0.05
 
@@ -171,14 +173,15 @@ def drift_times(scenario: str) -> tuple[float, ...]:
 
 
 def event_rounds(run_doc: Mapping[str, Any]) -> list[int]:
-    """The rounds after which a drift event reaches an online run's training data: round r
+    """The rounds after which a drift event reaches an online run's training data (and a
+    replayed run's rolling validation, which ends at the same clock): round r
     trains on a fleet that has simulated ``warmup + (r - 1) * advance`` seconds, so an event
     at time t falls after round ``floor((t - warmup) / advance) + 1``, the last round whose
     data predates it. Only events a later round sees count (not those during the warm-up,
     which shape every round's data, nor those after the last round); events falling after
     the same round are one. Recorded (non-online) runs have no rounds-to-time mapping: none."""
     cosim = run_doc.get("cosim") or {}
-    if run_doc.get("data", {}).get("source") != "sumo-online" or not cosim.get("schedule", True) \
+    if run_doc.get("data", {}).get("source") not in ONLINE_SOURCES or not cosim.get("schedule", True) \
             or float(cosim.get("schedule_strength", 1.0)) <= 0 or "scenario" not in cosim:
         return []
     warmup = float(cosim.get("warmup", ONLINE_WARMUP))
@@ -196,10 +199,11 @@ def quantities(data: StudyData) -> pd.DataFrame:
     model of its (cell, seed) (:func:`against_baselines`). An online run with drift events
     (:func:`event_rounds`) adds the rounds it takes to recover from an event, the mean over
     the schedule's events (each event weighs alike; an unrecovered one counts its rounds to
-    the end), and the share of its events it did not recover from by the end. An online run
-    validates on the scenes its held-out egos recorded during the warm-up, so this measures
-    how long the drifted training data take to stop hurting the model on the pre-drift
-    fleet."""
+    the end), and the share of its events it did not recover from by the end. A replayed
+    online run (a study's online cell) scores each round on its held-out egos' scenes of the
+    last ``[cosim] eval_window`` seconds, so this measures how long the model takes to be
+    back to its pre-event error on the drifted fleet; a live one (``sumo-online``) validates
+    on the warm-up's scenes, the pre-drift fleet."""
     spec = data.study.spec
     final = data.final_round
     docs = {run.run_id: run.doc for run in data.study.runs}
@@ -440,7 +444,7 @@ def client_info(study: Study) -> dict[str, dict[str, dict[str, float]]]:
         if key in out or not run.entry.trains_federated or not study.finished(run):
             continue
         config = experiment_config(run.doc)
-        if config.data.source == "sumo-online":
+        if config.data.source in ONLINE_SOURCES:
             out[key] = _online_clients(study.run_dir(run))
             continue
         clients, _ = build_data(config.data)

@@ -146,6 +146,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     threads; never raises."""
     from ..experiment import run_experiment
     from ..online import run_online
+    from ..replay import run_replay
 
     out = Path(task["run_dir"])
     if "threads" in task:
@@ -154,7 +155,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     try:
         config = experiment_config(task["doc"])
         resume = is_run_dir(out)
-        runner = run_online if config.data.source == "sumo-online" else run_experiment
+        runner = {"sumo-online": run_online, "sumo-replay": run_replay}.get(config.data.source, run_experiment)
         runner(config, out, resume=resume)
     except Exception as exc:
         log.debug("run %s failed", task["run_id"], exc_info=True)
@@ -279,6 +280,7 @@ class Study:
         (content hashes, not ids: two fleets name their scenes alike)."""
         from ..clients import scene_digests
         from ..experiment import build_data
+        from ..replay import ReplayPool
 
         if not self.pretrain_runs:
             return
@@ -287,7 +289,9 @@ class Study:
             data = run.doc.get("data", {})
             key = json.dumps(data, sort_keys=True, default=str)
             if key not in validation and data.get("source") != "sumo-online":
-                _, scenes = build_data(experiment_config(run.doc).data)
+                config = experiment_config(run.doc)
+                scenes = (ReplayPool.from_config(config).held_out_scenes(config.fl.rounds)  # every round's window
+                          if config.data.source == "sumo-replay" else build_data(config.data)[1])
                 validation[key] = (f"{data.get('dir') or data.get('source')} (cell {run.cell.name}, seed {run.seed})",
                                    scene_digests(scenes))
         for run in self.pretrain_runs:

@@ -27,7 +27,9 @@ A factor is one of :data:`FACTORS` or any ``table.key`` of the base experiment
 (``model.dropout``, ``fl.f1``, ``fl.compression``, ``cosim.stride``); ``noise_multiplier``
 sets ``[fl.privacy] noise_multiplier``, so privacy is an axis (the base sets ``clip``). Seed ``s`` seeds the fleet
 (``cosim.seed``), the validation split (``data.seed``) and the run (``fl.seed``), so within
-one (cell, seed) every strategy sees the same recording and the same validation egos.
+one (cell, seed) every strategy sees the same recording and the same validation egos. An
+``online = true`` cell records its fleet for ``warmup + (rounds - 1) * advance`` seconds and
+every run replays it round by round (``[data] source = "sumo-replay"``, :mod:`fltp.fl.replay`).
 """
 
 from __future__ import annotations
@@ -215,9 +217,22 @@ class StudySpec:
         return [Cell(tuple(zip(names, combo))) for combo in itertools.product(*(levels for _, levels in self.factors))]
 
     def records_fleets(self, doc: Mapping[str, Any]) -> bool:
-        """Whether this experiment's data is a recording the study makes from [cosim]."""
+        """Whether this experiment's data is a recording the study makes from [cosim] (an
+        online cell's included: it replays one)."""
         data = doc.get("data", {})
-        return data.get("source") == "sumo" and bool(doc.get("cosim")) and not data.get("dir")
+        return data.get("source") in ("sumo", "sumo-replay") and bool(doc.get("cosim")) and not data.get("dir")
+
+    def replay_span(self, doc: Mapping[str, Any]) -> float:
+        """The seconds an online cell's recording simulates: the clock of the last round
+        any label runs, warmup + (rounds - 1) * advance."""
+        from ..config import FederatedConfig
+        from ..online import DEFAULT_ADVANCE, DEFAULT_WARMUP
+        from ..replay import replay_duration
+
+        cosim, fl = doc.get("cosim", {}), doc.get("fl", {})
+        rounds = max(int({**fl, **dict(e.fl)}.get("rounds", FederatedConfig.rounds)) for e in self.strategies)
+        return replay_duration(float(cosim.get("warmup", DEFAULT_WARMUP)), float(cosim.get("advance", DEFAULT_ADVANCE)),
+                               rounds)
 
     def runs(self, recordings_root: str = "recordings", pretrain_root: str = "pretrain") -> list[RunSpec]:
         """Every (cell, seed, strategy), cells outermost, in spec order; with [study.pretrain]
@@ -228,6 +243,8 @@ class StudySpec:
                 shared = cell_document(self.base, cell, seed)
                 if self.pretrain is not None:
                     _set(shared, "fl.init", f"{pretrain_root}/seed{seed}")
+                if shared.get("data", {}).get("source") == "sumo-replay" and shared.get("cosim"):
+                    _set(shared, "cosim.duration", self.replay_span(shared))
                 recording = f"{recordings_root}/{fleet_key(shared)}" if self.records_fleets(shared) else ""
                 for entry in self.strategies:
                     out.append(RunSpec(cell, seed, entry, run_document(shared, entry, recording), recording))
@@ -283,9 +300,9 @@ def apply_factor(doc: dict[str, Any], name: str, level: Any) -> None:
         doc.setdefault("cosim", {}).pop("egos", None)
         _set(doc, "cosim.penetration", level)
     elif name == "online":
-        _set(doc, "data.source", "sumo-online" if level else "sumo")
-        if level:
-            doc.setdefault("cosim", {}).pop("duration", None)  # a live fleet runs as long as the rounds
+        _set(doc, "data.source", "sumo-replay" if level else "sumo")
+        if level:  # one recording as long as the rounds, replayed in every run (see StudySpec.runs)
+            doc.setdefault("cosim", {}).pop("duration", None)
     elif name == "partition":
         _set(doc, "data.partition_scheme", str(level))
     else:
@@ -403,7 +420,8 @@ def _factors(table: Any) -> tuple[tuple[str, tuple[Any, ...]], ...]:
                 if isinstance(level, str) and level not in DRIFT_LEVELS:
                     raise StudySpecError(f"{where}: level {level!r} is not one of {', '.join(DRIFT_LEVELS)} or a number >= 0")
         if name == "online" and not all(isinstance(v, bool) for v in levels):
-            raise StudySpecError(f"{where}: levels are true (live fleet, 'fltp run') and false (a recording), got {list(levels)!r}")
+            raise StudySpecError(f"{where}: levels are true (a recording replayed round by round, as 'fltp run' "
+                                 f"trains live) and false (a recording), got {list(levels)!r}")
         out.append((str(name), tuple(levels)))
     return tuple(out)
 
@@ -515,7 +533,8 @@ def experiment_config(doc: Mapping[str, Any]) -> ExperimentConfig:
     handled by the study, not by the experiment)."""
     doc = copy_document(doc)
     cosim = doc.get("cosim", {})
-    if cosim and doc.get("data", {}).get("source") == "sumo":
+    source, data_dir = doc.get("data", {}).get("source"), doc.get("data", {}).get("dir")
+    if (cosim and source == "sumo") or (source == "sumo-replay" and (cosim or not data_dir)):
         from ..online import fleet_config
 
         fleet_config({k: v for k, v in cosim.items() if k != "duration"})  # validates [cosim]
