@@ -222,3 +222,20 @@ def scene_digests(scenes: Iterable[Scene]) -> set[str]:
         h.update(scene.padding_mask.numpy().tobytes())
         out.add(h.hexdigest())
     return out
+
+
+#: the share of a validation set that may coincide with a pretraining set: two fleets of one
+#: scenario record identical scenes where vehicles wait at the same signals at the same time
+#: (a red light's queue does not move); more than this and the sets are not disjoint
+SHARED_SCENE_TOLERANCE = 0.01
+
+
+def shared_scenes(pretraining: set[str], validation: set[str], where: str) -> int:
+    """How many scene digests ``pretraining`` shares with ``validation``; more than
+    :data:`SHARED_SCENE_TOLERANCE` of the validation set raises, naming ``where``."""
+    shared = len(pretraining & validation)
+    if shared > SHARED_SCENE_TOLERANCE * len(validation):
+        raise ValueError(f"{where}: the pretraining set shares {shared} of {len(validation)} validation scenes "
+                         f"(more than {SHARED_SCENE_TOLERANCE:.0%}); pretrain on a disjoint fleet (another "
+                         "seed_offset, scenario or dir)")
+    return shared

@@ -166,19 +166,19 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
 def _pretrain(out: Path, fleet: Any, duration: float, rounds: int, seed: int, device: str, progress: bool,
               validation: list) -> Path:
     """The centralised model every label starts from, trained for ``rounds`` epochs on a fleet
-    of its own that shares no scene with the validation egos."""
+    of its own that shares no more scenes with the validation egos than identical queues at
+    signals (:data:`~fltp.fl.clients.SHARED_SCENE_TOLERANCE`)."""
     from fltp.cosim.fleet import record_fleet
 
-    from .clients import scene_digests
+    from .clients import scene_digests, shared_scenes
     from .experiment import config_from_dict, run_experiment
     from .run_dir import is_run_dir
 
     recording = record_fleet(out / "pretrain-recording", fleet, duration, progress=progress)
     data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.0, "min_scenes": 1}
     clients, _ = _recording(json.dumps(data, sort_keys=True))
-    shared = scene_digests(s for c in clients for s in c.scenes()) & scene_digests(validation)
-    if shared:
-        raise ValueError(f"{recording}: the pretraining fleet shares {len(shared)} scene(s) with the demo's validation egos")
+    shared_scenes(scene_digests(s for c in clients for s in c.scenes()), scene_digests(validation),
+                  f"{recording} against the demo's validation egos")
     run_dir = out / "pretrain"
     doc = {"name": "Pretraining", "baseline": "centralised", "data": data, "model": dict(CENTRALISED_MODEL),
            "fl": {**FAST_TRAINING, "rounds": rounds, "epochs": 1, "eval_every": 0,

@@ -1,9 +1,10 @@
 """What a study will cost before it runs (``fltp study --dry-run``): its runs, recordings and
 pretraining runs, and a wall-time estimate from a short timed probe on this machine.
 
-The probe simulates a minute of the first recording's fleet in a temporary folder (SUMO's
-seconds per simulated second and the scenes an ego records per second), and times training
-steps and a forward pass of the study's model at its batch size with the study's threads.
+The probe simulates two minutes of the first recording's fleet in a temporary folder (SUMO's
+seconds per simulated second, and the scenes an ego records per second in the second minute,
+once the network has filled), and times training steps and a forward pass of the study's
+model on those later scenes at its batch size with the study's threads.
 A run's cost is then its scene-passes: FedAvg trains about f1 of the training scenes E
 times a round, local-only one ego's, centralised all of them; evaluation and value queries
 are forward passes. The estimate is a rate times a count, good to a factor of about 1.5:
@@ -22,8 +23,9 @@ from typing import Any
 
 from .spec import RunSpec, StudySpec, experiment_config
 
-#: simulated seconds of the SUMO probe
-PROBE_SECONDS = 60.0
+#: simulated seconds of the SUMO probe, and from when its scene rate is read
+PROBE_SECONDS = 120.0
+STEADY_FROM = 60.0
 #: seconds of a scene window (20 + 30 steps at 10 Hz): an ego records nothing before it
 WINDOW_SECONDS = 5.0
 #: strategies whose candidates run a forward pass each round
@@ -35,7 +37,7 @@ class Probe:
     """Rates measured on this machine."""
 
     sim_wall_per_second: float  # wall seconds per simulated second, per ego driving at once
-    scenes_per_ego_second: float  # scenes a driving ego records per simulated second
+    scenes_per_ego_second: float  # scenes a driving ego records per simulated second at a 1 s stride
     turnover_per_second: float  # egos that drive in (beyond the first ones) per simulated second, per ego
     train_seconds_per_scene: float  # one training pass of one scene
     eval_seconds_per_scene: float  # one forward pass of one scene
@@ -99,11 +101,12 @@ def _probe_sumo(run: RunSpec) -> tuple[tuple[float, float, float], list]:
         record_fleet(Path(tmp) / "probe", fleet_config(dict(cosim)), PROBE_SECONDS, progress=False)
         wall = time.perf_counter() - t
         datasets = open_recording(Path(tmp) / "probe")
-        scenes = [s for ds in datasets.values() for s in ds.scenes()]
+        scenes = [s for ds in datasets.values() for s in ds.scenes() if s.timestamp >= STEADY_FROM]
         recording_egos = len(datasets)
-    driving = egos * (PROBE_SECONDS - WINDOW_SECONDS)
+    # scenes per ego-second at a stride of 1 s, so fleets of other strides scale from it
+    per_second = len(scenes) * float(cosim.get("stride", 1.0)) / (egos * (PROBE_SECONDS - WINDOW_SECONDS - STEADY_FROM))
     turnover = max(0.0, recording_egos - egos) / PROBE_SECONDS / egos
-    return (wall / PROBE_SECONDS / egos, len(scenes) / driving, turnover), scenes
+    return (wall / PROBE_SECONDS / egos, per_second, turnover), scenes
 
 
 def _data_sizes(run: RunSpec, rates: Probe) -> tuple[float, float, float]:
@@ -121,7 +124,7 @@ def _data_sizes(run: RunSpec, rates: Probe) -> tuple[float, float, float]:
         duration = float(cosim.get("warmup", 120.0)) + float(cosim.get("advance", 30.0)) * int(fl.get("rounds", 250))
     else:
         duration = float(cosim.get("duration", 300.0))
-    scenes = rates.scenes_per_ego_second * egos * max(0.0, duration - WINDOW_SECONDS)
+    scenes = rates.scenes_per_ego_second / float(cosim.get("stride", 1.0)) * egos * max(0.0, duration - WINDOW_SECONDS)
     fraction = float(data.get("validation_fraction", 0.2))
     clients = max(1.0, egos * (1 + rates.turnover_per_second * duration) * (1 - fraction))
     return scenes * (1 - fraction), scenes * fraction, clients
@@ -187,7 +190,7 @@ def describe(plan: Mapping[str, Any]) -> Sequence[str]:
         f"probe: a training pass {rates.train_seconds_per_scene * 1e3:.1f} ms a scene, a forward pass "
         f"{rates.eval_seconds_per_scene * 1e3:.1f} ms"
         + (f", SUMO {rates.sim_wall_per_second * 1e3:.1f} ms a simulated second per ego, "
-           f"{rates.scenes_per_ego_second:.2f} scenes per ego-second" if rates.sim_wall_per_second else ""),
+           f"{rates.scenes_per_ego_second:.2f} scenes per ego-second at a 1 s stride" if rates.sim_wall_per_second else ""),
         f"estimated wall time: {sum(mins.values()):.0f} min (recordings {mins['recordings']:.0f}, pretraining "
         f"{mins['pretraining']:.0f}, runs {mins['runs']:.0f}); nothing was written",
     ]

@@ -189,6 +189,8 @@ class Study:
         self.runs: list[RunSpec] = spec.runs(str(self.out / "recordings"), str(self.out / "pretrain"))
         #: one centralised run per seed whose model every label of the seed starts from
         self.pretrain_runs: list[RunSpec] = spec.pretrain_runs(str(self.out / "recordings"))
+        #: per seed, the validation scenes its pretraining fleet holds too (identical queues at signals)
+        self._shared: dict[int, int] = {}
         self._prior_wall = 0.0
         #: run id -> its study_run.json (None: not finished), read once; this process's own
         #: finished runs are added as they return, so the manifest after each run reads nothing
@@ -276,9 +278,11 @@ class Study:
         return os.path.relpath(self.run_dir(run), self.out) if run in self.pretrain_runs else run.run_id
 
     def check_pretraining_disjoint(self) -> None:
-        """Refuse a pretraining fleet that shares a scene with any run's validation set
-        (content hashes, not ids: two fleets name their scenes alike)."""
-        from ..clients import scene_digests
+        """Refuse a pretraining fleet that shares scenes with a run's validation set (content
+        hashes, not ids: two fleets name their scenes alike), beyond the identical queues at
+        signals that two fleets of one scenario record (``SHARED_SCENE_TOLERANCE``); the
+        counts go into the manifest."""
+        from ..clients import scene_digests, shared_scenes
         from ..experiment import build_data
         from ..replay import ReplayPool
 
@@ -297,14 +301,11 @@ class Study:
         for run in self.pretrain_runs:
             clients, _ = build_data(experiment_config(run.doc).data)
             pretraining = scene_digests(s for c in clients for s in c.scenes())  # type: ignore[union-attr]
-            for where, digests in validation.values():
-                shared = len(pretraining & digests)
-                if shared:
-                    source = run.doc["data"].get("dir") or run.doc["data"].get("source")
-                    raise ValueError(
-                        f"[study.pretrain]: the pretraining fleet of seed {run.seed} ({source}) shares {shared} scene(s) "
-                        f"with the validation egos of {where}; pretrain on a disjoint fleet (another seed_offset, "
-                        "scenario or dir)")
+            source = run.doc["data"].get("dir") or run.doc["data"].get("source")
+            self._shared[run.seed] = sum(
+                shared_scenes(pretraining, digests, f"[study.pretrain]: the pretraining fleet of seed {run.seed} "
+                                                    f"({source}) against the validation egos of {where}")
+                for where, digests in validation.values())
 
     def execute(self, executor: LocalExecutor | RayExecutor, progress: bool = True) -> dict[str, Any]:
         """Make what is missing, then run what is not finished; the manifest after each."""
@@ -414,6 +415,7 @@ class Study:
         return {"seed": run.seed, "run_dir": os.path.relpath(self.run_dir(run), self.out),
                 "recording": run.recording and os.path.relpath(run.recording, self.out),
                 "status": "done" if marker else "todo", "seconds": marker.get("seconds") if marker else None,
+                "shared_validation_scenes": self._shared.get(run.seed),
                 "data_fingerprint": marker.get("data_fingerprint") if marker else None}
 
 
