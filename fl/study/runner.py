@@ -318,24 +318,11 @@ class Study:
             t0 = time.perf_counter()
             self._prior_wall = float((read_json(self.out / MANIFEST_FILE) or {}).get("wall_seconds", 0.0))
             failed: dict[str, str] = {}
-            recordings = self.recording_tasks()
-            if recordings:
-                with tqdm(total=len(recordings), desc="recordings", unit="fleet", disable=not progress) as bar:
-                    for result in executor.map(record_task, recordings):
-                        if result["status"] != "done":
-                            failed[result["key"]] = result["error"]
-                            log.error("recording %s failed: %s", result["key"], result["error"])
-                        bar.update()
+            _run_phase(executor, record_task, self.recording_tasks(), "recording", "key", failed, progress)
             self.make_partitions()
             self.check_pretraining_disjoint()
             pretraining = [t for t in self.run_tasks(self.pretrain_runs) if t["doc"].get("data", {}).get("dir") not in failed]
-            if pretraining:
-                with tqdm(total=len(pretraining), desc="pretraining", unit="run", disable=not progress) as bar:
-                    for result in executor.map(run_task, pretraining):
-                        if result["status"] != "done":
-                            failed[result["run_id"]] = result["error"]
-                            log.error("pretraining %s failed: %s", result["run_id"], result["error"])
-                        bar.update()
+            _run_phase(executor, run_task, pretraining, "pretraining", "run_id", failed, progress)
             unready = {str(self.out / "pretrain" / f"seed{r.seed}") for r in self.pretrain_runs
                        if not read_json(self.run_dir(r) / RUN_MARKER)}
             pending = self.run_tasks()
@@ -417,6 +404,21 @@ class Study:
                 "status": "done" if marker else "todo", "seconds": marker.get("seconds") if marker else None,
                 "shared_validation_scenes": self._shared.get(run.seed),
                 "data_fingerprint": marker.get("data_fingerprint") if marker else None}
+
+
+def _run_phase(executor: LocalExecutor | RayExecutor, fn: Callable[[dict[str, Any]], dict[str, Any]],
+               tasks: Sequence[dict[str, Any]], what: str, key: str, failed: dict[str, str], progress: bool) -> None:
+    """Run the tasks of one phase under a progress bar; failures go into ``failed`` by ``key``."""
+    from tqdm.auto import tqdm
+
+    if not tasks:
+        return
+    with tqdm(total=len(tasks), desc=what, unit="task", disable=not progress) as bar:
+        for result in executor.map(fn, tasks):
+            if result["status"] != "done":
+                failed[result[key]] = result["error"]
+                log.error("%s %s failed: %s", what, result[key], result["error"])
+            bar.update()
 
 
 def _seeds_distinct(pairs: Iterable[Mapping[str, Any]]) -> bool:
