@@ -28,9 +28,16 @@ print((resource.getrusage(resource.RUSAGE_SELF).ru_minflt - start) / len(sizes))
 """
 
 
-def _faults_per_tensor(env: dict[str, str], mode: str = "env") -> float:
-    out = subprocess.run([sys.executable, "-c", _FAULTS_PROBE, mode], env=env, capture_output=True, text=True, check=True)
-    return float(out.stdout.strip())
+def _faults_per_tensor(env: dict[str, str], mode: str = "env", tries: int = 1) -> float:
+    """The fewest faults a tensor over ``tries`` probes: the kernel's own work (huge-page
+    compaction, other processes' memory) sometimes faults a probe's pages in again; whether
+    the allocator can reuse freed memory is what the least-disturbed probe shows."""
+    runs = []
+    for _ in range(tries):
+        out = subprocess.run([sys.executable, "-c", _FAULTS_PROBE, mode], env=env, capture_output=True, text=True,
+                             check=True)
+        runs.append(float(out.stdout.strip()))
+    return min(runs)
 
 
 @pytest.mark.skipif(platform.libc_ver()[0] != "glibc", reason="the settings are glibc's allocator's")
@@ -41,8 +48,8 @@ def test_the_allocator_settings_reuse_freed_tensors_in_this_process_and_in_child
     if without < 2:
         pytest.skip(f"this allocator reuses freed tensors without the settings ({without:.1f} page faults a tensor)")
     # a tensor then costs a few page faults at most, against a whole tensor's worth without
-    assert _faults_per_tensor(cpu_memory_env(plain)) < without / 10  # a child started with the settings
-    assert _faults_per_tensor(plain, "apply") < without / 10  # set in a running process (glibc read none at start)
+    assert _faults_per_tensor(cpu_memory_env(plain), tries=3) < without / 10  # a child started with the settings
+    assert _faults_per_tensor(plain, "apply", tries=3) < without / 10  # set in a running process (glibc read none at start)
 
 
 def test_cpu_memory_env_keeps_the_users_allocator_values():
