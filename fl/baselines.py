@@ -36,6 +36,9 @@ from .warm_start import load_init
 POOLED_ID = "centralised"
 #: the non-learned baselines, each a run of its own
 REFERENCE_BASELINES = ("constant_velocity", "lane_following", "nearest_neighbour")
+#: the baselines whose runs are round 0 alone, a fixed predictor: the non-learned ones and
+#: the pretrained start model
+FIXED_BASELINES = (*REFERENCE_BASELINES, "pretrained")
 
 
 def run_local_only(
@@ -93,13 +96,8 @@ def run_reference_baseline(
     if not validation:
         raise ValueError(f"baseline = \"{name}\" needs a validation set to score; the data gave none")
     model, params = reference_model(name, training)
-
-    def score(predictor: nn.Module) -> dict[str, float]:  # it has no uncertainty to score
-        scored = evaluate(predictor, None, list(validation), config.eval_batch_size, config.device)
-        return {k: scored[k] for k in REFERENCE_METRICS}
-
-    metrics = score(model)
-    cv = metrics if name == "constant_velocity" else score(ConstantVelocity())  # the line every run carries
+    metrics = _displacement(model, config, validation)
+    cv = metrics if name == "constant_velocity" else _displacement(ConstantVelocity(), config, validation)
     if on_start is not None:
         on_start()
     return _write_round_zero(run_dir, config, name, model, params, metrics, cv, validation)
@@ -123,11 +121,17 @@ def run_pretrained(
     weights, record = load_init(config.init, cpu_state(model))
     metrics = evaluate(model, weights, list(validation), config.eval_batch_size, config.device,
                        precision=config.precision, suite=config.eval_metrics)
-    cv = evaluate(ConstantVelocity(), None, list(validation), config.eval_batch_size, config.device)
+    cv = _displacement(ConstantVelocity(), config, validation)
     if on_start is not None:
         on_start()
-    return _write_round_zero(run_dir, config, "pretrained", model, {}, metrics,
-                             {k: cv[k] for k in REFERENCE_METRICS}, validation, init=record)
+    return _write_round_zero(run_dir, config, "pretrained", model, {}, metrics, cv, validation, init=record)
+
+
+def _displacement(predictor: nn.Module, config: FederatedConfig, validation: Sequence[Any]) -> dict[str, float]:
+    """A fixed predictor's displacement metrics on ``validation`` (it has no uncertainty to
+    score): a non-learned baseline's own, or the constant-velocity line every run carries."""
+    scored = evaluate(predictor, None, list(validation), config.eval_batch_size, config.device)
+    return {k: scored[k] for k in REFERENCE_METRICS}
 
 
 def _write_round_zero(

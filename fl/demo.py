@@ -51,8 +51,6 @@ DEMO_RUNS = (
     ("ALFLTP-NLL", {"strategy": "alfltp", "strategy_params": {"metric": "nll"}}, ""),
     ("Client 0 w/o FL", {"strategy": "fltp"}, "local_only"),
 )
-#: the baselines that train nothing: scored here, in this process
-UNTRAINED = ("constant_velocity", "lane_following", "nearest_neighbour", "pretrained")
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -115,6 +113,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
     from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import OWN_TRAFFIC_ARGS, FleetConfig
 
+    from .baselines import FIXED_BASELINES
     from .experiment import config_from_dict, run_experiment
     from .report import write_report
     from .run_dir import is_run_dir
@@ -132,7 +131,8 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
                               schedule_strength=0.0, sumo_args=OWN_TRAFFIC_ARGS)
     init = "" if from_scratch else str(_pretrain(out, pretraining, pretrain_duration, pretrain_rounds, seed, device,
                                                  progress, validation))
-    run_dirs, tasks = [], []
+    run_dirs: dict[str, Path] = {}  # label -> its run directory
+    tasks = []
     for label, fl_table, baseline in DEMO_RUNS:
         if from_scratch and baseline == "pretrained":
             continue
@@ -145,8 +145,8 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
                    "progress": progress and workers == 1},  # one bar per run only when they run in turn
         }
         done = is_run_dir(run_dir)
-        run_dirs.append(run_dir)
-        if baseline in UNTRAINED:
+        run_dirs[label] = run_dir
+        if baseline in FIXED_BASELINES:
             if not done:  # nothing trained: one evaluation, here
                 run_experiment(config_from_dict(doc, where="demo"), run_dir, clients=clients, validation=validation)
             continue
@@ -156,10 +156,9 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
         for result in executor.map(_train, tasks):
             bar.update()
             bar.set_postfix_str(result["name"])
-    fltp_run = run_dirs[[label for label, _, b in DEMO_RUNS if not (from_scratch and b == "pretrained")].index("FLTP")]
-    extra = _scene_section(out, fltp_run, recording, validation, device)
+    extra = _scene_section(out, run_dirs["FLTP"], recording, validation, device)
     regime = "from scratch" if from_scratch else "from a model pretrained on a separate fleet"
-    return write_report(run_dirs, out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds, "
+    return write_report(list(run_dirs.values()), out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds, "
                         f"{regime}", extra_sections=extra)
 
 

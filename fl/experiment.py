@@ -40,7 +40,14 @@ from typing import Any, Mapping, Sequence
 from fltp.model import Scene, atomic_write_text, synthetic_scenes
 from fltp.model.hivt import HiVT, HiVTConfig
 
-from .baselines import run_centralised, run_local_only, run_pretrained, run_reference_baseline
+from .baselines import (
+    FIXED_BASELINES,
+    REFERENCE_BASELINES,
+    run_centralised,
+    run_local_only,
+    run_pretrained,
+    run_reference_baseline,
+)
 from .clients import ClientData, ClientPool, InMemoryClient, LazyClient
 from .config import FederatedConfig
 from .report import EXPERIMENT_FILE, write_report
@@ -56,7 +63,7 @@ log = logging.getLogger(__name__)
 
 TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim")
 RUNTIMES = ("inprocess", "flower-simulation")
-BASELINES = ("", "local_only", "centralised", "constant_velocity", "lane_following", "nearest_neighbour", "pretrained")
+BASELINES = ("", "local_only", "centralised", *FIXED_BASELINES)
 SOURCES = ("synthetic", "sumo", "argoverse", "av2", "sumo-online", "sumo-replay")
 #: the sources read from a scene cache and a partition manifest (fltp argoverse|av2 prepare|partition)
 CACHED_SOURCES = ("argoverse", "av2")
@@ -404,13 +411,11 @@ def _run_checked(
         result = run_local_only(fl, chosen, val, out, factory, resume, on_start=start, **kwargs)
     elif config.baseline == "centralised":
         result = run_centralised(fl, pool, val, out, factory, resume, on_start=start, **kwargs)
-    elif config.baseline in ("constant_velocity", "lane_following"):
-        result = run_reference_baseline(config.baseline, fl, val, out, on_start=start)
+    elif config.baseline in REFERENCE_BASELINES:
+        training = (s for c in pool for s in c.scenes())  # nearest neighbour's: read client by client while fitting
+        result = run_reference_baseline(config.baseline, fl, val, out, on_start=start, training=training)
     elif config.baseline == "pretrained":
         result = run_pretrained(fl, val, out, factory, on_start=start)
-    elif config.baseline == "nearest_neighbour":
-        training = (s for c in pool for s in c.scenes())  # read client by client while fitting
-        result = run_reference_baseline(config.baseline, fl, val, out, on_start=start, training=training)
     elif config.runtime == "flower-simulation":
         start()
         result = _flower_simulation(config, clients, val, out, resume)

@@ -13,9 +13,11 @@ from __future__ import annotations
 import csv
 import io
 import logging
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import fields
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 from fltp.model import Scene, atomic_write_text
 
@@ -73,11 +75,7 @@ class FleetPool:
                                "available": bool(ds.available), "validation": self._held(ego),
                                "sim_time": round(float(self.fleet.time), 1)})
         if self.log_path is not None:
-            buf = io.StringIO()
-            writer = csv.DictWriter(buf, fieldnames=list(self._rows[0]), lineterminator="\n")
-            writer.writeheader()
-            writer.writerows(self._rows)
-            atomic_write_text(self.log_path, buf.getvalue())
+            write_clients_log(self.log_path, self._rows)
 
     def available(self, round_num: int) -> Sequence[ClientData]:
         while self._round < round_num:
@@ -89,6 +87,30 @@ class FleetPool:
             for ego, ds in self.fleet.clients(available_only=True).items()
             if not self._held(ego) and ds.num_scenes >= self.min_scenes
         ]
+
+
+def write_clients_log(path: Path, rows: Sequence[Mapping[str, Any]]) -> None:
+    """``clients.csv``: every client's size, availability and side, round by round (rewritten
+    whole, atomically, after each round)."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(rows[0]), lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    atomic_write_text(path, buf.getvalue())
+
+
+@contextmanager
+def online_run_dir(out: Path, config: ExperimentConfig, resume: bool) -> Iterator[None]:
+    """The run directory of a run on the online clock (a live fleet or a replayed one):
+    locked, the resume config checked, and ``config.toml`` written as its marker before the
+    fleet writes into it."""
+    with open_run_dir(out, resume):
+        if resume:
+            check_resume_config(out, config)
+            clean_stale_files(out)
+        else:
+            write_config(out / "config.toml", config)
+        yield
 
 
 def fleet_config(table: dict[str, Any]):
@@ -136,16 +158,10 @@ def run_online(config: ExperimentConfig, out: str | Path, resume: bool = False, 
     fleet_cfg = fleet_config(table)
     load_scenario(fleet_cfg.scenario)  # an unknown or broken scenario is refused before anything is written
     out = Path(out)
-    with open_run_dir(out, resume):
-        if resume:
-            check_resume_config(out, config)
-            clean_stale_files(out)
-        else:
-            write_config(out / "config.toml", config)  # the run directory's marker, before SUMO writes
-        with Fleet(fleet_cfg, out=out / "fleet") as fleet:
-            pool = FleetPool(fleet, warmup, advance, config.data.validation_fraction, config.data.seed,
-                             int(table.get("min_scenes", 1)), log_path=out / "clients.csv",
-                             min_validation_egos=config.data.min_validation_egos)
-            if not pool.validation:
-                log.warning("no held-out ego recorded a scene during the warm-up; evaluation is off")
-            return run_experiment(config, out, resume=resume, clients=pool, validation=pool.validation, **kwargs)
+    with online_run_dir(out, config, resume), Fleet(fleet_cfg, out=out / "fleet") as fleet:
+        pool = FleetPool(fleet, warmup, advance, config.data.validation_fraction, config.data.seed,
+                         int(table.get("min_scenes", 1)), log_path=out / "clients.csv",
+                         min_validation_egos=config.data.min_validation_egos)
+        if not pool.validation:
+            log.warning("no held-out ego recorded a scene during the warm-up; evaluation is off")
+        return run_experiment(config, out, resume=resume, clients=pool, validation=pool.validation, **kwargs)

@@ -24,8 +24,6 @@ client per round as the live pool does.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import logging
 from collections.abc import Callable, Sequence
@@ -37,21 +35,12 @@ from typing import Any
 import numpy as np
 from fltp.cosim.dataset import FLEET_MANIFEST, LocalDataset, open_recording
 from fltp.cosim.schema import STEP_LENGTH, CosimError, FleetConfig
-from fltp.model import Scene, atomic_write_text, load_scenes
+from fltp.model import Scene, load_scenes
 from fltp.model.scene import TOTAL_STEPS
 
 from .clients import ClientData, LazyClient
-from .experiment import (
-    ExperimentConfig,
-    _check_keys,
-    _held_out,
-    check_resume_config,
-    held_out_egos,
-    run_experiment,
-    write_config,
-)
-from .online import DEFAULT_ADVANCE, DEFAULT_WARMUP, ONLINE_KEYS
-from .run_dir import clean_stale_files, open_run_dir
+from .experiment import ExperimentConfig, _check_keys, _held_out, held_out_egos, run_experiment
+from .online import DEFAULT_ADVANCE, DEFAULT_WARMUP, ONLINE_KEYS, online_run_dir, write_clients_log
 from .server import RunResult
 
 log = logging.getLogger(__name__)
@@ -212,11 +201,7 @@ class ReplayPool:
                                    "available": e.left is None or e.left > step, "validation": self._held(e.id),
                                    "sim_time": round(float(self.begin + step * STEP_LENGTH), 1)})
         if self.log_path is not None and self._rows:
-            buf = io.StringIO()
-            writer = csv.DictWriter(buf, fieldnames=list(self._rows[0]), lineterminator="\n")
-            writer.writeheader()
-            writer.writerows(self._rows)
-            atomic_write_text(self.log_path, buf.getvalue())
+            write_clients_log(self.log_path, self._rows)
 
     @classmethod
     def from_config(cls, config: ExperimentConfig, log_path: Path | None = None) -> ReplayPool:
@@ -247,12 +232,7 @@ def run_replay(config: ExperimentConfig, out: str | Path, resume: bool = False, 
     out = Path(out)
     pool = ReplayPool.from_config(config, log_path=out / "clients.csv")
     pool.clock(config.fl.rounds)
-    with open_run_dir(out, resume):
-        if resume:
-            check_resume_config(out, config)
-            clean_stale_files(out)
-        else:
-            write_config(out / "config.toml", config)  # the run directory's marker, before clients.csv
+    with online_run_dir(out, config, resume):  # config.toml before clients.csv
         if not pool.validation:
             log.warning("no held-out ego recorded a scene during the warm-up; evaluation is off")
         return run_experiment(config, out, resume=resume, clients=pool, validation=pool.validation, **kwargs)

@@ -70,7 +70,7 @@ def load_init(source: str, reference: Mapping[str, Tensor]) -> tuple[OrderedDict
 def check_init_unchanged(run_dir: Path, manifest: Mapping[str, Any], record: Mapping[str, Any] | None) -> None:
     """Refuse to resume a run whose init weights are not the ones it started from."""
     before = manifest.get("init")
-    if (before or None) == (record or None) or (before and record and before["fingerprint"] == record["fingerprint"]):
+    if (before or {}).get("fingerprint") == (record or {}).get("fingerprint"):  # the same weights, wherever they are
         return
     was = f"{before['source']} ({before['fingerprint']})" if before else "a fresh initialisation"
     now = f"{record['source']} ({record['fingerprint']})" if record else "a fresh initialisation"

@@ -5,7 +5,8 @@ import json
 
 import pandas as pd
 
-from fltp.fl.demo import DEMO_RUNS, UNTRAINED, run_demo
+from fltp.fl.baselines import FIXED_BASELINES
+from fltp.fl.demo import DEMO_RUNS, run_demo
 
 SMALL = {"egos": 6, "duration": 70.0, "rounds": 2, "progress": False, "pretrain_duration": 60.0, "pretrain_rounds": 1}
 
@@ -17,7 +18,7 @@ def test_demo_finishes_with_every_strategy_in_the_report(tmp_path):
     labels = [label for label, _, _ in DEMO_RUNS]
     assert sorted(summary["model"]) == sorted(labels)
     rounds = summary.set_index("model")["round"]
-    fixed = [label for label, _, baseline in DEMO_RUNS if baseline in UNTRAINED]
+    fixed = [label for label, _, baseline in DEMO_RUNS if baseline in FIXED_BASELINES]
     assert rounds.drop(fixed).eq(2).all() and rounds[fixed].eq(0).all() and summary["min_fde"].notna().all()
     assert "### Against constant velocity" in text and "pretrained on a separate fleet" in text
     for label in labels:

@@ -21,8 +21,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from ..baselines import FIXED_BASELINES, REFERENCE_BASELINES
 from ..config import FederatedConfig
 from ..local_update import AV2_K1_METRICS
+from ..online import DEFAULT_ADVANCE, DEFAULT_WARMUP
 from ..run_dir import read_rounds
 from . import stats
 from .runner import Study
@@ -35,13 +37,11 @@ AV2_ROUND_METRICS = tuple(f"val_{m}" for m in AV2_K1_METRICS)
 #: lower is better for every metric the study compares
 DISPLACEMENT = ("val_min_ade", "val_min_fde", "val_mr")
 #: baselines that learn nothing from the fleet: the floor a trained model has to beat
-NON_LEARNED = ("constant_velocity", "lane_following", "nearest_neighbour")
+NON_LEARNED = REFERENCE_BASELINES
 #: the baseline that scores the start model without adaptation: a trained-model reference
 START_MODEL = "pretrained"
 #: baselines whose runs are round 0 only and count at every round
-FIXED = (*NON_LEARNED, START_MODEL)
-#: [cosim] warmup and advance of an online run when unset (as in fl/online.py)
-ONLINE_WARMUP, ONLINE_ADVANCE = 120.0, 30.0
+FIXED = FIXED_BASELINES
 #: the data sources whose rounds run on the online clock: a live fleet, or a recording replayed on it
 ONLINE_SOURCES = ("sumo-online", "sumo-replay")
 #: a run has recovered from a drift event once its minFDE is within this share of the pre-event value
@@ -184,8 +184,8 @@ def event_rounds(run_doc: Mapping[str, Any]) -> list[int]:
     if run_doc.get("data", {}).get("source") not in ONLINE_SOURCES or not cosim.get("schedule", True) \
             or float(cosim.get("schedule_strength", 1.0)) <= 0 or "scenario" not in cosim:
         return []
-    warmup = float(cosim.get("warmup", ONLINE_WARMUP))
-    advance = float(cosim.get("advance", ONLINE_ADVANCE))
+    warmup = float(cosim.get("warmup", DEFAULT_WARMUP))
+    advance = float(cosim.get("advance", DEFAULT_ADVANCE))
     last = int(run_doc.get("fl", {}).get("rounds", FederatedConfig.rounds))
     rounds = {math.floor((t - warmup) / advance) + 1 for t in drift_times(str(cosim["scenario"])) if t >= warmup}
     return sorted(r for r in rounds if r < last)

@@ -21,6 +21,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ..baselines import FIXED_BASELINES
+from ..config import FederatedConfig
+from ..online import DEFAULT_ADVANCE, DEFAULT_WARMUP
 from .spec import RunSpec, StudySpec, experiment_config
 
 #: simulated seconds of the SUMO probe, and from when its scene rate is read
@@ -109,6 +112,16 @@ def _probe_sumo(run: RunSpec) -> tuple[tuple[float, float, float], list]:
     return (wall / PROBE_SECONDS / egos, per_second, turnover), scenes
 
 
+def _simulated_seconds(doc: Mapping[str, Any]) -> float:
+    """The seconds a run's fleet simulates: a live fleet's warm-up and every round's advance,
+    else its recording's duration."""
+    cosim = doc.get("cosim", {})
+    if doc.get("data", {}).get("source") == "sumo-online":
+        rounds = int(doc.get("fl", {}).get("rounds", FederatedConfig.rounds))
+        return float(cosim.get("warmup", DEFAULT_WARMUP)) + float(cosim.get("advance", DEFAULT_ADVANCE)) * rounds
+    return float(cosim.get("duration", 300.0))
+
+
 def _data_sizes(run: RunSpec, rates: Probe) -> tuple[float, float, float]:
     """(training scenes, validation scenes, training clients) the run's data will hold."""
     doc = run.doc
@@ -119,11 +132,7 @@ def _data_sizes(run: RunSpec, rates: Probe) -> tuple[float, float, float]:
         return clients * per, float(data.get("validation_scenes", 32)), clients
     cosim = doc.get("cosim", {})
     egos = _fleet_egos(cosim)
-    if data.get("source") == "sumo-online":
-        fl = doc.get("fl", {})
-        duration = float(cosim.get("warmup", 120.0)) + float(cosim.get("advance", 30.0)) * int(fl.get("rounds", 250))
-    else:
-        duration = float(cosim.get("duration", 300.0))
+    duration = _simulated_seconds(doc)
     scenes = rates.scenes_per_ego_second / float(cosim.get("stride", 1.0)) * egos * max(0.0, duration - WINDOW_SECONDS)
     fraction = float(data.get("validation_fraction", 0.2))
     clients = max(1.0, egos * (1 + rates.turnover_per_second * duration) * (1 - fraction))
@@ -138,7 +147,7 @@ def run_seconds(run: RunSpec, rates: Probe) -> float:
     evals = (fl.rounds // fl.eval_every + 2) if fl.eval_every else 0
     forward = evals * val * rates.eval_seconds_per_scene
     baseline = config.baseline
-    if baseline in ("constant_velocity", "lane_following", "nearest_neighbour", "pretrained"):
+    if baseline in FIXED_BASELINES:
         return val * rates.eval_seconds_per_scene
     if baseline == "centralised":
         passes = fl.rounds * fl.epochs * train
@@ -157,15 +166,11 @@ def estimate(spec: StudySpec, workers: int, rates: Probe) -> dict[str, Any]:
     runs = spec.runs("recordings")
     pretraining = spec.pretrain_runs("recordings")
     recordings: dict[str, float] = {}
-    for run in [*pretraining, *runs]:
-        if run.recording and run.recording not in recordings:
-            cosim = run.doc["cosim"]
-            recordings[run.recording] = float(cosim.get("duration", 300.0)) * _fleet_egos(cosim) * rates.sim_wall_per_second
     online = [r for r in runs if r.doc.get("data", {}).get("source") == "sumo-online"]
-    for run in online:  # a live fleet simulates inside its run
-        cosim = run.doc["cosim"]
-        span = float(cosim.get("warmup", 120.0)) + float(cosim.get("advance", 30.0)) * int(run.doc["fl"].get("rounds", 250))
-        recordings[run.run_id] = span * _fleet_egos(cosim) * rates.sim_wall_per_second
+    for run in [*pretraining, *runs]:  # a recording once per fleet; a live fleet simulates inside its run
+        key = run.run_id if run in online else run.recording
+        if key and key not in recordings:
+            recordings[key] = _simulated_seconds(run.doc) * _fleet_egos(run.doc["cosim"]) * rates.sim_wall_per_second
     phases = {
         "recordings": sum(recordings.values()),
         "pretraining": sum(run_seconds(r, rates) for r in pretraining),

@@ -188,20 +188,18 @@ def _save(fig: plt.Figure, path: Path, layout: bool = True) -> Path:
     return path
 
 
-def _fixed(frame: pd.DataFrame) -> set[str]:
-    """The labels of fixed predictors (non-learned baselines, the start model) in a frame
-    with ``label`` and ``baseline`` columns."""
-    return set(frame.loc[frame["baseline"].isin(analysis.FIXED), "label"]) if "baseline" in frame else set()
+def _fixed_labels(study: Study) -> set[str]:
+    """The labels of the study's fixed predictors: the non-learned baselines and the start model."""
+    return {e.label for e in study.spec.strategies if e.baseline in analysis.FIXED}
 
 
-def plot_curves(tidy: pd.DataFrame, cell: str, path: Path) -> Path | None:
+def plot_curves(tidy: pd.DataFrame, cell: str, path: Path, fixed: Collection[str] = ()) -> Path | None:
     """The cell's round-wise curves of the trained labels: mean over seeds with a light 95%
-    t-interval band; fixed predictors (round 0 only) as dashed reference lines; one legend
-    entry per label, below the panels."""
+    t-interval band; ``fixed`` labels (fixed predictors, round 0 only) as dashed reference
+    lines; one legend entry per label, below the panels."""
     sub = tidy[tidy["cell"] == cell]
     if sub.empty:
         return None
-    fixed = _fixed(sub)
     labels = list(dict.fromkeys(sub["label"]))
     colors = {label: f"C{i % 10}" for i, label in enumerate(labels)}
     fig, axes = plt.subplots(1, len(PANELS), figsize=(4.2 * len(PANELS), 3.6))
@@ -335,7 +333,7 @@ def result_table(summary: pd.DataFrame, study: Study, round_num: int, final_roun
     lines = []
     at = summary[summary["round"] == round_num].set_index(["cell", "label", "metric"])
     fixed = summary[summary["round"] == 0].set_index(["cell", "label", "metric"])
-    untrained = {e.label for e in study.spec.strategies if e.baseline in analysis.FIXED}
+    untrained = _fixed_labels(study)
     start = any(e.baseline == analysis.START_MODEL for e in study.spec.strategies)
     columns = ["ratio_best_baseline", "vs_pretrained"]
     means = (against.groupby(["cell", "label"])[columns].mean() if against is not None and len(against)
@@ -475,7 +473,7 @@ def write_study_report(study: Study) -> Path:
     for name, df in (("runs.csv", tidy), ("quantities.csv", per_run), ("summary.csv", summary), ("paired.csv", paired),
                      ("participation.csv", part), ("claims.csv", claim_table)):
         _csv(df, out / name)
-    fixed = {e.label for e in study.spec.strategies if e.baseline in analysis.FIXED}
+    fixed = _fixed_labels(study)
 
     manifest = read_json(out / MANIFEST_FILE) or study.write_manifest(0.0, {})
     done = sum(1 for r in manifest["runs"] if r["status"] == "done")
@@ -493,7 +491,7 @@ def write_study_report(study: Study) -> Path:
     lines += ["## Results\n", _baseline_note(study),
               *(result_table(summary, study, r, final_round, against[r]) for r in shown)]
     for cell in cells:
-        path = plot_curves(tidy, cell, plots / f"curves_{slug(cell)}.png")
+        path = plot_curves(tidy, cell, plots / f"curves_{slug(cell)}.png", fixed)
         if path:
             lines.append(f"![{cell}](plots/{path.name})\n")
     headline = f"final:{study.spec.metric}"

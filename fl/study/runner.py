@@ -197,7 +197,7 @@ class Study:
         self._markers: dict[str, dict[str, Any] | None] = {}
 
     def run_dir(self, run: RunSpec) -> Path:
-        if run.entry.label == "Pretraining" and run in self.pretrain_runs:
+        if run in self.pretrain_runs:
             return self.out / "pretrain" / f"seed{run.seed}"
         return self.out / "runs" / run.run_id
 
@@ -323,8 +323,7 @@ class Study:
             self.check_pretraining_disjoint()
             pretraining = [t for t in self.run_tasks(self.pretrain_runs) if t["doc"].get("data", {}).get("dir") not in failed]
             _run_phase(executor, run_task, pretraining, "pretraining", "run_id", failed, progress)
-            unready = {str(self.out / "pretrain" / f"seed{r.seed}") for r in self.pretrain_runs
-                       if not read_json(self.run_dir(r) / RUN_MARKER)}
+            unready = {str(self.run_dir(r)) for r in self.pretrain_runs if not read_json(self.run_dir(r) / RUN_MARKER)}
             pending = self.run_tasks()
             tasks = [t for t in pending if t["doc"].get("data", {}).get("dir") not in failed  # its recording failed
                      and t["doc"].get("fl", {}).get("init") not in unready]  # or its pretraining did

@@ -509,11 +509,9 @@ def _pretrain(table: Any) -> PretrainSpec | None:
 def _check_runs(spec: StudySpec) -> None:
     """Build each distinct experiment once; an error names the cell and the label."""
     seed = spec.seeds[0]
-    for run in spec.pretrain_runs("recordings"):
-        doc = {**run.doc, "data": {**run.doc["data"], "dir": run.doc["data"].get("dir") or "recording"}} \
-            if run.doc["data"].get("source") == "sumo" else run.doc
+    for run in spec.pretrain_runs("recordings"):  # a SUMO pretraining run has its dir: a recording's or [study.pretrain]'s
         try:
-            experiment_config(doc)
+            experiment_config(run.doc)
         except (ValueError, TypeError) as exc:
             raise StudySpecError(f"[study.pretrain]: {exc}") from exc
     for cell in spec.cells():
