@@ -66,9 +66,15 @@ def constant_velocity_prediction(
     stop = torch.where(braking, speed[None, :] / (-acc[:, None]).clamp(min=1e-6), torch.tensor(float("inf")))  # [F, N]
     tt = torch.minimum(t[None, None, :], stop[..., None])  # [F, N, Tf]
     dist = speed[None, :, None] * tt + 0.5 * acc[:, None, None] * tt**2
-    loc = dist.clamp(min=0.0).unsqueeze(-1) * direction[None, :, None, :]  # [F, N, Tf, 2]
+    return fixed_prediction(dist.clamp(min=0.0).unsqueeze(-1) * direction[None, :, None, :])  # [F, N, Tf, 2]
+
+
+def fixed_prediction(loc: Tensor) -> Prediction:
+    """The modes ``loc`` [F, N, Tf, 2] of a predictor without uncertainty as a Prediction:
+    Laplace scales growing with the horizon at a fixed rate, every mode equally likely."""
+    t = torch.arange(1, loc.shape[2] + 1, dtype=loc.dtype, device=loc.device) * STEP_SECONDS  # [Tf]
     scale = (SCALE_BASE + SCALE_GROWTH * t).view(1, 1, -1, 1).expand_as(loc).contiguous()
-    pi = torch.zeros(batch.num_agents, len(accelerations), dtype=local.dtype, device=local.device)
+    pi = torch.zeros(loc.shape[1], loc.shape[0], dtype=loc.dtype, device=loc.device)
     return Prediction(loc=loc, scale=scale, pi=pi)
 
 

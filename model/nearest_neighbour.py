@@ -26,9 +26,9 @@ from typing import Final
 import torch
 from torch import Tensor, nn
 
-from .constant_velocity import SCALE_BASE, SCALE_GROWTH
+from .constant_velocity import fixed_prediction
 from .outputs import Prediction
-from .scene import STEP_SECONDS, Scene, SceneBatch, collate
+from .scene import Scene, SceneBatch, collate
 
 #: modes per agent, as HiVT's
 NEIGHBOURS: Final = 6
@@ -155,8 +155,4 @@ class NearestNeighbour(nn.Module):
         history, observed = agent_frame_history(batch, rows)
         with torch.autocast(batch.device.type, enabled=False):  # distances of metres squared need fp32
             nearest = self.nearest(history.float(), observed)
-        loc = self.future[nearest].permute(1, 0, 2, 3)  # [K, N, Tf, 2]
-        t = torch.arange(1, batch.future_steps + 1, dtype=loc.dtype, device=loc.device) * STEP_SECONDS
-        scale = (SCALE_BASE + SCALE_GROWTH * t).view(1, 1, -1, 1).expand_as(loc).contiguous()
-        pi = torch.zeros(batch.num_agents, self.k, dtype=loc.dtype, device=loc.device)
-        return Prediction(loc=loc, scale=scale, pi=pi)
+        return fixed_prediction(self.future[nearest].permute(1, 0, 2, 3))  # [K, N, Tf, 2]
