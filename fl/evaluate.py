@@ -8,6 +8,7 @@ from typing import Sequence
 
 from fltp.model import Scene, collate, load_scenes, synthetic_scenes
 from fltp.model.hivt import HiVT
+from fltp.model import slug
 
 from .aggregation import check_update
 from .local_update import evaluate
@@ -77,5 +78,5 @@ def evaluate_target(
         with torch.no_grad():
             pred = model.to(device).eval()(batch)
         for i in range(batch.num_scenes):
-            plot_scene(batch, i, pred, out / f"scene_{i}_{batch.scene_ids[i]}.png")
+            plot_scene(batch, i, pred, out / f"scene_{i}_{slug(batch.scene_ids[i])}.png")
     return metrics

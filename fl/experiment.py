@@ -37,7 +37,7 @@ from functools import partial
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-from fltp.model import Scene, atomic_write_text, synthetic_scenes
+from fltp.model import Scene, atomic_write_text, require_extra, synthetic_scenes
 from fltp.model.hivt import HiVT, HiVTConfig
 
 from .baselines import (
@@ -387,6 +387,7 @@ def _run_checked(
 
     if resume:
         check_resume_config(out, config)
+    check_extras(config)
     if clients is None:
         clients, built_validation = build_data(config.data)
         validation = built_validation if validation is None else validation
@@ -425,6 +426,17 @@ def _run_checked(
     return result
 
 
+def check_extras(config: ExperimentConfig) -> None:
+    """Refuse, before anything is written, a config whose optional parts are not installed."""
+    if config.runtime == "flower-simulation":
+        require_extra("flwr", "flower", 'runtime = "flower-simulation"')
+        require_extra("ray", "flower", 'runtime = "flower-simulation"')
+    if config.fl.secagg.enabled:
+        require_extra("flwr", "flower", "[fl.secagg] enabled")
+    if config.fl.privacy.enabled:
+        require_extra("dp_accounting", "privacy", "[fl.privacy] (its privacy accountant)")
+
+
 class _DataClients:
     """Client ``partition_id`` of a data config, built where it is called (a Ray actor) and
     picklable without the clients themselves."""
@@ -444,11 +456,9 @@ class _DataClients:
 
 def _flower_simulation(config: ExperimentConfig, clients: Any, validation: list[Scene], out: Path, resume: bool) -> RunResult:
     """The same run on Flower's simulation engine, one simulated SuperNode per client."""
-    try:
-        from .flower_app.models import model_spec
-        from .flower_app.simulation import simulate
-    except ImportError as exc:
-        raise RuntimeError("runtime = \"flower-simulation\" needs Flower: pip install 'fltp[flower]'") from exc
+    from .flower_app.models import model_spec
+    from .flower_app.simulation import simulate
+
     if hasattr(clients, "available"):
         raise ValueError("runtime = \"flower-simulation\" runs on a fixed set of clients; use the inprocess runtime for live fleets")
     spec = model_spec("hivt", **asdict(config.hivt_config()))

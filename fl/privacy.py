@@ -42,6 +42,8 @@ from typing import TYPE_CHECKING, Any
 import torch
 from torch import Tensor
 
+from fltp.model import require_extra
+
 from .aggregation import StateDict
 from .rng import derive_seed
 
@@ -297,10 +299,9 @@ class Accountant:
 
 
 def _rdp_accountant() -> Any:
-    try:
-        from dp_accounting.rdp import RdpAccountant
-    except ModuleNotFoundError as exc:
-        raise ModuleNotFoundError("DP accounting needs dp-accounting: pip install 'fltp[privacy]'") from exc
+    require_extra("dp_accounting", "privacy", "[fl.privacy] (its privacy accountant)")
+    from dp_accounting.rdp import RdpAccountant
+
     return RdpAccountant(orders=list(RDP_ORDERS))
 
 

@@ -9,3 +9,22 @@ from __future__ import annotations
 
 class FltpError(Exception):
     """An expected failure: bad input, a refused operation or an unusable file."""
+
+
+class MissingExtraError(FltpError):
+    """An optional part of fltp is not installed; the message names the setting that needs it
+    and the install command."""
+
+
+def require_extra(module: str, extra: str, needed_by: str) -> None:
+    """Import ``module`` or fail in one line: ``needed_by`` (a setting or an option) needs
+    ``pip install 'fltp[extra]'``. Called before anything is written, so a refusal leaves no trace."""
+    import importlib.util
+
+    try:
+        found = importlib.util.find_spec(module) is not None
+    except (ImportError, ValueError):
+        found = False
+    if not found:
+        raise MissingExtraError(f"{needed_by} needs {module.split('.')[0]}, which is not installed: "
+                                f"pip install 'fltp[{extra}]'")

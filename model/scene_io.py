@@ -11,6 +11,7 @@ from __future__ import annotations
 import io
 import json
 import os
+import re
 import tempfile
 import zipfile
 from contextlib import contextmanager
@@ -25,6 +26,12 @@ from .scene import Scene, SceneBatch, SceneError, collate
 SHARD_FORMAT = "fltp-scenes-v1"
 #: temporary files of :func:`atomic_path` are ``.NAME.XXXXXXXX.tmp`` beside the target
 TEMP_SUFFIX = ".tmp"
+
+
+def slug(text: object) -> str:
+    """A file-name-safe form of a label, a level or a scene id (a SUMO scene id holds ``/``)."""
+    out = re.sub(r"[^A-Za-z0-9.=+-]+", "-", str(text)).strip("-")
+    return out or "x"
 
 
 def current_umask() -> int:

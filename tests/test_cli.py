@@ -3,6 +3,7 @@
 import json
 import os
 import re
+import sys
 
 import pandas as pd
 import pytest
@@ -89,6 +90,19 @@ def test_cli_errors_are_short_and_say_what_to_do(capsys, tmp_path):
     assert "--device cuda:7" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("blocked, setting, extra", [
+    ("dp_accounting", ["--set", "fl.privacy.clip=1.0"], "privacy"),
+    ("flwr", ["--set", 'runtime="flower-simulation"'], "flower"),
+    ("flwr", ["--set", 'runtime="flower-simulation"', "--set", "fl.secagg.enabled=true"], "flower"),
+])
+def test_a_missing_extra_is_one_line_and_writes_nothing(blocked, setting, extra, tmp_path, capsys, monkeypatch):
+    monkeypatch.setitem(sys.modules, blocked, None)  # as if not installed: its import fails
+    assert main(["train", "--out", str(tmp_path / "r")] + TINY + setting) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("fltp: error: ") and err.count("\n") == 1 and f"pip install 'fltp[{extra}]'" in err
+    assert not (tmp_path / "r").exists()
+
+
 def test_train_resume_report_evaluate(tmp_path, capsys):
     run = tmp_path / "run"
     config = tmp_path / "exp.toml"
@@ -124,3 +138,9 @@ def test_train_resume_report_evaluate(tmp_path, capsys):
     metrics = json.loads(out_json.read_text())
     assert metrics["scenes"] == 6 and metrics["min_fde"] > 0
     assert list((run / "plots").glob("scene_0_*.png"))
+    # SUMO's scene ids hold a "/" (ego/time): the plot's file name must not become a folder
+    from fltp.model import save_scenes, synthetic_scene
+
+    save_scenes(tmp_path / "sumo-like.npz", [synthetic_scene(5, scene_id="GRD/p0_1@0000230")])
+    assert main(["evaluate", str(run), "--data", str(tmp_path / "sumo-like.npz"), "--plot", "1"]) == 0
+    assert (run / "plots" / "scene_0_GRD-p0-1-0000230.png").stat().st_size > 0

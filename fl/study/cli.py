@@ -100,6 +100,7 @@ def _study(args: argparse.Namespace) -> int:
             raise ValueError(f"{study.out}: no study here to report on (no {SPEC_FILE})")
     else:
         study.check_folder()
+        study.check_extras()
         manifest = study.execute(make_executor(args.executor, args.workers, spec.threads),
                                  progress=not getattr(args, "quiet", False))
         failed = [r for r in manifest["runs"] if r["status"] != "done"]

@@ -30,7 +30,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from fltp.model import atomic_write_text
+from fltp.model import atomic_write_text, require_extra
 
 from ..locks import LOCK_FILE, exclusive_lock
 from ..run_dir import config_changes, cpu_model, is_run_dir, package_versions, read_manifest
@@ -85,10 +85,9 @@ class RayExecutor:
     local Ray started here. The study folder must be on a file system every node sees."""
 
     def __init__(self, threads: int = 1, address: str | None = None) -> None:
-        try:
-            import ray
-        except ImportError as exc:
-            raise RuntimeError("--executor ray needs Ray: pip install 'fltp[flower]' (Flower's simulation engine)") from exc
+        require_extra("ray", "flower", "--executor ray")
+        import ray
+
         self.ray = ray
         self.threads = max(1, int(threads))
         os.environ.setdefault("RAY_ACCEL_ENV_VAR_OVERRIDE_ON_ZERO", "0")  # no GPUs asked for: keep the env as it is
@@ -226,6 +225,13 @@ class Study:
             return
         if any(p.name != LOCK_FILE for p in self.out.iterdir()):  # a lone lock: a study killed at its start
             raise ValueError(f"{self.out}: not empty and not a study folder; choose a new or empty folder for --out")
+
+    def check_extras(self) -> None:
+        """Refuse, before the study writes anything, a run whose optional parts are not installed."""
+        from ..experiment import check_extras
+
+        for run in [*self.pretrain_runs, *self.runs]:
+            check_extras(experiment_config(run.doc))
 
     # --- data ---
 

@@ -36,10 +36,11 @@ from __future__ import annotations
 
 import difflib
 import itertools
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
+
+from fltp.model import slug
 
 from ..experiment import BASELINES, CACHED_SOURCES, TOP_KEYS, ExperimentConfig, config_from_dict
 
@@ -85,12 +86,6 @@ class StudySpecError(ValueError):
 def _nearest(key: str, valid: Sequence[str]) -> str:
     near = difflib.get_close_matches(key, list(valid), n=1)
     return f"; did you mean {near[0]!r}?" if near else ""
-
-
-def slug(text: str) -> str:
-    """A file-name-safe form of a label or a level."""
-    out = re.sub(r"[^A-Za-z0-9.=+-]+", "-", str(text)).strip("-")
-    return out or "x"
 
 
 @dataclass(frozen=True)
