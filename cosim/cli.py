@@ -6,6 +6,8 @@ import argparse
 import logging
 from pathlib import Path
 
+from fltp.model.locks import LOCK_FILE, exclusive_lock
+
 from .schema import TARGET_POLICIES, FleetConfig, TargetConfig
 
 log = logging.getLogger(__name__)
@@ -47,6 +49,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_simulate)
 
 
+def _check_empty(out: Path) -> None:
+    from .schema import CosimError
+
+    if out.exists() and (not out.is_dir() or any(p.name != LOCK_FILE for p in out.iterdir())):
+        raise CosimError(f"{out}: exists and is not an empty folder; a recording needs a new or empty "
+                         "--out (choose another, or delete this one to record it again)")
+
+
 def _simulate(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
@@ -75,13 +85,21 @@ def _simulate(args: argparse.Namespace) -> int:
     )
     quiet = bool(getattr(args, "quiet", False) or args.simulate_quiet)
     out = Path(args.out)
-    if out.exists() and (not out.is_dir() or any(out.iterdir())):
-        raise CosimError(f"{out}: exists and is not an empty folder; a recording needs a new or empty "
-                         "--out (choose another, or delete this one to record it again)")
-    with Fleet(config, out=args.out) as fleet:
-        total = int(round(args.duration / STEP_LENGTH))
-        with tqdm(total=total, unit="step", disable=quiet, desc=f"simulate {fleet.scenario.name}") as bar:
-            fleet.run(args.duration, chunk=args.flush_every, progress=bar.update)
+    _check_empty(out)
+    created = not out.exists()
+    out.mkdir(parents=True, exist_ok=True)
+    try:
+        with exclusive_lock(out, "recording folder"):  # a second simulate into OUT fails at once
+            _check_empty(out)  # another writer may have come and gone in between
+            with Fleet(config, out=args.out) as fleet:
+                total = int(round(args.duration / STEP_LENGTH))
+                with tqdm(total=total, unit="step", disable=quiet, desc=f"simulate {fleet.scenario.name}") as bar:
+                    fleet.run(args.duration, chunk=args.flush_every, progress=bar.update)
+    except BaseException:
+        if created and [p.name for p in out.iterdir()] == [LOCK_FILE]:  # refused before a write: leave no trace
+            (out / LOCK_FILE).unlink()
+            out.rmdir()
+        raise
     s = fleet.summary()
     print(
         f"{fleet.scenario.name}: {s['simulated_s']:g} s simulated (from {s['begin_s']:g} s), "

@@ -35,7 +35,7 @@ import zlib
 from dataclasses import asdict, dataclass, field, fields
 from functools import partial
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 from fltp.model import Scene, atomic_write_text, require_extra, synthetic_scenes
 from fltp.model.hivt import HiVT, HiVTConfig
@@ -418,8 +418,7 @@ def _run_checked(
     elif config.baseline == "pretrained":
         result = run_pretrained(fl, val, out, factory, on_start=start)
     elif config.runtime == "flower-simulation":
-        start()
-        result = _flower_simulation(config, clients, val, out, resume)
+        result = _flower_simulation(config, clients, val, out, resume, on_start=start)
     else:
         result = run_federated(fl, clients, val, out, factory, resume, on_start=start, **kwargs)
     write_report([out], out, title=f"fltp run: {config.name or config.fl.strategy}")
@@ -454,8 +453,10 @@ class _DataClients:
         return {"data": self.data, "_clients": None}
 
 
-def _flower_simulation(config: ExperimentConfig, clients: Any, validation: list[Scene], out: Path, resume: bool) -> RunResult:
-    """The same run on Flower's simulation engine, one simulated SuperNode per client."""
+def _flower_simulation(config: ExperimentConfig, clients: Any, validation: list[Scene], out: Path, resume: bool,
+                       on_start: Callable[[], None]) -> RunResult:
+    """The same run on Flower's simulation engine, one simulated SuperNode per client; the
+    run's files are written by ``on_start`` once the ServerApp's checks have passed."""
     from .flower_app.models import model_spec
     from .flower_app.simulation import simulate
 
@@ -463,4 +464,4 @@ def _flower_simulation(config: ExperimentConfig, clients: Any, validation: list[
         raise ValueError("runtime = \"flower-simulation\" runs on a fixed set of clients; use the inprocess runtime for live fleets")
     spec = model_spec("hivt", **asdict(config.hivt_config()))
     return simulate(num_clients=len(clients), config=config.fl, run_dir=out, model=spec,
-                    validation=validation or None, data=_DataClients(config.data), resume=resume)
+                    validation=validation or None, data=_DataClients(config.data), resume=resume, on_start=on_start)

@@ -302,6 +302,35 @@ def _against_cv(table: pd.DataFrame) -> list[str]:
     return [*lines, ""]
 
 
+#: what :func:`write_report` puts into its folder, and a line of report.md that says it did
+REPORT_ENTRIES = frozenset({"report.md", "summary.csv", "plots"})
+_REPORT_SIGNATURE = "## Validation metrics (target agent)"
+
+
+def check_report_dir(out: str | os.PathLike[str]) -> None:
+    """``fltp report --out``: a new or empty folder, a run directory, or an earlier report
+    (only what :func:`write_report` writes, its report.md among them); anything else is a
+    user's folder and is refused before a write."""
+    from fltp.model.locks import LOCK_FILE
+
+    from .run_dir import is_run_dir
+
+    out = Path(out)
+    if not out.exists() or (out.is_dir() and is_run_dir(out)):
+        return
+    if out.is_dir():
+        entries = {p.name for p in out.iterdir()} - {LOCK_FILE}
+        report = out / "report.md"
+        if not entries or (entries <= REPORT_ENTRIES and report.is_file()
+                           and _REPORT_SIGNATURE in report.read_text(errors="replace")):
+            return
+        held = f"it holds {', '.join(sorted(entries)[:5])}"
+    else:
+        held = "it is a file"
+    raise ValueError(f"--out {out}: neither empty nor an fltp report ({held}); choose a new or empty folder, "
+                     "or an earlier report's, for the report")
+
+
 def write_report(
     run_dirs: Sequence[str | os.PathLike[str]],
     out: str | os.PathLike[str],
@@ -316,9 +345,9 @@ def write_report(
     FLTP beside the ALFLTP variants); each becomes a panel of training L_reg, minADE, minFDE
     and MR."""
     out = Path(out)
+    runs = [load_run(p) for p in run_dirs]  # every run read before the first write
     plots = out / "plots"
     plots.mkdir(parents=True, exist_ok=True)
-    runs = [load_run(p) for p in run_dirs]
     groups: dict[str, list[Run]] = {}
     for run in runs:
         groups.setdefault(run.label, []).append(run)
@@ -337,7 +366,7 @@ def write_report(
         last = max(int(r.rounds["round"].max()) for r in group)
         md.append(f"- **{label}**: {len(group)} run(s), seeds {sorted(r.seed for r in group)}, {last} rounds "
                   f"({', '.join(f'`{r.path.name}`' for r in group)})")
-    md += ["", "## Validation metrics (target agent)\n", _markdown(table)]
+    md += ["", f"{_REPORT_SIGNATURE}\n", _markdown(table)]
     md += _against_cv(table)
     if records_av2(runs):
         md.append("`k1_*`: Argoverse 2's metrics at K = 1 (the most likely mode); `min_ade`, `min_fde`, `mr` and "

@@ -34,7 +34,7 @@ from fltp.model import FltpError, atomic_torch_save, atomic_write_text
 from fltp.model.checkpoint import nonfinite_keys
 from fltp.model.scene_io import is_temp_file, remove_stale_temp_files
 
-from .locks import LOCK_FILE, exclusive_lock, is_locked_here, probe_lock
+from fltp.model.locks import LOCK_FILE, exclusive_lock, is_locked_here, probe_lock
 
 log = logging.getLogger(__name__)
 

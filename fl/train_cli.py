@@ -139,8 +139,9 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _report(args: argparse.Namespace) -> int:
-    from .report import write_report
+    from .report import check_report_dir, write_report
 
+    check_report_dir(args.out)
     path = write_report(args.runs, args.out, rounds=args.rounds)
     print(f"report written to {path}")
     return 0

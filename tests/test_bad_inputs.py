@@ -137,6 +137,55 @@ def test_simulate_into_an_existing_recording_touches_nothing(tmp_path, capsys):
             str(rec), "not an empty folder")
 
 
+def _hold_lock(folder: Path) -> subprocess.Popen:
+    """Another fltp process holding ``folder``'s lock (a lock is re-entrant within a process)."""
+    holder = subprocess.Popen(
+        [sys.executable, "-c", textwrap.dedent(f"""
+            import time
+            from fltp.model.locks import exclusive_lock
+            with exclusive_lock({str(folder)!r}):
+                print("held", flush=True)
+                time.sleep(60)
+        """)],
+        stdout=subprocess.PIPE, text=True,
+    )
+    assert holder.stdout.readline().strip() == "held"
+    return holder
+
+
+def test_a_second_simulate_into_a_recording_folder_is_refused(tmp_path, capsys):
+    rec = tmp_path / "rec"
+    rec.mkdir()
+    holder = _hold_lock(rec)  # a simulate recording into it, before its first write
+    try:
+        refused(tmp_path, capsys, ["simulate", "grid", "--egos", "2", "--duration", "5", "--out", str(rec)],
+                f"process {holder.pid}", "in use")
+    finally:
+        holder.kill()
+        holder.wait()
+
+
+def test_report_out_takes_an_empty_folder_or_its_own_report_only(run, tmp_path, capsys):
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.md").write_text("my notes\n")
+    refused(tmp_path, capsys, ["report", str(run), "--out", str(mine)], str(mine), "notes.md", "neither empty")
+    (mine / "notes.md").rename(mine / "report.md")  # a report.md that fltp did not write
+    refused(tmp_path, capsys, ["report", str(run), "--out", str(mine)], str(mine), "report.md")
+    report = tmp_path / "report"
+    assert main(["--quiet", "report", str(run), "--out", str(report)]) == 0
+    assert main(["--quiet", "report", str(run), "--out", str(report)]) == 0  # its own earlier report: rewritten
+    assert {p.name for p in report.iterdir()} == {"report.md", "summary.csv", "plots"}
+
+
+def test_a_flower_simulation_refused_by_its_server_writes_nothing(tmp_path, capsys):
+    pytest.importorskip("flwr")
+    out = tmp_path / "sim"
+    refused(tmp_path, capsys, ["train", "--out", str(out), *TINY, "--set", 'runtime="flower-simulation"',
+                               "--set", f'fl.init="{tmp_path / "missing.pt"}"'], "missing.pt", "[fl] init")
+    assert not out.exists()
+
+
 def test_out_on_a_users_folder_touches_nothing(tmp_path, capsys):
     mine = tmp_path / "mine"
     mine.mkdir()
@@ -205,18 +254,8 @@ def test_resume_on_other_data(run, tmp_path, capsys):
 
 
 def test_a_second_writer_is_named_and_refused(run, tmp_path, capsys):
-    holder = subprocess.Popen(
-        [sys.executable, "-c", textwrap.dedent(f"""
-            import sys, time
-            from fltp.fl.locks import exclusive_lock
-            with exclusive_lock({str(run)!r}):
-                print("held", flush=True)
-                time.sleep(60)
-        """)],
-        stdout=subprocess.PIPE, text=True,
-    )
+    holder = _hold_lock(run)
     try:
-        assert holder.stdout.readline().strip() == "held"
         refused(tmp_path, capsys, ["train", "--resume", str(run), "--set", "fl.rounds=2"], f"process {holder.pid}", "in use")
         refused(tmp_path, capsys, ["train", "--out", str(run), *TINY], f"process {holder.pid}")
     finally:

@@ -12,7 +12,7 @@ import textwrap
 import numpy as np
 import pytest
 import torch
-from fltp.fl.locks import LOCK_FILE, FolderLocked, exclusive_lock, is_locked_here, probe_lock
+from fltp.model.locks import LOCK_FILE, FolderLocked, exclusive_lock, is_locked_here, probe_lock
 from fltp.fl.rng import global_rng_state, set_global_rng_state
 from fltp.fl.run_dir import (
     RunDirError,
@@ -30,7 +30,7 @@ def _hold_in_child(folder):
     proc = subprocess.Popen(
         [sys.executable, "-c", textwrap.dedent(f"""
             import time
-            from fltp.fl.locks import exclusive_lock
+            from fltp.model.locks import exclusive_lock
             with exclusive_lock({str(folder)!r}, "study directory"):
                 print("held", flush=True)
                 time.sleep(60)

@@ -38,7 +38,7 @@ see :mod:`.data`.
 from __future__ import annotations
 
 import logging
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -157,15 +157,18 @@ def serve(
     reply_timeout: float | None = 3600.0,
     reply_grace: float = 30.0,
     callbacks: Sequence[Any] = (),
+    on_start: Callable[[], None] | None = None,
 ) -> RunResult:
-    """Run (or resume) a federated training over ``grid``; see :func:`fltp.fl.run_federated`."""
+    """Run (or resume) a federated training over ``grid``; see :func:`fltp.fl.run_federated`
+    (``on_start`` too: called once every check has passed, before the first write)."""
     runtime = FlowerRuntime(
         grid, model=model, poll_interval=poll_interval, reply_timeout=reply_timeout, grace=reply_grace
     )
     nodes = runtime.wait_for_nodes(min_nodes, node_wait)
     log.info("%d SuperNodes connected", len(nodes))
     result = run_federated(
-        config, runtime.pool(hello_every), validation, run_dir, model_factory(model), resume, runtime=runtime, callbacks=callbacks
+        config, runtime.pool(hello_every), validation, run_dir, model_factory(model), resume, runtime=runtime, callbacks=callbacks,
+        on_start=on_start,
     )
     manifest = read_manifest(run_dir)
     manifest["runtime"] = {

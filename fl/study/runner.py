@@ -32,7 +32,7 @@ from typing import Any
 
 from fltp.model import atomic_write_text, require_extra
 
-from ..locks import LOCK_FILE, exclusive_lock
+from fltp.model.locks import LOCK_FILE, exclusive_lock
 from ..run_dir import config_changes, cpu_model, is_run_dir, package_versions, read_manifest
 from .spec import RunSpec, StudySpec, experiment_config
 

@@ -1,7 +1,7 @@
 """One writer per folder: an exclusive ``fcntl.flock`` on a lock file inside it.
 
-A run directory (and, later, a study directory) is written by one process at a time; a
-second writer fails at once with a one-line error naming the holder's pid. The lock is an
+A run, a study or a recording folder is written by one process at a time; a second
+writer fails at once with a one-line error naming the holder's pid. The lock is an
 open file description, so the kernel releases it when the holder exits, even on SIGKILL;
 the lock file itself stays (removing it would race with a process about to lock it).
 Locks are re-entrant within a process, so nested helpers (``fltp run`` around the federated
@@ -16,7 +16,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from fltp.model import FltpError
+from .errors import FltpError
 
 LOCK_FILE = ".fltp.lock"
 
