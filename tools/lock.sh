@@ -15,7 +15,7 @@ py="$scratch/venv/bin/python"
 "$py" -m pip install -q "torch==2.13.0"
 PYTHONWARNINGS="ignore::UserWarning" "$py" -m pip install -q ".[dev,flower,privacy,tracking]"
 sumo="$("$py" -c 'import importlib.metadata as m; print(m.version("libsumo"))')"
-arrow="$(LIBSUMO_AS_TRACI= "$py" -c '
+arrow="$("$py" -c '
 import libsumo
 v = libsumo.simulation.getParameter("", "buildConfig.ARROW_SO_VERSION")
 print(f"{int(v[:-2])}.{int(v[-2:])}.*" if v else "")' | tail -1)"
