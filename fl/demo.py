@@ -21,10 +21,12 @@ import functools
 import json
 import logging
 import os
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from .recipe import ADAPTATION, ADAPTED_MODEL, CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
+from .tracking import TrackingConfig, add_tracking_args, check_tracking, tracking_table
 
 log = logging.getLogger(__name__)
 
@@ -73,6 +75,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--workers", type=int, default=None,
                    help="runs trained at once, each with cores / workers torch threads (default: 2 on a CPU "
                         "with 2 or more cores, else 1)")
+    add_tracking_args(p)
     p.set_defaults(func=_demo)
 
 
@@ -104,14 +107,15 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
              seed: int = 0, device: str = "cpu", stride: float = 1.0, progress: bool = True,
              workers: int | None = None, from_scratch: bool = False,
              pretrain_duration: float = DEMO_DEFAULTS["pretrain_duration"],
-             pretrain_rounds: int = DEMO_DEFAULTS["pretrain_rounds"]) -> Path:
+             pretrain_rounds: int = DEMO_DEFAULTS["pretrain_rounds"],
+             tracking: Mapping[str, Any] | None = None) -> Path:
     """Record, pretrain (unless ``from_scratch``), adapt or train every label (``workers``
     runs at once, :func:`default_workers` if None), report; returns the report's path.
-    Resumable: a finished recording or run is kept and skipped when run again."""
-    from tqdm.auto import tqdm
-
+    Resumable: a finished recording or run is kept and skipped when run again. ``tracking``:
+    a [tracking] table for every run (each named by its label, tagged ``demo``)."""
     from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import OWN_TRAFFIC_ARGS, FleetConfig
+    from tqdm.auto import tqdm
 
     from .baselines import FIXED_BASELINES
     from .experiment import config_from_dict, run_experiment
@@ -120,6 +124,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
     from .study.runner import make_executor
 
     out = Path(out)
+    check_tracking(TrackingConfig.from_dict(tracking or {}))  # before the first write
     recording = record_fleet(out / "recording", FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride),
                              duration, progress=progress)
     data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
@@ -144,6 +149,8 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
             "fl": {**fl_base, "rounds": rounds, **fl_table, "seed": seed, "device": device, "init": init,
                    "progress": progress and workers == 1},  # one bar per run only when they run in turn
         }
+        if tracking:
+            doc["tracking"] = {**tracking, "run_name": label, "tags": {"demo": out.name, "label": label}}
         done = is_run_dir(run_dir)
         run_dirs[label] = run_dir
         if baseline in FIXED_BASELINES:
@@ -191,7 +198,6 @@ def _pretrain(out: Path, fleet: Any, duration: float, rounds: int, seed: int, de
 def _scene_section(out: Path, run_dir: Path, recording: Path, validation: list, device: str) -> list[str]:
     """A validation scene with FLTP's predicted modes, and the fleet's data."""
     import torch
-
     from fltp.model import collate
     from fltp.model.plots import plot_scene
 
@@ -223,6 +229,7 @@ def _demo(args: argparse.Namespace) -> int:
 
     resolve_device(args.device)
     path = run_demo(args.out, args.scenario, args.egos, args.duration, args.rounds, args.seed, args.device,
-                    progress=not getattr(args, "quiet", False), workers=args.workers, from_scratch=args.from_scratch)
+                    progress=not getattr(args, "quiet", False), workers=args.workers, from_scratch=args.from_scratch,
+                    tracking=tracking_table(args))
     print(f"demo report: {path}")
     return 0

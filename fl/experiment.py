@@ -53,6 +53,7 @@ from .config import FederatedConfig
 from .report import EXPERIMENT_FILE, write_report
 from .run_dir import open_run_dir
 from .server import RunResult, run_federated
+from .tracking import TRACKING_KEYS, Tracker, TrackingConfig, check_tracking
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -61,7 +62,7 @@ else:  # pragma: no cover
 
 log = logging.getLogger(__name__)
 
-TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim")
+TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim", "tracking")
 RUNTIMES = ("inprocess", "flower-simulation")
 BASELINES = ("", "local_only", "centralised", *FIXED_BASELINES)
 SOURCES = ("synthetic", "sumo", "argoverse", "av2", "sumo-online", "sumo-replay")
@@ -138,6 +139,8 @@ class ExperimentConfig:
     model: Mapping[str, Any] = field(default_factory=lambda: {"preset": "hivt64"})
     fl: FederatedConfig = field(default_factory=FederatedConfig)
     cosim: Mapping[str, Any] = field(default_factory=dict)
+    #: where the rounds go besides rounds.csv (TensorBoard, MLflow); not part of the results
+    tracking: TrackingConfig = field(default_factory=TrackingConfig)
 
     def __post_init__(self) -> None:
         if self.baseline not in BASELINES:
@@ -172,6 +175,7 @@ class ExperimentConfig:
         return {
             "name": self.name, "baseline": self.baseline, "baseline_client": self.baseline_client, "runtime": self.runtime,
             "data": asdict(self.data), "model": dict(self.model), "fl": self.fl.to_dict(), "cosim": dict(self.cosim),
+            "tracking": self.tracking.to_dict(),
         }
 
 
@@ -221,6 +225,7 @@ def config_from_dict(doc: Mapping[str, Any], where: str = "config") -> Experimen
         model=model,
         fl=FederatedConfig.from_dict(fl_table),
         cosim=dict(doc.get("cosim", {})),
+        tracking=TrackingConfig.from_dict(doc.get("tracking", {})),
     )
 
 
@@ -369,7 +374,8 @@ def check_resume_config(out: Path, config: ExperimentConfig) -> None:
     from .run_dir import config_changes
 
     stored = load_config(out / "config.toml")
-    changed = config_changes(stored.to_dict(), config.to_dict(), frozenset(f"fl.{k}" for k in RESUMABLE_CHANGES))
+    resumable = frozenset(f"fl.{k}" for k in RESUMABLE_CHANGES) | {f"tracking.{k}" for k in TRACKING_KEYS}
+    changed = config_changes(stored.to_dict(), config.to_dict(), resumable)
     if changed:
         raise ValueError(
             f"{out}: cannot resume with a different config; changed: {'; '.join(changed)} "
@@ -388,6 +394,7 @@ def _run_checked(
     if resume:
         check_resume_config(out, config)
     check_extras(config)
+    check_tracking(config.tracking)
     if clients is None:
         clients, built_validation = build_data(config.data)
         validation = built_validation if validation is None else validation
@@ -401,6 +408,9 @@ def _run_checked(
         write_config(out / "config.toml", config)
         atomic_write_text(out / EXPERIMENT_FILE, json.dumps({"label": config.name, "baseline": config.baseline}, indent=1))
 
+    tracker = Tracker(config.tracking, out, config.to_dict()) if config.tracking.enabled else None
+    if tracker is not None:
+        kwargs["callbacks"] = [*kwargs.get("callbacks", ()), tracker]
     # a rolling validation (fltp.fl.replay) stays itself: the server scores each round on its window
     fl, val = config.fl, validation if hasattr(validation, "at_round") else list(validation or [])
     if config.baseline:
@@ -418,10 +428,12 @@ def _run_checked(
     elif config.baseline == "pretrained":
         result = run_pretrained(fl, val, out, factory, on_start=start)
     elif config.runtime == "flower-simulation":
-        result = _flower_simulation(config, clients, val, out, resume, on_start=start)
+        result = _flower_simulation(config, clients, val, out, resume, on_start=start, callbacks=kwargs.get("callbacks", ()))
     else:
         result = run_federated(fl, clients, val, out, factory, resume, on_start=start, **kwargs)
-    write_report([out], out, title=f"fltp run: {config.name or config.fl.strategy}")
+    report = write_report([out], out, title=f"fltp run: {config.name or config.fl.strategy}")
+    if tracker is not None:
+        tracker.finish(result.history, sorted((report.parent / "plots").glob("*.png")))
     return result
 
 
@@ -454,7 +466,7 @@ class _DataClients:
 
 
 def _flower_simulation(config: ExperimentConfig, clients: Any, validation: list[Scene], out: Path, resume: bool,
-                       on_start: Callable[[], None]) -> RunResult:
+                       on_start: Callable[[], None], callbacks: Sequence[Any] = ()) -> RunResult:
     """The same run on Flower's simulation engine, one simulated SuperNode per client; the
     run's files are written by ``on_start`` once the ServerApp's checks have passed."""
     from .flower_app.models import model_spec
@@ -464,4 +476,5 @@ def _flower_simulation(config: ExperimentConfig, clients: Any, validation: list[
         raise ValueError("runtime = \"flower-simulation\" runs on a fixed set of clients; use the inprocess runtime for live fleets")
     spec = model_spec("hivt", **asdict(config.hivt_config()))
     return simulate(num_clients=len(clients), config=config.fl, run_dir=out, model=spec,
-                    validation=validation or None, data=_DataClients(config.data), resume=resume, on_start=on_start)
+                    validation=validation or None, data=_DataClients(config.data), resume=resume, on_start=on_start,
+                    callbacks=callbacks)

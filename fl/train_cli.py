@@ -9,6 +9,8 @@ from pathlib import Path
 
 from fltp.model.precision import PRECISIONS
 
+from .tracking import add_tracking_args, tracking_table
+
 log = logging.getLogger(__name__)
 
 _RAW = argparse.RawDescriptionHelpFormatter
@@ -23,6 +25,7 @@ def _add_config_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--device", help="torch device (cpu, cuda, cuda:1); same as --set fl.device=...")
     p.add_argument("--precision", choices=PRECISIONS,
                    help="fp32, bf16 (CPUs with AMX/AVX512-BF16, CUDA), fp16 (CUDA) or auto; same as --set model.precision=...")
+    add_tracking_args(p)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -78,7 +81,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _resolve(args: argparse.Namespace):
     from .experiment import load_config
 
-    overrides = list(args.overrides)
+    overrides = list(args.overrides) + [f"tracking.{k}={json.dumps(v)}" for k, v in tracking_table(args).items()]
     if args.resume:
         run_dir = Path(args.resume)
         if not (run_dir / "config.toml").is_file():

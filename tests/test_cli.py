@@ -7,7 +7,6 @@ import sys
 
 import pandas as pd
 import pytest
-
 from fltp.fl.cli import main
 from fltp.fl.experiment import apply_overrides, load_config
 

@@ -8,6 +8,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from ..tracking import add_tracking_args, tracking_table
 from .spec import StudySpec, StudySpecError, copy_document, parse_spec
 
 if sys.version_info >= (3, 11):
@@ -63,6 +64,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="local processes, or Ray tasks (RAY_ADDRESS for a cluster; the folder must be shared)")
     p.add_argument("--quick", action="store_true",
                    help="a smoke test: 2 seeds, each factor's first level, 2 rounds, recordings of <= 120 s")
+    add_tracking_args(p)
     p.add_argument("--report-only", action="store_true", help="write the report of the finished runs, run nothing")
     p.add_argument("--dry-run", action="store_true",
                    help="print the runs, recordings and an estimated wall time (from a short timed probe); write nothing")
@@ -88,6 +90,8 @@ def _study(args: argparse.Namespace) -> int:
         doc = quick_document(doc)
     if args.threads is not None:
         doc.setdefault("study", {})["threads"] = args.threads
+    if tracking_table(args):
+        doc["tracking"] = {**doc.get("tracking", {}), **tracking_table(args)}
     spec = parse_spec(doc, str(path))
     if args.dry_run:
         from .estimate import describe, estimate, probe

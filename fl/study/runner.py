@@ -31,9 +31,10 @@ from pathlib import Path
 from typing import Any
 
 from fltp.model import atomic_write_text, require_extra
-
 from fltp.model.locks import LOCK_FILE, exclusive_lock
+
 from ..run_dir import config_changes, cpu_model, is_run_dir, package_versions, read_manifest
+from ..tracking import TrackingConfig
 from .spec import RunSpec, StudySpec, experiment_config
 
 log = logging.getLogger(__name__)
@@ -194,6 +195,8 @@ class Study:
         #: run id -> its study_run.json (None: not finished), read once; this process's own
         #: finished runs are added as they return, so the manifest after each run reads nothing
         self._markers: dict[str, dict[str, Any] | None] = {}
+        #: the study's MLflow run, where [tracking] mlflow is set (see open_tracking)
+        self.tracking_parent: str | None = None
 
     def run_dir(self, run: RunSpec) -> Path:
         if run in self.pretrain_runs:
@@ -217,8 +220,9 @@ class Study:
             from .cli import load_spec_text
 
             old = load_spec_text(stored.read_text(), str(stored))
-            changed = config_changes(dict(old.base) | {"study": _study_doc(old)},
-                                     dict(self.spec.base) | {"study": _study_doc(self.spec)})
+            untracked = lambda spec: {k: v for k, v in spec.base.items() if k != "tracking"}  # noqa: E731
+            changed = config_changes(untracked(old) | {"study": _study_doc(old)},
+                                     untracked(self.spec) | {"study": _study_doc(self.spec)})
             if changed:
                 raise ValueError(f"{self.out}: holds a study with another spec; changed: {'; '.join(changed)}. "
                                  "Resume it with its own spec, or choose another --out")
@@ -229,9 +233,11 @@ class Study:
     def check_extras(self) -> None:
         """Refuse, before the study writes anything, a run whose optional parts are not installed."""
         from ..experiment import check_extras
+        from ..tracking import check_tracking
 
         for run in [*self.pretrain_runs, *self.runs]:
             check_extras(experiment_config(run.doc))
+        check_tracking(TrackingConfig.from_dict(self.spec.base.get("tracking", {})))
 
     # --- data ---
 
@@ -277,8 +283,28 @@ class Study:
     # --- running ---
 
     def run_tasks(self, runs: Sequence[RunSpec] | None = None) -> list[dict[str, Any]]:
-        return [{"run_id": self._task_id(r), "run_dir": str(self.run_dir(r)), "doc": r.doc, "threads": self.spec.threads}
+        return [{"run_id": self._task_id(r), "run_dir": str(self.run_dir(r)), "doc": self._tracked(r), "threads": self.spec.threads}
                 for r in (self.runs if runs is None else runs) if not self.finished(r)]
+
+    def _tracked(self, run: RunSpec) -> dict[str, Any]:
+        """The run's document with its [tracking] named, tagged and nested under the study's
+        MLflow run (tracking is not part of a run's results, so a resume may change it)."""
+        table = dict(run.doc.get("tracking", {}))
+        if not TrackingConfig.from_dict(table).enabled:
+            return dict(run.doc)
+        table.update(run_name=self._task_id(run), parent=self.tracking_parent or "",
+                     tags={"study": self.out.name, "cell": run.cell.name, "seed": str(run.seed), "label": run.entry.label})
+        return {**run.doc, "tracking": table}
+
+    def open_tracking(self) -> None:
+        """The study's own MLflow run, the parent of every run's (kept in the study folder, so
+        a resumed study nests its new runs under the same one)."""
+        config = TrackingConfig.from_dict(self.spec.base.get("tracking", {}))
+        if not config.mlflow:
+            return
+        from ..tracking import study_run
+
+        self.tracking_parent = study_run(config, self.out, self.out.name, {"study": _study_doc(self.spec)})
 
     def _task_id(self, run: RunSpec) -> str:
         return os.path.relpath(self.run_dir(run), self.out) if run in self.pretrain_runs else run.run_id
@@ -321,6 +347,7 @@ class Study:
         with exclusive_lock(self.out, what="study directory"):
             if not (self.out / SPEC_FILE).is_file():
                 atomic_write_text(self.out / SPEC_FILE, self.spec_text)
+            self.open_tracking()
             t0 = time.perf_counter()
             self._prior_wall = float((read_json(self.out / MANIFEST_FILE) or {}).get("wall_seconds", 0.0))
             failed: dict[str, str] = {}
