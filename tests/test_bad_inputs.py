@@ -388,6 +388,14 @@ def test_argoverse_a_bad_file_keeps_the_shards_good_scenes(argo, tmp_path, capsy
                  "--out", str(tmp_path / "c")]) == 0
 
 
+def test_argoverse_a_shard_whose_only_scene_is_bad_says_nothing_was_kept(tmp_path, capsys):
+    argo = make_dataset(tmp_path / "argo", {"train": 0})
+    write_csv(argo / "train" / "data" / "1.csv", [(0.0, "x", "AV", 1.0, 2.0, "PIT")])
+    line = refused(tmp_path, capsys, ["argoverse", "prepare", str(argo), "--workers", "1", "--out", str(tmp_path / "c")],
+                   "1.csv", "nothing of that shard was written", new_files=True)
+    assert "kept in" not in line and not list((tmp_path / "c").rglob("*.npz"))
+
+
 def test_argoverse_partition_of_a_foreign_cache(tmp_path, capsys):
     cache = tmp_path / "cache"
     cache.mkdir()

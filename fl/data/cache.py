@@ -247,9 +247,11 @@ def prepare_shards(
     if failed:
         name, entry = min(failed.items())
         first = next(iter(entry["failed"].values()))
+        kept = (f"the shard's other {len(entry['scenes'])} scenes are kept in {cache_dir / name}"
+                if entry["scenes"] and (cache_dir / name).is_file() else "nothing of that shard was written")
         raise error(
-            f"{first} (the shard's other {len(entry['scenes'])} scenes are kept in {cache_dir / name}; fix or remove "
-            "the file and rerun to redo only that shard, or pass --on-error skip to leave it out)"
+            f"{first} ({kept}; fix or remove the file and rerun to redo only that shard, or pass --on-error skip "
+            "to leave it out)"
         )
     for entry in manifest["shards"].values():
         report.scenes += len(entry["scenes"])
