@@ -15,7 +15,7 @@ FEW_ROUNDS = ["--set", "fl.rounds=1", "--set", "fl.epochs=1", "--set", "fl.eval_
 #: what each command gets appended: a short recording, one round of a small model
 SMALLER = {
     "simulate": ["--egos", "4", "--duration", "40"],
-    "train": [*SMALL_MODEL, *FEW_ROUNDS, "--set", "fl.f1=0.5", "--set", "data.min_scenes=1"],
+    "train": [*SMALL_MODEL, *FEW_ROUNDS, "--set", "fl.f1=0.5", "--set", "fl.f2=1.0", "--set", "data.min_scenes=1"],
     "resume": ["--set", "fl.rounds=2"],
     "run": [*SMALL_MODEL, *FEW_ROUNDS, "--set", "cosim.egos=4", "--set", "cosim.warmup=40.0", "--set", "cosim.min_scenes=1"],
 }

@@ -25,7 +25,7 @@ def _init_of(run_dir):
     return json.loads((run_dir / "manifest.json").read_text())["init"]
 
 
-def test_every_label_of_a_seed_starts_from_its_pretraining_run(tmp_path):
+def test_every_label_of_a_seed_starts_from_its_pretraining_run(tmp_path, monkeypatch):
     spec_file = tmp_path / "study.toml"
     spec_file.write_text(PRETRAINED)
     out = tmp_path / "study"
@@ -51,6 +51,12 @@ def test_every_label_of_a_seed_starts_from_its_pretraining_run(tmp_path):
     rounds = {r["label"]: pd.read_csv(out / "runs" / r["run_id"] / "rounds.csv") for r in manifest["runs"] if r["seed"] == 0}
     assert rounds["Pretrained"]["round"].tolist() == [0]
     assert rounds["Pretrained"]["val_min_fde"].iloc[0] == pytest.approx(rounds["FLTP"]["val_min_fde"].iloc[0])
+    # the overlap check is kept with what it read; a resume on the same recordings trusts it
+    assert len({p["disjoint_key"] for p in manifest["pretrain"]}) == 1 and manifest["pretrain"][0]["disjoint_key"]
+    monkeypatch.setattr("fltp.fl.clients.scene_digests", lambda *a, **k: pytest.fail("a resume hashed the scenes again"))
+    assert main(["--quiet", "study", str(spec_file), "--out", str(out)]) == 0
+    resumed = json.loads((out / "study.json").read_text())["pretrain"]
+    assert [p["shared_validation_scenes"] for p in resumed] == [p["shared_validation_scenes"] for p in manifest["pretrain"]]
 
 
 def test_a_pretraining_fleet_that_holds_validation_scenes_is_refused(tmp_path, capsys):

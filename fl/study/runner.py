@@ -191,6 +191,7 @@ class Study:
         self.pretrain_runs: list[RunSpec] = spec.pretrain_runs(str(self.out / "recordings"))
         #: per seed, the validation scenes its pretraining fleet holds too (identical queues at signals)
         self._shared: dict[int, int] = {}
+        self._disjoint_key: str | None = None  # what that count was made from (see disjoint_key)
         self._prior_wall = 0.0
         #: run id -> its study_run.json (None: not finished), read once; this process's own
         #: finished runs are added as they return, so the manifest after each run reads nothing
@@ -320,6 +321,11 @@ class Study:
 
         if not self.pretrain_runs:
             return
+        self._disjoint_key = self.disjoint_key()
+        previous = {r.get("seed"): r for r in (read_json(self.out / MANIFEST_FILE) or {}).get("pretrain", [])}
+        if all(previous.get(r.seed, {}).get("disjoint_key") == self._disjoint_key for r in self.pretrain_runs):
+            self._shared = {r.seed: previous[r.seed]["shared_validation_scenes"] for r in self.pretrain_runs}
+            return  # checked on these very recordings before: a resume does not read them all again
         validation: dict[str, tuple[str, set[str]]] = {}  # data document -> (where, digests)
         for run in self.runs:
             data = run.doc.get("data", {})
@@ -338,6 +344,15 @@ class Study:
                 shared_scenes(pretraining, digests, f"[study.pretrain]: the pretraining fleet of seed {run.seed} "
                                                     f"({source}) against the validation egos of {where}")
                 for where, digests in validation.values())
+
+    def disjoint_key(self) -> str:
+        """What the disjointness check read: every run's data table and recording fingerprint."""
+        import hashlib
+
+        parts = sorted({json.dumps([r.doc.get("data", {}), (read_json(Path(r.recording) / RECORDING_MARKER) or {})
+                                    .get("fingerprint") if r.recording else None], sort_keys=True, default=str)
+                        for r in [*self.pretrain_runs, *self.runs]})
+        return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
 
     def execute(self, executor: LocalExecutor | RayExecutor, progress: bool = True) -> dict[str, Any]:
         """Make what is missing, then run what is not finished; the manifest after each."""
@@ -435,6 +450,7 @@ class Study:
                 "recording": run.recording and os.path.relpath(run.recording, self.out),
                 "status": "done" if marker else "todo", "seconds": marker.get("seconds") if marker else None,
                 "shared_validation_scenes": self._shared.get(run.seed),
+                "disjoint_key": self._disjoint_key if run.seed in self._shared else None,
                 "data_fingerprint": marker.get("data_fingerprint") if marker else None}
 
 
