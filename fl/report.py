@@ -62,6 +62,8 @@ class Run:
     label: str
     seed: int
     rounds: pd.DataFrame
+    #: "" for a finished run; else why it is not (see :func:`incomplete`)
+    incomplete: str = ""
 
 
 def run_label(manifest: dict, experiment: dict | None = None) -> str:
@@ -98,7 +100,28 @@ def load_run(path: str | os.PathLike[str]) -> Run:
     manifest = json.loads((path / MANIFEST_FILE).read_text()) if (path / MANIFEST_FILE).exists() else {}
     experiment = json.loads((path / EXPERIMENT_FILE).read_text()) if (path / EXPERIMENT_FILE).exists() else None
     seed = int(manifest.get("config", {}).get("seed", 0))
-    return Run(path=path, label=run_label(manifest, experiment), seed=seed, rounds=read_rounds(path))
+    rounds = read_rounds(path)
+    return Run(path=path, label=run_label(manifest, experiment), seed=seed, rounds=rounds,
+               incomplete=incomplete(path, manifest, int(rounds["round"].max()) if len(rounds) else 0))
+
+
+def incomplete(path: Path, manifest: Mapping[str, Any], last_round: int) -> str:
+    """Why the run at ``path`` is not finished ("" if it is): still running (its lock is
+    held), or stopped (its process died: a killed ServerApp's ``flwr run`` exits 0)."""
+    from fltp.model.locks import FolderLocked, is_locked_here, lock_holder, probe_lock
+
+    if manifest.get("status") != "running":
+        return ""  # finished, or made before runs kept a status
+    planned = manifest.get("config", {}).get("rounds")
+    of = f" of {planned}" if planned else ""
+    try:
+        probe_lock(path)  # raises while another process writes the run
+        running = is_locked_here(path)
+    except FolderLocked:
+        running = True
+    if running:
+        return f"still running (round {last_round}{of}; fltp process {lock_holder(path)})"
+    return f"incomplete: stopped after round {last_round}{of}; `fltp train --resume {path}` continues it"
 
 
 def _curve(runs: Sequence[Run], column: str) -> pd.DataFrame:
@@ -366,6 +389,7 @@ def write_report(
         last = max(int(r.rounds["round"].max()) for r in group)
         md.append(f"- **{label}**: {len(group)} run(s), seeds {sorted(r.seed for r in group)}, {last} rounds "
                   f"({', '.join(f'`{r.path.name}`' for r in group)})")
+        md += [f"  - **`{r.path.name}` is {r.incomplete}**" for r in group if r.incomplete]
     md += ["", f"{_REPORT_SIGNATURE}\n", _markdown(table)]
     md += _against_cv(table)
     if records_av2(runs):

@@ -573,6 +573,9 @@ def run_federated(
             }
         if on_start is not None:
             on_start()
+        # "running" until the last round is in: a run whose process died (a killed Flower
+        # ServerApp, whose `flwr run` still exits 0) reads as incomplete
+        manifest["status"] = "running"
         write_manifest(run_dir, manifest)
         initial: dict[str, float] = {}
         if server.round == 0 and config.eval_every > 0 and server.has_validation:
@@ -621,6 +624,8 @@ def run_federated(
             for cb in callbacks:
                 cb(RoundRecord(r, row))
         bar.close()
+        manifest["status"] = "finished"
+        write_manifest(run_dir, manifest)
         final = {}
         for row in reversed(server.history):
             if row.get("round", 0) > 0 and "val_nll" in row and row["val_nll"] is not None:

@@ -421,3 +421,10 @@ def test_a_full_disk_is_one_line_not_a_torch_error(tmp_path):
     assert proc.returncode == 2, proc.stderr[-2000:]
     assert "enforce fail" not in proc.stderr and "Traceback" not in proc.stderr
     assert proc.stderr.startswith(f"fltp: error: {tmp_path / 'run'}") and "size limit" in proc.stderr, proc.stderr
+
+
+def test_sumo_loads_without_a_warning():
+    """libsumo warns on import when pyarrow is not the Arrow it was built against (every fltp
+    command that loads SUMO after pyarrow would print it): the pinned pair is silent."""
+    out = subprocess.run([sys.executable, "-c", "import pyarrow, libsumo"], capture_output=True, text=True, check=True)
+    assert out.stdout == "" and "Warning" not in out.stderr, out.stdout + out.stderr

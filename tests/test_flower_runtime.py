@@ -6,6 +6,7 @@ from __future__ import annotations
 import copy
 import json
 import math
+import time
 import uuid
 from collections import OrderedDict
 from dataclasses import dataclass, replace
@@ -26,6 +27,7 @@ from fltp.fl import (
     TrainReply,
     TrainStats,
     TrainTask,
+    read_manifest,
     read_rounds,
     run_federated,
 )
@@ -317,6 +319,28 @@ def test_silent_node_is_left_out_of_the_round(tmp_path):
     assert [c.client_id for c in clients] == ["c0", "c2", "c3"]
 
 
+def test_a_node_that_missed_the_hello_is_not_waited_for_again():
+    nodes = _nodes(3)
+    dead = list(nodes)[1]
+    grid = LoopbackGrid(nodes, silent={dead})  # killed: the SuperLink still lists its id
+    runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001, hello_timeout=0.3)
+    pool = runtime.pool(every=1)
+    assert [c.client_id for c in pool.available(1)] == ["c0", "c2"]
+    pushed = grid.pushed
+    t0 = time.monotonic()
+    assert [c.client_id for c in pool.available(2)] == ["c0", "c2"]
+    assert grid.pushed - pushed == 2 and time.monotonic() - t0 < 0.3  # not asked, not waited for
+    # restarted, it registers under a new id and is asked again; the old id, once dropped, is forgotten
+    grid.nodes[BIG_ID + 1] = grid.nodes.pop(dead)
+    grid.contexts[BIG_ID + 1] = grid.contexts[dead]
+    assert [c.client_id for c in pool.available(3)] == ["c0", "c1", "c2"] and runtime.missed == set()
+
+
+def test_the_run_config_sets_the_hello_timeout():
+    assert "hello_timeout" not in settings_from_run_config({"run-dir": "r", "fl.timeout": 20.0})  # serve: fl.timeout
+    assert settings_from_run_config({"run-dir": "r", "hello-timeout": 7.5})["hello_timeout"] == 7.5
+
+
 def test_client_side_errors_come_back_as_failures(tmp_path):
     nodes = _nodes(3)
     shard = tmp_path / "bad.npz"
@@ -431,8 +455,13 @@ def test_resume_over_flower_equals_uninterrupted(tmp_path):
     full = run(tmp_path / "full")
     with pytest.raises(_Stop):
         run(tmp_path / "cut", callbacks=[stop_after_2])
+    from fltp.fl.report import load_run
+
+    # a ServerApp that died leaves its run marked incomplete (flwr run's exit code does not say)
+    assert load_run(tmp_path / "cut").incomplete.startswith("incomplete: stopped after round 2 of 3")
     resumed = run(tmp_path / "cut", resume=True)
     assert resumed.resumed_from == 2 and _same(full.weights, resumed.weights)
+    assert load_run(tmp_path / "cut").incomplete == "" and read_manifest(tmp_path / "cut")["status"] == "finished"
     cols = ["round", "candidates", "selected", "returned"]
     assert read_rounds(tmp_path / "full")[cols].equals(read_rounds(tmp_path / "cut")[cols])
 

@@ -29,6 +29,8 @@ The run config (``[tool.flwr.app.config]``, or ``flwr run --run-config``), flat 
 ``reply-timeout``          seconds to wait for a task without a limit (default 3600)
 ``reply-grace``            seconds a reply may come after its task's ``timeout`` (default
                            30; it also covers a task queued for a free ClientApp)
+``hello-timeout``          seconds to wait for the hello replies (default ``fl.timeout``,
+                           or 60 without one); a node that misses a hello is not asked again
 =========================  ==============================================================
 
 Keys the nodes share (``synthetic-scenes``, ``partition-file``, ...) may sit here too;
@@ -44,7 +46,7 @@ from typing import Any
 
 from fltp.fl.config import FederatedConfig
 from fltp.fl.run_dir import read_manifest, write_manifest
-from fltp.fl.runtimes.flower import FlowerRuntime
+from fltp.fl.runtimes.flower import DEFAULT_HELLO_TIMEOUT, FlowerRuntime
 from fltp.fl.server import RunResult, Validation, run_federated
 from fltp.model import Scene, load_scenes, synthetic_scenes
 from flwr.app import Context
@@ -57,7 +59,7 @@ log = logging.getLogger(__name__)
 
 _TOP_KEYS = {
     "run-dir", "resume", "min-nodes", "node-wait", "fl-config", "hello-every", "poll-interval", "reply-timeout",
-    "reply-grace",
+    "reply-grace", "hello-timeout",
     "partition-file", "cache-dir", "synthetic-scenes", "synthetic-seed",
 }
 
@@ -128,6 +130,7 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
         "poll_interval": float(run_config.get("poll-interval", 0.1)),
         "reply_timeout": float(run_config.get("reply-timeout", 3600.0)) or None,
         "reply_grace": float(run_config.get("reply-grace", 30.0)),
+        **({"hello_timeout": float(run_config["hello-timeout"])} if "hello-timeout" in run_config else {}),
     }
 
 
@@ -156,13 +159,15 @@ def serve(
     poll_interval: float = 0.1,
     reply_timeout: float | None = 3600.0,
     reply_grace: float = 30.0,
+    hello_timeout: float | None = None,
     callbacks: Sequence[Any] = (),
     on_start: Callable[[], None] | None = None,
 ) -> RunResult:
     """Run (or resume) a federated training over ``grid``; see :func:`fltp.fl.run_federated`
     (``on_start`` too: called once every check has passed, before the first write)."""
     runtime = FlowerRuntime(
-        grid, model=model, poll_interval=poll_interval, reply_timeout=reply_timeout, grace=reply_grace
+        grid, model=model, poll_interval=poll_interval, reply_timeout=reply_timeout, grace=reply_grace,
+        hello_timeout=hello_timeout if hello_timeout is not None else (config.timeout or DEFAULT_HELLO_TIMEOUT),
     )
     nodes = runtime.wait_for_nodes(min_nodes, node_wait)
     log.info("%d SuperNodes connected", len(nodes))

@@ -407,6 +407,10 @@ class ExchangeStats:
             self.wire_bytes_received += wire
 
 
+#: seconds the hello waits for its replies where the run sets no task limit (fl.timeout)
+DEFAULT_HELLO_TIMEOUT = 60.0
+
+
 class FlowerRuntime:
     """Delivers tasks to SuperNodes over a Flower ``Grid``; one reply or Failure per task,
     in task order (satisfies :class:`~fltp.fl.runtimes.Runtime`).
@@ -422,7 +426,9 @@ class FlowerRuntime:
     after its task's own limit; the wait counts from the push, so it also covers a task
     queued for a free ClientApp (simulation with more selected clients than CPUs: raise
     ``grace`` there, or the late ones are timeouts). ``hello_timeout``: seconds to wait
-    for the hello replies.
+    for the hello replies; a node that misses a hello is not asked again (the SuperLink
+    keeps a dead node's id for a while, and a restarted SuperNode registers under a new one),
+    so a node killed at any moment holds up one hello at most.
     """
 
     def __init__(
@@ -434,7 +440,7 @@ class FlowerRuntime:
         max_poll_interval: float = 0.5,
         reply_timeout: float | None = 3600.0,
         grace: float = DEFAULT_GRACE,
-        hello_timeout: float = 60.0,
+        hello_timeout: float = DEFAULT_HELLO_TIMEOUT,
     ) -> None:
         if poll_interval <= 0:
             raise ValueError(f"poll_interval must be > 0, got {poll_interval}")
@@ -447,6 +453,7 @@ class FlowerRuntime:
         self.hello_timeout = float(hello_timeout)
         self.stats = ExchangeStats()
         self.infos: dict[int, NodeInfo] = {}  # node id -> last hello reply
+        self.missed: set[int] = set()  # node ids that missed a hello: not waited for again
 
     # --- nodes and clients ---
 
@@ -472,7 +479,9 @@ class FlowerRuntime:
         """Ask every connected node which client it serves; the clients in pool order."""
         from flwr.app import ConfigRecord, Message, RecordDict
 
-        nodes = self.node_ids()
+        connected = self.node_ids()
+        self.missed &= set(connected)  # ids the SuperLink has dropped are forgotten
+        nodes = [n for n in connected if n not in self.missed]
         ttl = self.hello_timeout + self.grace
         msgs = [
             Message(RecordDict({"task": ConfigRecord({"format": WIRE_FORMAT, "round": int(round_num)})}), node, INFO,
@@ -484,7 +493,8 @@ class FlowerRuntime:
         for i, node in enumerate(nodes):
             outcome, msg = settled[i]
             if outcome != "reply":
-                log.warning("round %d: node %d did not answer the hello (%s)", round_num, node, msg)
+                log.warning("round %d: node %d did not answer the hello (%s); it is not asked again", round_num, node, msg)
+                self.missed.add(node)
                 continue
             try:
                 info = NodeInfo.from_config(msg.content["reply"])
