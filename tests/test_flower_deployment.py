@@ -188,3 +188,66 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
     excess, largest = max_excess(load_checkpoint(checkpoint_path(secure_dir))["weights"],
                                  load_checkpoint(checkpoint_path(plain_dir))["weights"], bound)
     assert excess <= 0 < largest, (excess, largest, bound)
+
+
+def _wait_for_round(run_dir: Path, round_num: int, timeout: float, log: Path) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if (run_dir / "rounds.csv").exists() and round_num in set(read_rounds(run_dir)["round"]):
+            return
+        time.sleep(0.2)
+    raise AssertionError(f"round {round_num} not in {run_dir / 'rounds.csv'} within {timeout:g} s:\n{tail(log)}")
+
+
+def test_a_supernode_killed_before_the_hello_or_while_training_costs_one_round_at_most(tmp_path):
+    """Three SuperNodes; one is killed once round 1 is in (so before or during round 2's
+    hello), another once round 3 is in (so during round 4's hello or training). Each kill
+    holds its round for ``fl.timeout`` + ``reply-grace`` at most, the rounds after it are not
+    held by the dead node, and the run finishes every round."""
+    import signal
+
+    timeout, grace = 15.0, 3.0
+    env = _env(tmp_path)
+    port = free_port()
+    (Path(env["FLWR_HOME"]) / "config.toml").write_text(
+        f'[superlink]\ndefault = "local"\n\n[superlink.local]\naddress = "127.0.0.1:{port}"\ninsecure = true\n')
+    procs = []
+    try:
+        procs.append(start([bin_path("flower-superlink"), "--insecure", "--host", "127.0.0.1", "--port", str(port),
+                            "--disable-runtime-dependency-installation"], env, tmp_path / "superlink.log"))
+        wait_for_port(port, 60, procs[0])
+        nodes = []  # (SuperNode, its warm executor): answers within a second, not a ClientApp's start-up
+        for i in range(3):
+            api = free_port()
+            node = start([python(), "-m", "fltp.fl.flower_app.supernode", "--insecure", "--superlink",
+                          f"127.0.0.1:{port}", "--port", str(api), "--isolation", "process",
+                          "--node-config", f"partition-id={i} synthetic-scenes=2"], env, tmp_path / f"node{i}.log")
+            wait_for_port(api, 60, node)
+            executor = start([python(), "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
+                              f"127.0.0.1:{api}", "--insecure"], env, tmp_path / f"executor{i}.log")
+            nodes.append((node, executor))
+            procs += [node, executor]
+        run_dir, log = tmp_path / "run", tmp_path / "run.log"
+        overrides = (f'run-dir="{run_dir}" fl.rounds=5 fl.f1=1.0 fl.f2=1.0 min-nodes=3 fl.eval-every=0 '
+                     f'fl.timeout={timeout} reply-grace={grace}')
+        run = start([bin_path("flwr"), "run", str(APP), "local", "--run-config", overrides, "--stream"], env, log)
+        procs.append(run)
+        for after, (node, executor) in ((1, nodes[2]), (3, nodes[1])):
+            _wait_for_round(run_dir, after, 180, log)
+            for proc in (node, executor):
+                os.killpg(proc.pid, signal.SIGKILL)
+        assert run.wait(180) == 0, tail(log)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and read_manifest(run_dir).get("status") != "finished":
+            time.sleep(0.5)
+    finally:
+        for proc in reversed(procs):
+            stop(proc)
+    rounds = read_rounds(run_dir)
+    assert list(rounds["round"]) == [1, 2, 3, 4, 5] and read_manifest(run_dir)["status"] == "finished"
+    seconds = dict(zip(rounds["round"], rounds["seconds"]))
+    table = rounds[["round", "num_available", "selected", "returned", "failures", "seconds"]].to_string()
+    slack = 10.0  # a loaded machine's own delays
+    assert max(seconds[2], seconds[4]) <= timeout + grace + slack, table
+    assert max(seconds[3], seconds[5]) < timeout, table  # the dead nodes were not waited for again
+    assert rounds.iloc[4]["num_available"] == 1 and rounds.iloc[4]["returned"] == ["c0"], table

@@ -309,6 +309,7 @@ def test_missing_replies_become_client_failures(tmp_path):
     assert isinstance(replies[2], Failure) and replies[2].kind == "error" and "offline" in replies[2].message
     assert isinstance(replies[3], Failure) and replies[3].kind == "error" and "not delivered" in replies[3].message
     assert runtime.stats.sent == 4 + 4 and runtime.stats.dropped == 1 and runtime.stats.timeouts == 1
+    assert runtime.missed == {silent}  # its task timed out: the next hello waits for it briefly only
 
 
 def test_silent_node_is_left_out_of_the_round(tmp_path):
@@ -319,21 +320,30 @@ def test_silent_node_is_left_out_of_the_round(tmp_path):
     assert [c.client_id for c in clients] == ["c0", "c2", "c3"]
 
 
-def test_a_node_that_missed_the_hello_is_not_waited_for_again():
+def test_a_node_that_missed_the_hello_is_waited_for_briefly_until_it_answers():
     nodes = _nodes(3)
     dead = list(nodes)[1]
     grid = LoopbackGrid(nodes, silent={dead})  # killed: the SuperLink still lists its id
     runtime = FlowerRuntime(grid, model=TINY, poll_interval=0.001, hello_timeout=0.3)
     pool = runtime.pool(every=1)
     assert [c.client_id for c in pool.available(1)] == ["c0", "c2"]
-    pushed = grid.pushed
+    assert runtime.missed == {dead}
+    runtime.hello_timeout = 5.0  # a long wait for the others; the dead node's stays short
     t0 = time.monotonic()
     assert [c.client_id for c in pool.available(2)] == ["c0", "c2"]
-    assert grid.pushed - pushed == 2 and time.monotonic() - t0 < 0.3  # not asked, not waited for
-    # restarted, it registers under a new id and is asked again; the old id, once dropped, is forgotten
-    grid.nodes[BIG_ID + 1] = grid.nodes.pop(dead)
-    grid.contexts[BIG_ID + 1] = grid.contexts[dead]
+    assert time.monotonic() - t0 < 1.0 + 0.5  # MISSED_HELLO_WAIT, not hello_timeout
+    grid.silent = set()  # it was only slow: it answers and is back
     assert [c.client_id for c in pool.available(3)] == ["c0", "c1", "c2"] and runtime.missed == set()
+    # nobody answers (the SuperLink or every node is slow): nobody is marked
+    grid.silent = set(nodes)
+    runtime.hello_timeout = 0.2
+    assert pool.available(4) == [] and runtime.missed == set()
+    # a killed node's id the SuperLink has dropped is forgotten
+    grid.silent = {dead}
+    pool.available(5)
+    del grid.nodes[dead]
+    pool.available(6)
+    assert runtime.missed == set()
 
 
 def test_the_run_config_sets_the_hello_timeout():

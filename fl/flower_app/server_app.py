@@ -30,7 +30,8 @@ The run config (``[tool.flwr.app.config]``, or ``flwr run --run-config``), flat 
 ``reply-grace``            seconds a reply may come after its task's ``timeout`` (default
                            30; it also covers a task queued for a free ClientApp)
 ``hello-timeout``          seconds to wait for the hello replies (default ``fl.timeout``,
-                           or 60 without one); a node that misses a hello is not asked again
+                           or 60 without one); a node that missed one while others answered
+                           is then waited for 1 s at most, until it answers again
 =========================  ==============================================================
 
 Keys the nodes share (``synthetic-scenes``, ``partition-file``, ...) may sit here too;

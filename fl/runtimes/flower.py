@@ -409,6 +409,8 @@ class ExchangeStats:
 
 #: seconds the hello waits for its replies where the run sets no task limit (fl.timeout)
 DEFAULT_HELLO_TIMEOUT = 60.0
+#: seconds the hello waits for a node that missed an earlier one while others answered
+MISSED_HELLO_WAIT = 1.0
 
 
 class FlowerRuntime:
@@ -426,9 +428,11 @@ class FlowerRuntime:
     after its task's own limit; the wait counts from the push, so it also covers a task
     queued for a free ClientApp (simulation with more selected clients than CPUs: raise
     ``grace`` there, or the late ones are timeouts). ``hello_timeout``: seconds to wait
-    for the hello replies; a node that misses a hello is not asked again (the SuperLink
-    keeps a dead node's id for a while, and a restarted SuperNode registers under a new one),
-    so a node killed at any moment holds up one hello at most.
+    for the hello replies. A node that misses a hello that others answered, or lets a task
+    time out, is then waited for ``MISSED_HELLO_WAIT`` seconds at most at the hello, until it
+    answers again: the SuperLink keeps a dead node's id for a while (a restarted SuperNode
+    registers under a new one), so a node killed at any moment holds up one round, while a
+    slow one can still come back.
     """
 
     def __init__(
@@ -453,7 +457,7 @@ class FlowerRuntime:
         self.hello_timeout = float(hello_timeout)
         self.stats = ExchangeStats()
         self.infos: dict[int, NodeInfo] = {}  # node id -> last hello reply
-        self.missed: set[int] = set()  # node ids that missed a hello: not waited for again
+        self.missed: set[int] = set()  # node ids that missed a hello: waited for briefly (MISSED_HELLO_WAIT)
 
     # --- nodes and clients ---
 
@@ -479,23 +483,27 @@ class FlowerRuntime:
         """Ask every connected node which client it serves; the clients in pool order."""
         from flwr.app import ConfigRecord, Message, RecordDict
 
-        connected = self.node_ids()
-        self.missed &= set(connected)  # ids the SuperLink has dropped are forgotten
-        nodes = [n for n in connected if n not in self.missed]
+        nodes = self.node_ids()
+        self.missed &= set(nodes)  # ids the SuperLink has dropped are forgotten
         ttl = self.hello_timeout + self.grace
         msgs = [
             Message(RecordDict({"task": ConfigRecord({"format": WIRE_FORMAT, "round": int(round_num)})}), node, INFO,
                     ttl=ttl, group_id=f"{round_num}-info")
             for node in nodes
         ]
-        settled = dict(self._exchange(msgs, [self.hello_timeout] * len(msgs)))
+        limits = [min(self.hello_timeout, MISSED_HELLO_WAIT) if n in self.missed else self.hello_timeout for n in nodes]
+        settled = dict(self._exchange(msgs, limits))
+        answered = any(outcome == "reply" for outcome, _ in settled.values())
         clients: dict[str, RemoteClient] = {}
         for i, node in enumerate(nodes):
             outcome, msg = settled[i]
             if outcome != "reply":
-                log.warning("round %d: node %d did not answer the hello (%s); it is not asked again", round_num, node, msg)
-                self.missed.add(node)
+                if answered and node not in self.missed:  # others answered: it is gone or stuck
+                    log.warning("round %d: node %d did not answer the hello (%s); from now on it is waited for "
+                                "%g s at most until it answers", round_num, node, msg, MISSED_HELLO_WAIT)
+                    self.missed.add(node)
                 continue
+            self.missed.discard(node)
             try:
                 info = NodeInfo.from_config(msg.content["reply"])
             except (KeyError, TypeError, ValueError) as exc:
@@ -578,6 +586,8 @@ class FlowerRuntime:
             while pos[i] not in results:
                 k, outcome = next(outcomes)
                 results[k] = outcome
+                if outcome[0] == "timeout":  # dead or stuck: the next hello waits for it briefly only
+                    self.missed.add(int(msgs[sendable[k]].metadata.dst_node_id))
             yield self._decode(task, *results.pop(pos[i]))
         for _ in outcomes:  # nothing is left; this closes the exchange (and its timing)
             pass
