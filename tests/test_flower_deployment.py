@@ -113,6 +113,32 @@ def test_tls_authenticated_deployment_on_loopback(tmp_path):
     assert json.dumps(manifest)  # the manifest is plain JSON (no node ids as floats)
 
 
+def _insecure_superlink(tmp_path: Path, env: dict[str, str], procs: list) -> int:
+    """A SuperLink on loopback without TLS, the default connection of ``flwr run``; its port."""
+    port = free_port()
+    (Path(env["FLWR_HOME"]) / "config.toml").write_text(
+        f'[superlink]\ndefault = "local"\n\n[superlink.local]\naddress = "127.0.0.1:{port}"\ninsecure = true\n')
+    procs.append(start([bin_path("flower-superlink"), "--insecure", "--host", "127.0.0.1", "--port", str(port),
+                        "--disable-runtime-dependency-installation"], env, tmp_path / "superlink.log"))
+    wait_for_port(port, 60, procs[-1])
+    return port
+
+
+def _warm_node(tmp_path: Path, env: dict[str, str], port: int, i: int, procs: list) -> tuple:
+    """SuperNode ``i`` by fltp's launcher with its warm executor (it answers within a second,
+    not after a ClientApp's start-up): the two processes, also appended to ``procs``."""
+    api = free_port()
+    node = start([python(), "-m", "fltp.fl.flower_app.supernode", "--insecure", "--superlink",
+                  f"127.0.0.1:{port}", "--port", str(api), "--isolation", "process",
+                  "--node-config", f"partition-id={i} synthetic-scenes=2"], env, tmp_path / f"node{i}.log")
+    procs.append(node)
+    wait_for_port(api, 60, node)
+    executor = start([python(), "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
+                      f"127.0.0.1:{api}", "--insecure"], env, tmp_path / f"executor{i}.log")
+    procs.append(executor)
+    return node, executor
+
+
 def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
     """SuperNodes started by fltp's launcher (Flower's SuperNode with shorter idle waits) in
     ``--isolation process``, served by fltp's warm executor (each message in a process
@@ -127,22 +153,11 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
     from fltp.fl.run_dir import checkpoint_path, load_checkpoint
 
     env = _env(tmp_path)
-    port = free_port()
-    (Path(env["FLWR_HOME"]) / "config.toml").write_text(
-        f'[superlink]\ndefault = "local"\n\n[superlink.local]\naddress = "127.0.0.1:{port}"\ninsecure = true\n')
-    procs = []
+    procs: list = []
     try:
-        procs.append(start([bin_path("flower-superlink"), "--insecure", "--host", "127.0.0.1", "--port", str(port),
-                            "--disable-runtime-dependency-installation"], env, tmp_path / "superlink.log"))
-        wait_for_port(port, 60, procs[0])
+        port = _insecure_superlink(tmp_path, env, procs)
         for i in range(2):
-            api = free_port()
-            procs.append(start([python(), "-m", "fltp.fl.flower_app.supernode", "--insecure", "--superlink",
-                                f"127.0.0.1:{port}", "--port", str(api), "--isolation", "process",
-                                "--node-config", f"partition-id={i} synthetic-scenes=2"], env, tmp_path / f"node{i}.log"))
-            wait_for_port(api, 60, procs[-1])
-            procs.append(start([python(), "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
-                                f"127.0.0.1:{api}", "--insecure"], env, tmp_path / f"executor{i}.log"))
+            _warm_node(tmp_path, env, port, i, procs)
         run_dir = tmp_path / "run"
         overrides = (f'run-dir="{run_dir}" fl.rounds={ROUNDS} min-nodes=2 hello-every=0 fl.eval-every=0 '
                      'fl.compression="int8"')
@@ -208,25 +223,10 @@ def test_a_supernode_killed_before_the_hello_or_while_training_costs_one_round_a
 
     timeout, grace = 15.0, 3.0
     env = _env(tmp_path)
-    port = free_port()
-    (Path(env["FLWR_HOME"]) / "config.toml").write_text(
-        f'[superlink]\ndefault = "local"\n\n[superlink.local]\naddress = "127.0.0.1:{port}"\ninsecure = true\n')
-    procs = []
+    procs: list = []
     try:
-        procs.append(start([bin_path("flower-superlink"), "--insecure", "--host", "127.0.0.1", "--port", str(port),
-                            "--disable-runtime-dependency-installation"], env, tmp_path / "superlink.log"))
-        wait_for_port(port, 60, procs[0])
-        nodes = []  # (SuperNode, its warm executor): answers within a second, not a ClientApp's start-up
-        for i in range(3):
-            api = free_port()
-            node = start([python(), "-m", "fltp.fl.flower_app.supernode", "--insecure", "--superlink",
-                          f"127.0.0.1:{port}", "--port", str(api), "--isolation", "process",
-                          "--node-config", f"partition-id={i} synthetic-scenes=2"], env, tmp_path / f"node{i}.log")
-            wait_for_port(api, 60, node)
-            executor = start([python(), "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
-                              f"127.0.0.1:{api}", "--insecure"], env, tmp_path / f"executor{i}.log")
-            nodes.append((node, executor))
-            procs += [node, executor]
+        port = _insecure_superlink(tmp_path, env, procs)
+        nodes = [_warm_node(tmp_path, env, port, i, procs) for i in range(3)]
         run_dir, log = tmp_path / "run", tmp_path / "run.log"
         overrides = (f'run-dir="{run_dir}" fl.rounds=5 fl.f1=1.0 fl.f2=1.0 min-nodes=3 fl.eval-every=0 '
                      f'fl.timeout={timeout} reply-grace={grace}')
