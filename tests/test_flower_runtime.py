@@ -346,6 +346,22 @@ def test_a_node_that_missed_the_hello_is_waited_for_briefly_until_it_answers():
     assert runtime.missed == set()
 
 
+def test_a_deployment_tracks_its_rounds_from_the_run_config(tmp_path):
+    pytest.importorskip("tensorboard")
+    from fltp.fl.flower_app.server_app import serve
+
+    settings = settings_from_run_config({"run-dir": str(tmp_path / "run"), "tracking.tensorboard": "run"})
+    assert settings["tracking"].tensorboard == "run"
+    serve(LoopbackGrid(_nodes(2)), config=CFG.with_(rounds=1, eval_every=0), run_dir=tmp_path / "run", model=TINY,
+          poll_interval=0.001, tracking=settings["tracking"])
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    events = EventAccumulator(str(tmp_path / "run" / "tensorboard"))
+    events.Reload()
+    assert [e.step for e in events.Scalars("train_loss")] == [1]
+    assert events.Scalars("train_loss")[0].value == pytest.approx(float(read_rounds(tmp_path / "run")["train_loss"][0]))
+
+
 def test_the_run_config_sets_the_hello_timeout():
     assert "hello_timeout" not in settings_from_run_config({"run-dir": "r", "fl.timeout": 20.0})  # serve: fl.timeout
     assert settings_from_run_config({"run-dir": "r", "hello-timeout": 7.5})["hello_timeout"] == 7.5

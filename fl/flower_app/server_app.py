@@ -29,6 +29,8 @@ The run config (``[tool.flwr.app.config]``, or ``flwr run --run-config``), flat 
 ``reply-timeout``          seconds to wait for a task without a limit (default 3600)
 ``reply-grace``            seconds a reply may come after its task's ``timeout`` (default
                            30; it also covers a task queued for a free ClientApp)
+``tracking.<k>``           a ``[tracking]`` key (``tracking.tensorboard``, ``tracking.mlflow``,
+                           ...): the rounds to TensorBoard or MLflow (needs fltp[tracking])
 ``hello-timeout``          seconds to wait for the hello replies (default ``fl.timeout``,
                            or 60 without one); a node that missed one while others answered
                            is then waited for 1 s at most, until it answers again
@@ -49,6 +51,7 @@ from fltp.fl.config import FederatedConfig
 from fltp.fl.run_dir import read_manifest, write_manifest
 from fltp.fl.runtimes.flower import DEFAULT_HELLO_TIMEOUT, FlowerRuntime
 from fltp.fl.server import RunResult, Validation, run_federated
+from fltp.fl.tracking import Tracker, TrackingConfig, check_tracking
 from fltp.model import Scene, load_scenes, synthetic_scenes
 from flwr.app import Context
 from flwr.serverapp import Grid, ServerApp
@@ -86,6 +89,7 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
     secagg: dict[str, Any] = {}
     model: dict[str, Any] = {}
     val: dict[str, Any] = {}
+    tracking: dict[str, Any] = {}
     for key, value in run_config.items():
         head, _, rest = key.partition(".")
         if head == "fl" and rest:
@@ -102,6 +106,8 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
             model[_field(rest)] = value
         elif head == "validation" and rest:
             val[rest] = value
+        elif head == "tracking" and rest:
+            tracking[_field(rest)] = value
         elif key not in _TOP_KEYS:
             raise ValueError(f"run config: unknown key {key!r} (see fltp.fl.flower_app.server_app)")
     base = FederatedConfig()
@@ -132,6 +138,7 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
         "reply_timeout": float(run_config.get("reply-timeout", 3600.0)) or None,
         "reply_grace": float(run_config.get("reply-grace", 30.0)),
         **({"hello_timeout": float(run_config["hello-timeout"])} if "hello-timeout" in run_config else {}),
+        **({"tracking": TrackingConfig.from_dict(tracking)} if tracking else {}),
     }
 
 
@@ -163,9 +170,16 @@ def serve(
     hello_timeout: float | None = None,
     callbacks: Sequence[Any] = (),
     on_start: Callable[[], None] | None = None,
+    tracking: TrackingConfig | None = None,
 ) -> RunResult:
     """Run (or resume) a federated training over ``grid``; see :func:`fltp.fl.run_federated`
-    (``on_start`` too: called once every check has passed, before the first write)."""
+    (``on_start`` too: called once every check has passed, before the first write).
+    ``tracking``: the run config's ``tracking.*`` keys (a deployment's [tracking])."""
+    tracker = None
+    if tracking is not None and tracking.enabled:
+        check_tracking(tracking)
+        tracker = Tracker(tracking, run_dir, {"fl": config.to_dict(), "model": model})
+        callbacks = [*callbacks, tracker]
     runtime = FlowerRuntime(
         grid, model=model, poll_interval=poll_interval, reply_timeout=reply_timeout, grace=reply_grace,
         hello_timeout=hello_timeout if hello_timeout is not None else (config.timeout or DEFAULT_HELLO_TIMEOUT),
@@ -184,6 +198,8 @@ def serve(
         "messages": vars(runtime.stats),
     }
     write_manifest(run_dir, manifest)
+    if tracker is not None:
+        tracker.finish(result.history)
     return result
 
 
