@@ -8,12 +8,10 @@ import os
 from pathlib import Path
 
 import matplotlib
+import numpy as np
+from fltp.model.plots import figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from .dataset import open_recording  # noqa: E402
+from .dataset import open_recording
 
 
 def _scene_points(recording: str | os.PathLike[str]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -42,12 +40,12 @@ def plot_fleet_map(recording: str | os.PathLike[str], path: str | os.PathLike[st
     """Scene origins coloured by ego over the road network."""
     recording, path = Path(recording), Path(path)
     points = _scene_points(recording)
-    fig, ax = plt.subplots(figsize=(7, 7))
+    fig, ax = figure(figsize=(7, 7))
     lane_map = _network(recording)
     if lane_map is not None and lane_map.num_pieces:
         for lane in lane_map.lanes(np.arange(lane_map.num_pieces)):
             ax.plot(lane.centerline[:, 0], lane.centerline[:, 1], color="#c8c8c8", lw=0.6, zorder=1)
-    cmap = plt.get_cmap("tab20")
+    cmap = matplotlib.colormaps["tab20"]
     for i, (ego, (xy, _)) in enumerate(sorted(points.items())):
         ax.scatter(xy[:, 0], xy[:, 1], s=6, color=cmap(i % 20), label=ego if i < 20 else None, zorder=2)
     ax.set_aspect("equal")
@@ -58,7 +56,6 @@ def plot_fleet_map(recording: str | os.PathLike[str], path: str | os.PathLike[st
         ax.legend(fontsize=6, markerscale=2, loc="upper right", ncol=2)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path
 
 
@@ -66,7 +63,7 @@ def plot_growth(recording: str | os.PathLike[str], path: str | os.PathLike[str])
     """Each local dataset's size K_c against simulated time."""
     path = Path(path)
     points = _scene_points(recording)
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = figure(figsize=(7, 4))
     for ego, (_, times) in sorted(points.items()):
         t = np.sort(times)
         ax.step(t, np.arange(1, len(t) + 1), where="post", lw=1, label=ego)
@@ -78,5 +75,4 @@ def plot_growth(recording: str | os.PathLike[str], path: str | os.PathLike[str])
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path

@@ -22,17 +22,15 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import matplotlib
+import numpy as np
+import pandas as pd
+from fltp.model import atomic_path, atomic_write_text
+from fltp.model.plots import figure
+from matplotlib.axes import Axes
+from matplotlib.colors import ListedColormap
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from fltp.model import atomic_path, atomic_write_text  # noqa: E402
-
-from .local_update import AV2_K1_METRICS  # noqa: E402
-from .run_dir import MANIFEST_FILE, ROUNDS_FILE, read_rounds  # noqa: E402
+from .local_update import AV2_K1_METRICS
+from .run_dir import MANIFEST_FILE, ROUNDS_FILE, read_rounds
 
 EXPERIMENT_FILE = "experiment.json"
 CURVES = (
@@ -149,7 +147,7 @@ def cv_reference(runs: Sequence[Run]) -> dict[str, float]:
     return {k: float(np.mean(v)) for k, v in values.items()}
 
 
-def _draw(ax: plt.Axes, groups: dict[str, list[Run]], column: str, title: str) -> bool:
+def _draw(ax: Axes, groups: dict[str, list[Run]], column: str, title: str) -> bool:
     """One metric's curves (a line per label, a min-max band over seeds, horizontal lines for
     untrained baselines and the constant-velocity reference); False if none."""
     drawn = False
@@ -180,7 +178,7 @@ def _draw(ax: plt.Axes, groups: dict[str, list[Run]], column: str, title: str) -
 
 def plot_panel(groups: dict[str, list[Run]], curves: Sequence[tuple[str, str]], path: Path, title: str | None = None) -> Path:
     """Several metrics side by side, one panel each, in one PNG."""
-    fig, axes = plt.subplots(1, len(curves), figsize=(4.2 * len(curves), 3.4), squeeze=False)
+    fig, axes = figure(1, len(curves), figsize=(4.2 * len(curves), 3.4), squeeze=False)
     for ax, (column, name) in zip(axes[0], curves):
         _draw(ax, groups, column, name)
     legend: dict[str, Any] = {}
@@ -193,7 +191,6 @@ def plot_panel(groups: dict[str, list[Run]], curves: Sequence[tuple[str, str]], 
         fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
-    plt.close(fig)
     return path
 
 
@@ -201,13 +198,12 @@ def plot_curves(groups: dict[str, list[Run]], out: Path) -> list[Path]:
     """One PNG per metric, a line per label with a band over seeds; and a combined figure."""
     paths = [plot_panel(groups, CURVES, out / "curves.png")]
     for column, name in CURVES:
-        fig, ax = plt.subplots(figsize=(5, 3.6))
+        fig, ax = figure(figsize=(5, 3.6))
         if _draw(ax, groups, column, name):
             ax.legend(fontsize=7)
             fig.tight_layout()
             fig.savefig(out / f"{column}.png", dpi=110)
             paths.append(out / f"{column}.png")
-        plt.close(fig)
     return paths
 
 
@@ -226,8 +222,8 @@ def plot_selection(run: Run, path: Path) -> Path | None:
             grid[index[c], j] = max(grid[index[c], j], 1)
         for c in row["selected"]:
             grid[index[c], j] = 2
-    fig, ax = plt.subplots(figsize=(min(12, 2 + 0.25 * len(df)), min(10, 1.5 + 0.18 * len(ids))))
-    cmap = matplotlib.colors.ListedColormap(["#f4f4f4", "#9ecae1", "#08519c"])
+    fig, ax = figure(figsize=(min(12, 2 + 0.25 * len(df)), min(10, 1.5 + 0.18 * len(ids))))
+    cmap = ListedColormap(["#f4f4f4", "#9ecae1", "#08519c"])
     ax.imshow(grid, aspect="auto", cmap=cmap, vmin=0, vmax=2, interpolation="nearest")
     ax.set_xlabel("round")
     ax.set_ylabel("client")
@@ -236,7 +232,6 @@ def plot_selection(run: Run, path: Path) -> Path | None:
     ax.set_title(f"{run.label}: candidates (light) and selected (dark)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path
 
 

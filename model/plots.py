@@ -4,16 +4,21 @@ Laplace uncertainty, in the scene's AV frame."""
 from __future__ import annotations
 
 import os
+from typing import Any
 
-import matplotlib
+import torch
+from matplotlib.figure import Figure
+from matplotlib.patches import Ellipse
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import torch  # noqa: E402
-from matplotlib.patches import Ellipse  # noqa: E402
+from .outputs import Prediction
+from .scene import SceneBatch
 
-from .outputs import Prediction  # noqa: E402
-from .scene import SceneBatch  # noqa: E402
+
+def figure(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], **subplots: Any) -> tuple[Figure, Any]:
+    """A figure and its axes (``Figure.subplots``' keywords), drawn without pyplot: fltp
+    writes its plots to files and leaves the user's matplotlib backend as it was."""
+    fig = Figure(figsize=figsize)
+    return fig, fig.subplots(nrows, ncols, **subplots)
 
 
 def plot_scene(
@@ -24,7 +29,7 @@ def plot_scene(
     uncertainty_every: int = 5,
     title: str | None = None,
     extent: float | None = 60.0,
-) -> plt.Figure:
+) -> Figure:
     """Draw one scene of ``batch`` (and, given ``pred``, the target agent's modes).
 
     Ellipses every ``uncertainty_every`` future steps have the predicted Laplace scales as
@@ -36,7 +41,7 @@ def plot_scene(
     a0, a1 = int(b.agent_ptr[scene]), int(b.agent_ptr[scene + 1])
     l0, l1 = int(b.lane_ptr[scene]), int(b.lane_ptr[scene + 1])
     target, ego = int(b.agent_index[scene]), int(b.av_index[scene])
-    fig, ax = plt.subplots(figsize=(7, 7))
+    fig, ax = figure(figsize=(7, 7))
     starts, vecs = b.lane_positions[l0:l1], b.lane_vectors[l0:l1]
     for (x, y), (dx, dy), inter in zip(starts.tolist(), vecs.tolist(), b.is_intersections[l0:l1].tolist()):
         ax.plot([x, x + dx], [y, y + dy], color="#b0b0b0" if not inter else "#d9a441", lw=1, zorder=1)
@@ -75,5 +80,4 @@ def plot_scene(
     fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=110)
-        plt.close(fig)
     return fig

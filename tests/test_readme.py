@@ -43,3 +43,18 @@ def test_the_using_it_block_runs_in_order(tmp_path, monkeypatch, capsys):
     plots = list((tmp_path / "runs" / "alfltp-au" / "plots").glob("scene_*.png"))
     assert len(plots) == 4 and all(p.stat().st_size > 0 for p in plots)
     assert (tmp_path / "runs" / "report" / "report.md").is_file()
+
+
+def test_importing_fltp_leaves_the_matplotlib_backend_alone():
+    """A notebook that imports fltp keeps its plotting backend: fltp draws without pyplot."""
+    import subprocess
+    import sys
+
+    code = (
+        "import matplotlib; before = dict.__getitem__(matplotlib.rcParams, 'backend')\n"
+        "import fltp.fl.experiment, fltp.fl.report, fltp.fl.study.report, fltp.fl.demo, fltp.model.plots, fltp.cosim.plots\n"
+        "import sys; assert 'matplotlib.pyplot' not in sys.modules, 'pyplot imported'\n"
+        "assert dict.__getitem__(matplotlib.rcParams, 'backend') == before, 'backend changed'\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-2000:]

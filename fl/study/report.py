@@ -21,14 +21,12 @@ from dataclasses import asdict, dataclass, is_dataclass
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import matplotlib.ticker
 import numpy as np
 import pandas as pd
 from fltp.model import atomic_path, atomic_write_text
+from fltp.model.plots import figure
+from matplotlib.figure import Figure
 
 from . import analysis, stats
 from .runner import MANIFEST_FILE, Study, read_json
@@ -179,12 +177,11 @@ def _verdict(row: pd.Series) -> tuple[str, str]:
 # ----------------------------------------------------------------------------- plots
 
 
-def _save(fig: plt.Figure, path: Path, layout: bool = True) -> Path:
+def _save(fig: Figure, path: Path, layout: bool = True) -> Path:
     if layout:
         fig.tight_layout()
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
     return path
 
 
@@ -202,7 +199,7 @@ def plot_curves(tidy: pd.DataFrame, cell: str, path: Path, fixed: Collection[str
         return None
     labels = list(dict.fromkeys(sub["label"]))
     colors = {label: f"C{i % 10}" for i, label in enumerate(labels)}
-    fig, axes = plt.subplots(1, len(PANELS), figsize=(4.2 * len(PANELS), 3.6))
+    fig, axes = figure(1, len(PANELS), figsize=(4.2 * len(PANELS), 3.6))
     for ax, (metric, title) in zip(axes, PANELS):
         for label, grp in sub[sub["metric"] == metric].groupby("label", sort=False):
             if label in fixed:
@@ -241,7 +238,7 @@ def plot_forest(paired: pd.DataFrame, quantity: str, path: Path, fixed: Collecti
     scale = 100 / sub["reference_mean"].abs()
     mean, low, high = sub["mean_diff"] * scale, sub["ci_low"] * scale, sub["ci_high"] * scale
     mde = 100 * sub["mde_relative"] if "mde_relative" in sub else pd.Series(math.nan, index=sub.index)
-    fig, ax = plt.subplots(figsize=(7.5, 0.32 * len(sub) + 1.8))
+    fig, ax = figure(figsize=(7.5, 0.32 * len(sub) + 1.8))
     y = np.arange(len(sub))[::-1]
     if mde.notna().any():
         ax.barh(y, 2 * mde.fillna(0), left=-mde.fillna(0), height=0.6, color="0.88", label="±MDE (80% power, Holm α)")
@@ -281,7 +278,7 @@ def plot_heatmap(paired: pd.DataFrame, quantity: str, path: Path, fixed: Collect
         index="label", columns="cell", values="rel")
     table = table.reindex(index=list(dict.fromkeys(sub["label"])), columns=list(dict.fromkeys(sub["cell"])))
     values = table.to_numpy(dtype=float)
-    fig, ax = plt.subplots(figsize=(1.4 * table.shape[1] + 3, 0.5 * table.shape[0] + 1.8))
+    fig, ax = figure(figsize=(1.4 * table.shape[1] + 3, 0.5 * table.shape[0] + 1.8))
     limit = float(np.nanmax(np.abs(values))) if np.isfinite(values).any() else 0.0
     limit = limit or 1.0
     im = ax.imshow(values, cmap="RdBu_r", vmin=-limit, vmax=limit, aspect="auto")
