@@ -502,6 +502,8 @@ class FlowerRuntime:
                     log.warning("round %d: node %d did not answer the hello (%s); from now on it is waited for "
                                 "%g s at most until it answers", round_num, node, msg, MISSED_HELLO_WAIT)
                     self.missed.add(node)
+                elif not answered:
+                    log.warning("round %d: node %d did not answer the hello (%s)", round_num, node, msg)
                 continue
             self.missed.discard(node)
             try:
