@@ -40,8 +40,9 @@ PRETRAIN_SEED_OFFSET = 1000
 #: two egos train per round for E = 4 epochs: with a budget of minutes, FedAvg progresses by
 #: the local steps of a round, so few clients over many rounds learn more than many over few
 DEMO_FL = {**FAST_TRAINING, "f1": 0.06, "f2": 0.15, "epochs": 4, "eval_every": 2}
-#: from the pretrained model: E = 4 over a tenth of the egos a round at the recipe's adaptation rates
-ADAPT_FL = {**DEMO_FL, **ADAPTATION, "f1": 0.1, "eval_every": 1}
+#: from the pretrained model: E = 2 over a tenth of the egos a round at the recipe's adaptation
+#: rates (as the selection study adapts)
+ADAPT_FL = {**DEMO_FL, **ADAPTATION, "f1": 0.1, "epochs": 2, "eval_every": 1}
 DEMO_RUNS = (
     ("Constant velocity", {}, "constant_velocity"),
     ("Lane following", {}, "lane_following"),
