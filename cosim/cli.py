@@ -6,7 +6,7 @@ import argparse
 import logging
 from pathlib import Path
 
-from fltp.model.locks import LOCK_FILE, exclusive_lock
+from fltp.model.locks import LOCK_FILE, claimed_folder
 
 from .schema import TARGET_POLICIES, FleetConfig, TargetConfig
 
@@ -85,21 +85,11 @@ def _simulate(args: argparse.Namespace) -> int:
     )
     quiet = bool(getattr(args, "quiet", False) or args.simulate_quiet)
     out = Path(args.out)
-    _check_empty(out)
-    created = not out.exists()
-    out.mkdir(parents=True, exist_ok=True)
-    try:
-        with exclusive_lock(out, "recording folder"):  # a second simulate into OUT fails at once
-            _check_empty(out)  # another writer may have come and gone in between
-            with Fleet(config, out=args.out) as fleet:
-                total = int(round(args.duration / STEP_LENGTH))
-                with tqdm(total=total, unit="step", disable=quiet, desc=f"simulate {fleet.scenario.name}") as bar:
-                    fleet.run(args.duration, chunk=args.flush_every, progress=bar.update)
-    except BaseException:
-        if created and [p.name for p in out.iterdir()] == [LOCK_FILE]:  # refused before a write: leave no trace
-            (out / LOCK_FILE).unlink()
-            out.rmdir()
-        raise
+    with claimed_folder(out, "recording folder", lambda: _check_empty(out)):  # a second simulate into OUT fails at once
+        with Fleet(config, out=args.out) as fleet:
+            total = int(round(args.duration / STEP_LENGTH))
+            with tqdm(total=total, unit="step", disable=quiet, desc=f"simulate {fleet.scenario.name}") as bar:
+                fleet.run(args.duration, chunk=args.flush_every, progress=bar.update)
     s = fleet.summary()
     print(
         f"{fleet.scenario.name}: {s['simulated_s']:g} s simulated (from {s['begin_s']:g} s), "

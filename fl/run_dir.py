@@ -32,9 +32,8 @@ import numpy as np
 import torch
 from fltp.model import FltpError, atomic_torch_save, atomic_write_text
 from fltp.model.checkpoint import nonfinite_keys
+from fltp.model.locks import LOCK_FILE, claimed_folder, is_locked_here
 from fltp.model.scene_io import is_temp_file, remove_stale_temp_files
-
-from fltp.model.locks import LOCK_FILE, exclusive_lock, is_locked_here, probe_lock
 
 log = logging.getLogger(__name__)
 
@@ -271,28 +270,10 @@ def open_run_dir(out: str | os.PathLike[str], resume: bool) -> Iterator[Path]:
     if is_locked_here(out):
         yield out
         return
-    if (out / LOCK_FILE).is_file():
-        probe_lock(out)  # a running writer is named before anything else is said about the folder
-    check_out_dir(out, resume)
-    created = [p for p in (out, *out.parents) if not p.exists()]
-    had_lock = (out / LOCK_FILE).exists()
-    out.mkdir(parents=True, exist_ok=True)
-    try:
-        with exclusive_lock(out, "run directory"):
-            check_out_dir(out, resume)  # a writer may have come and gone in between
-            if not resume:
-                clean_stale_files(out)  # a killed start's half-written files, if any: nothing else is here
-            yield out
-    except BaseException:
-        if not [p for p in out.iterdir() if p.name != LOCK_FILE]:
-            if not had_lock:
-                (out / LOCK_FILE).unlink(missing_ok=True)
-            for p in created:  # deepest first
-                try:
-                    p.rmdir()
-                except OSError:
-                    break
-        raise
+    with claimed_folder(out, "run directory", lambda: check_out_dir(out, resume)):
+        if not resume:
+            clean_stale_files(out)  # a killed start's half-written files, if any: nothing else is here
+        yield out
 
 
 def _holds_nothing(out: Path) -> bool:

@@ -81,9 +81,6 @@ class TrackingConfig:
     def to_dict(self) -> dict[str, Any]:
         return {k: (dict(v) if isinstance(v, Mapping) else v) for k, v in asdict(self).items()}
 
-    def with_(self, **changes: Any) -> TrackingConfig:
-        return TrackingConfig.from_dict({**self.to_dict(), **changes})
-
 
 def add_tracking_args(parser: Any) -> None:
     """``--tensorboard [DIR]`` and ``--mlflow URI``, as on train, run, study and demo."""
@@ -168,25 +165,45 @@ class _TensorBoard:
         self.writer.close()
 
 
-def _experiment_id(client: Any, config: TrackingConfig) -> str:
-    """The MLflow experiment of ``config`` (made where it does not exist yet)."""
-    name = config.experiment or DEFAULT_EXPERIMENT
-    found = client.get_experiment_by_name(name)
-    return str(found.experiment_id if found else client.create_experiment(name))
+def _read_state(folder: Path) -> dict[str, Any]:
+    """``folder/tracking.json``, or nothing yet."""
+    try:
+        return dict(json.loads((folder / STATE_FILE).read_text()))
+    except (OSError, ValueError):
+        return {}
+
+
+def _mlflow_run(config: TrackingConfig, state: dict[str, Any], name: str, tags: Mapping[str, str]) -> tuple[Any, str, bool]:
+    """(client, run id, made now): the MLflow run ``state`` names for this URI (a resume goes
+    on in it), else a new one in the config's experiment, recorded in ``state``."""
+    from mlflow import MlflowClient
+
+    client = MlflowClient(tracking_uri=config.mlflow)
+    if state.get("mlflow_uri") == config.mlflow and state.get("mlflow_run_id"):
+        return client, str(state["mlflow_run_id"]), False
+    experiment = config.experiment or DEFAULT_EXPERIMENT
+    found = client.get_experiment_by_name(experiment)
+    experiment_id = found.experiment_id if found else client.create_experiment(experiment)
+    run_id = client.create_run(experiment_id, run_name=name, tags=dict(tags)).info.run_id
+    state.update(mlflow_uri=config.mlflow, mlflow_run_id=run_id)
+    return client, run_id, True
+
+
+def _log_params(client: Any, run_id: str, params: Mapping[str, str]) -> None:
+    """``params`` in batches of MLflow's limit (100), each value cut to its 6,000 characters."""
+    from mlflow.entities import Param
+
+    batch = [Param(k, v[:6000]) for k, v in params.items()]
+    for i in range(0, len(batch), 100):
+        client.log_batch(run_id, params=batch[i:i + 100])
 
 
 class _Mlflow:
     def __init__(self, config: TrackingConfig, name: str, state: dict[str, Any]) -> None:
-        from mlflow import MlflowClient
-
-        self.client = MlflowClient(tracking_uri=config.mlflow)
-        if state.get("mlflow_uri") == config.mlflow and state.get("mlflow_run_id"):
-            self.run_id = str(state["mlflow_run_id"])  # a resumed run goes on in its MLflow run
-            self.client.update_run(self.run_id, status="RUNNING")
-            return
         tags = {**config.tags, **({"mlflow.parentRunId": config.parent} if config.parent else {})}
-        self.run_id = self.client.create_run(_experiment_id(self.client, config), run_name=name, tags=tags).info.run_id
-        state.update(mlflow_uri=config.mlflow, mlflow_run_id=self.run_id)
+        self.client, self.run_id, made = _mlflow_run(config, state, name, tags)
+        if not made:
+            self.client.update_run(self.run_id, status="RUNNING")  # a resumed run goes on in its MLflow run
 
     def round(self, step: int, scalars: Mapping[str, float], histograms: Mapping[str, Sequence[float]]) -> None:
         from mlflow.entities import Metric
@@ -196,12 +213,8 @@ class _Mlflow:
             self.client.log_batch(self.run_id, metrics=metrics[i:i + 1000])
 
     def finish(self, params: Mapping[str, str], participation: Mapping[str, int], images: Sequence[Path]) -> None:
-        from mlflow.entities import Param
-
         logged = self.client.get_run(self.run_id).data.params
-        fresh = [Param(k, v[:6000]) for k, v in params.items() if k not in logged]  # a param is logged once
-        for i in range(0, len(fresh), 100):
-            self.client.log_batch(self.run_id, params=fresh[i:i + 100])
+        _log_params(self.client, self.run_id, {k: v for k, v in params.items() if k not in logged})  # each once
         if participation:
             self.client.log_dict(self.run_id, dict(participation), "participation.json")
         for path in images:
@@ -212,23 +225,12 @@ class _Mlflow:
 def study_run(config: TrackingConfig, folder: Path, name: str, params: Mapping[str, Any]) -> str:
     """The id of the MLflow run that a study's runs nest under: made once, with the study's
     spec as parameters, and kept in ``folder/tracking.json`` for resumes."""
-    from mlflow import MlflowClient
-    from mlflow.entities import Param
-
     check_tracking(config)
-    state_file = folder / STATE_FILE
-    try:
-        state = dict(json.loads(state_file.read_text()))
-    except (OSError, ValueError):
-        state = {}
-    if state.get("mlflow_uri") == config.mlflow and state.get("mlflow_run_id"):
-        return str(state["mlflow_run_id"])
-    client = MlflowClient(tracking_uri=config.mlflow)
-    run_id = client.create_run(_experiment_id(client, config), run_name=name, tags={"fltp.study": name}).info.run_id
-    flat = [Param(k, v[:6000]) for k, v in _flat(params).items()]
-    for i in range(0, len(flat), 100):
-        client.log_batch(run_id, params=flat[i:i + 100])
-    atomic_write_text(state_file, json.dumps({"mlflow_uri": config.mlflow, "mlflow_run_id": run_id}))
+    state = _read_state(folder)
+    client, run_id, made = _mlflow_run(config, state, name, {"fltp.study": name})
+    if made:
+        _log_params(client, run_id, _flat(params))
+        atomic_write_text(folder / STATE_FILE, json.dumps(state))
     return run_id
 
 
@@ -249,10 +251,7 @@ class Tracker:
 
     def _open(self) -> list[Any]:
         if self.sinks is None:
-            try:
-                self.state = dict(json.loads((self.run_dir / STATE_FILE).read_text()))
-            except (OSError, ValueError):
-                self.state = {}
+            self.state = _read_state(self.run_dir)
             sinks: list[Any] = []
             if self.config.tensorboard:
                 root = self.config.tensorboard
@@ -274,20 +273,22 @@ class Tracker:
             from .run_dir import read_rounds
 
             self._open()
-            for row in read_rounds(self.run_dir).to_dict("records"):
-                row = {k: v for k, v in row.items() if not (isinstance(v, float) and math.isnan(v))}
+            for row in read_rounds(self.run_dir).to_dict("records"):  # NaN cells: no scalar, no histogram
                 if int(row["round"]) >= record.round:
                     continue
                 if int(row["round"]) > self.sent_through:
                     self.log_row(row)
                 else:  # sent before a resume: only its constant-velocity line is needed again
-                    self.reference.update({k: v for k, v in _scalars(row).items() if k.startswith("cv_")})
+                    self._remember_reference(_scalars(row))
         self.log_row(record.row)
+
+    def _remember_reference(self, scalars: Mapping[str, float]) -> None:
+        self.reference.update({k: v for k, v in scalars.items() if k.startswith("cv_")})
 
     def log_row(self, row: Mapping[str, Any]) -> None:
         step = int(row.get("round", 0))
         scalars = _scalars(row)
-        self.reference.update({k: v for k, v in scalars.items() if k.startswith("cv_")})
+        self._remember_reference(scalars)
         scalars.update(self.reference)  # constant velocity's round-0 line, drawn across every round
         histograms = {key: [float(v) for v in values] for key in ("selected_sizes", "candidate_values")
                       if isinstance(values := row.get(key), list) and values

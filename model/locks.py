@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import fcntl
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -93,3 +93,33 @@ def exclusive_lock(folder: str | os.PathLike[str], what: str = "run directory", 
     finally:
         _held.pop(key, None)
         os.close(fd)
+
+
+@contextmanager
+def claimed_folder(folder: str | os.PathLike[str], what: str, check: Callable[[], None]) -> Iterator[Path]:
+    """Create ``folder`` and hold its lock for the block, for a writer that must find it fit
+    (``check`` raises to refuse): a running writer is named first, and ``check`` runs before
+    and again under the lock (a writer may have come and gone in between). If the block fails
+    before writing anything, the lock file and the folders this made are removed again, so a
+    refusal leaves the disk as it was."""
+    folder = Path(folder)
+    if (folder / LOCK_FILE).is_file():
+        probe_lock(folder, what)
+    check()
+    created = [p for p in (folder, *folder.parents) if not p.exists()]
+    had_lock = (folder / LOCK_FILE).exists()
+    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        with exclusive_lock(folder, what):
+            check()
+            yield folder
+    except BaseException:
+        if not [p for p in folder.iterdir() if p.name != LOCK_FILE]:
+            if not had_lock:
+                (folder / LOCK_FILE).unlink(missing_ok=True)
+            for p in created:  # deepest first
+                try:
+                    p.rmdir()
+                except OSError:
+                    break
+        raise

@@ -90,8 +90,8 @@ def _study(args: argparse.Namespace) -> int:
         doc = quick_document(doc)
     if args.threads is not None:
         doc.setdefault("study", {})["threads"] = args.threads
-    if tracking_table(args):
-        doc["tracking"] = {**doc.get("tracking", {}), **tracking_table(args)}
+    if tracked := tracking_table(args):
+        doc["tracking"] = {**doc.get("tracking", {}), **tracked}
     spec = parse_spec(doc, str(path))
     if args.dry_run:
         from .estimate import describe, estimate, probe

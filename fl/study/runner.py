@@ -196,6 +196,8 @@ class Study:
         #: run id -> its study_run.json (None: not finished), read once; this process's own
         #: finished runs are added as they return, so the manifest after each run reads nothing
         self._markers: dict[str, dict[str, Any] | None] = {}
+        #: the base's [tracking], every run's (named, tagged and nested by _tracked)
+        self.tracking = TrackingConfig.from_dict(spec.base.get("tracking", {}))
         #: the study's MLflow run, where [tracking] mlflow is set (see open_tracking)
         self.tracking_parent: str | None = None
 
@@ -238,7 +240,7 @@ class Study:
 
         for run in [*self.pretrain_runs, *self.runs]:
             check_extras(experiment_config(run.doc))
-        check_tracking(TrackingConfig.from_dict(self.spec.base.get("tracking", {})))
+        check_tracking(self.tracking)
 
     # --- data ---
 
@@ -290,22 +292,20 @@ class Study:
     def _tracked(self, run: RunSpec) -> dict[str, Any]:
         """The run's document with its [tracking] named, tagged and nested under the study's
         MLflow run (tracking is not part of a run's results, so a resume may change it)."""
-        table = dict(run.doc.get("tracking", {}))
-        if not TrackingConfig.from_dict(table).enabled:
+        if not self.tracking.enabled:
             return dict(run.doc)
-        table.update(run_name=self._task_id(run), parent=self.tracking_parent or "",
-                     tags={"study": self.out.name, "cell": run.cell.name, "seed": str(run.seed), "label": run.entry.label})
+        table = {**run.doc.get("tracking", {}), "run_name": self._task_id(run), "parent": self.tracking_parent or "",
+                 "tags": {"study": self.out.name, "cell": run.cell.name, "seed": str(run.seed), "label": run.entry.label}}
         return {**run.doc, "tracking": table}
 
     def open_tracking(self) -> None:
         """The study's own MLflow run, the parent of every run's (kept in the study folder, so
         a resumed study nests its new runs under the same one)."""
-        config = TrackingConfig.from_dict(self.spec.base.get("tracking", {}))
-        if not config.mlflow:
+        if not self.tracking.mlflow:
             return
         from ..tracking import study_run
 
-        self.tracking_parent = study_run(config, self.out, self.out.name, {"study": _study_doc(self.spec)})
+        self.tracking_parent = study_run(self.tracking, self.out, self.out.name, {"study": _study_doc(self.spec)})
 
     def _task_id(self, run: RunSpec) -> str:
         return os.path.relpath(self.run_dir(run), self.out) if run in self.pretrain_runs else run.run_id
