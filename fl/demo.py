@@ -41,8 +41,8 @@ PRETRAIN_SEED_OFFSET = 1000
 #: the local steps of a round, so few clients over many rounds learn more than many over few
 DEMO_FL = {**FAST_TRAINING, "f1": 0.06, "f2": 0.15, "epochs": 4, "eval_every": 2}
 #: from the pretrained model: E = 2 over a tenth of the egos a round at the recipe's adaptation
-#: rates (as the selection study adapts)
-ADAPT_FL = {**DEMO_FL, **ADAPTATION, "f1": 0.1, "epochs": 2, "eval_every": 1}
+#: rates (as the selection study adapts), evaluated every other round
+ADAPT_FL = {**DEMO_FL, **ADAPTATION, "f1": 0.1, "epochs": 2, "eval_every": 2}
 DEMO_RUNS = (
     ("Constant velocity", {}, "constant_velocity"),
     ("Lane following", {}, "lane_following"),
@@ -114,28 +114,29 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
     runs at once, :func:`default_workers` if None), report; returns the report's path.
     Resumable: a finished recording or run is kept and skipped when run again. ``tracking``:
     a [tracking] table for every run (each named by its label, tagged ``demo``)."""
-    from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import OWN_TRAFFIC_ARGS, FleetConfig
     from tqdm.auto import tqdm
 
     from .baselines import FIXED_BASELINES
-    from .experiment import config_from_dict, run_experiment
     from .report import write_report
     from .run_dir import is_run_dir
     from .study.runner import make_executor
 
     out = Path(out)
     check_tracking(TrackingConfig.from_dict(tracking or {}))  # before the first write
-    recording = record_fleet(out / "recording", FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride),
-                             duration, progress=progress)
-    data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
-    data_json = json.dumps(data, sort_keys=True)
-    clients, validation = _recording(data_json)  # read once per process, shared by its runs
     workers = default_workers(device) if workers is None else max(1, workers)
-    fl_base = DEMO_FL if from_scratch else ADAPT_FL
     pretraining = FleetConfig(scenario=scenario, egos=egos, stride=stride, seed=seed + PRETRAIN_SEED_OFFSET,
                               schedule_strength=0.0, sumo_args=OWN_TRAFFIC_ARGS)
-    init = "" if from_scratch else str(_pretrain(out, pretraining, pretrain_duration, pretrain_rounds, seed, device,
+    fleets = [(out / "recording", FleetConfig(scenario=scenario, egos=egos, seed=seed, stride=stride), duration)]
+    if not from_scratch:
+        fleets.append((out / "pretrain-recording", pretraining, pretrain_duration))
+    _record_all(fleets, workers, progress)
+    recording = out / "recording"
+    data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.2, "min_scenes": 4}
+    data_json = json.dumps(data, sort_keys=True)
+    _, validation = _recording(data_json)  # read once per process, shared by its runs
+    fl_base = DEMO_FL if from_scratch else ADAPT_FL
+    init = "" if from_scratch else str(_pretrain(out, out / "pretrain-recording", pretrain_rounds, seed, device,
                                                  progress, validation))
     run_dirs: dict[str, Path] = {}  # label -> its run directory
     tasks = []
@@ -154,11 +155,10 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
             doc["tracking"] = {**tracking, "run_name": label, "tags": {"demo": out.name, "label": label}}
         done = is_run_dir(run_dir)
         run_dirs[label] = run_dir
-        if baseline in FIXED_BASELINES:
-            if not done:  # nothing trained: one evaluation, here
-                run_experiment(config_from_dict(doc, where="demo"), run_dir, clients=clients, validation=validation)
-            continue
-        tasks.append({"doc": doc, "data": data_json, "run_dir": str(run_dir), "resume": done})
+        if not (done and baseline in FIXED_BASELINES):  # a fixed baseline is one evaluation, kept once made
+            tasks.append({"doc": doc, "data": data_json, "run_dir": str(run_dir), "resume": done})
+    # the trained runs first, longest first; the evaluations of the fixed predictors fill the tail
+    tasks.sort(key=lambda t: (t["doc"]["baseline"] in FIXED_BASELINES, t["doc"]["baseline"] != "centralised"))
     executor = make_executor("local", max(1, min(workers, len(tasks))))
     with tqdm(total=len(tasks), desc="demo runs", unit="run", disable=not progress or workers == 1) as bar:
         for result in executor.map(_train, tasks):
@@ -170,18 +170,36 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
                         f"{regime}", extra_sections=extra)
 
 
-def _pretrain(out: Path, fleet: Any, duration: float, rounds: int, seed: int, device: str, progress: bool,
+def _record(task: tuple[Path, Any, float, bool]) -> dict[str, Any]:
+    """Record one fleet (a worker's entry point: libsumo runs one simulation a process)."""
+    from fltp.cosim.fleet import record_fleet
+
+    out, fleet, duration, progress = task
+    return {"recording": str(record_fleet(out, fleet, duration, progress=progress))}
+
+
+def _record_all(fleets: list[tuple[Path, Any, float]], workers: int, progress: bool) -> None:
+    """Record the demo's fleets, side by side where two workers may run (one bar per fleet
+    only when they run in turn)."""
+    from tqdm.auto import tqdm
+
+    from .study.runner import make_executor
+
+    parallel = min(workers, len(fleets))
+    done = make_executor("local", parallel).map(_record, [(*f, progress and parallel == 1) for f in fleets])
+    for _ in tqdm(done, total=len(fleets), desc="record fleets", unit="fleet", disable=not progress or parallel == 1):
+        pass
+
+
+def _pretrain(out: Path, recording: Path, rounds: int, seed: int, device: str, progress: bool,
               validation: list) -> Path:
     """The centralised model every label starts from, trained for ``rounds`` epochs on a fleet
     of its own that shares no more scenes with the validation egos than identical queues at
     signals (:data:`~fltp.fl.clients.SHARED_SCENE_TOLERANCE`)."""
-    from fltp.cosim.fleet import record_fleet
-
     from .clients import scene_digests, shared_scenes
     from .experiment import config_from_dict, run_experiment
     from .run_dir import is_run_dir
 
-    recording = record_fleet(out / "pretrain-recording", fleet, duration, progress=progress)
     data = {"source": "sumo", "dir": str(recording), "seed": seed, "validation_fraction": 0.0, "min_scenes": 1}
     clients, _ = _recording(json.dumps(data, sort_keys=True))
     shared_scenes(scene_digests(s for c in clients for s in c.scenes()), scene_digests(validation),

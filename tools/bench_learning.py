@@ -12,7 +12,7 @@ constant-velocity baseline and trained on, with the recipe of ``fltp.fl.recipe``
 With ``--init``, the pretrained regime too: a second recording of the grid (seed
 ``--record-seed`` + 1000, no drift schedule) trains the centralised recipe model of each
 seed (``pretrain``), and FLTP adapts it on the first recording for ``--init-rounds`` rounds
-at the recipe's adaptation rates (``fltp_init``), beside the from-scratch figures.
+at the recipe's adaptation rates and model, without dropout (``fltp_init``), beside the from-scratch figures.
 
 Every number is the validation set's target-agent metric of the final model. Each trained
 run repeats for every seed of ``--seeds`` (the initial model, the shuffling, the dropout
@@ -134,7 +134,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import FleetConfig
-    from fltp.fl.recipe import CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
+    from fltp.fl.recipe import ADAPTED_MODEL, CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
     from fltp.fl.run_dir import package_versions
     from fltp.fl.study.runner import make_executor
 
@@ -153,7 +153,8 @@ def main(argv: list[str] | None = None) -> int:
 
         def task(key: str, seed: int) -> dict[str, Any]:
             baseline, fl = plans[key]
-            model = CENTRALISED_MODEL if key in ("centralised", "pretrain") else SMALL_MODEL
+            model = (CENTRALISED_MODEL if key in ("centralised", "pretrain")
+                     else ADAPTED_MODEL if key == "fltp_init" else SMALL_MODEL)
             init = {"init": str(out / "runs" / f"pretrain_s{seed}")} if key == "fltp_init" else {}
             config = {"name": key, "baseline": baseline, "model": dict(model),
                       "data": data_config(pretraining, 0.0) if key == "pretrain" else data,
@@ -206,6 +207,7 @@ def main(argv: list[str] | None = None) -> int:
         "init": {"rounds": args.init_rounds, **plans["fltp_init"][1]} if args.init else None,
         "model": SMALL_MODEL,
         "centralised_model": CENTRALISED_MODEL,
+        "adapted_model": ADAPTED_MODEL,
         "cores": os.cpu_count(),
         "torch_threads_per_run": max(1, (os.cpu_count() or 1) // max(1, args.workers)),
         **package_versions(),  # python, platform, cpu, torch and the other packages, git revision
