@@ -1,66 +1,89 @@
-"""Federated learning: the server loop, client selection strategies, the local update, runtimes.
+"""Federated learning for trajectory prediction, in three layers that import only downward:
+
+* :mod:`fltp.fl.engine`: the server loop, the client side, strategies, aggregation and the
+  update steps, runtimes (in-process, Flower) and the wire format;
+* :mod:`fltp.fl.experiments`: configs, data sources, run directories, baselines, online and
+  replayed fleets, the paper's reproduction, the demo, studies and reports;
+* :mod:`fltp.fl.cli`: the ``fltp`` command.
 
 Entry point: :func:`run_federated` (and the baselines :func:`run_local_only`,
 :func:`run_centralised`). A run is configured by :class:`FederatedConfig` (the ``[fl]``
 TOML table), reads clients from a :class:`ClientPool` and records into a run directory.
+The names below are loaded on first use, so importing :mod:`fltp.fl` loads nothing else.
 """
 
-from .aggregation import (
-    WeightedMean,
-    aggregation_weights,
-    check_update,
-    state_bytes,
-    weighted_average,
-)
-from .baselines import run_centralised, run_local_only
-from .clients import (
-    ClientData,
-    ClientInfo,
-    ClientPool,
-    InMemoryClient,
-    LazyClient,
-    PooledClient,
-    ShardClient,
-    StaticPool,
-    as_pool,
-    client_infos,
-)
-from .config import FederatedConfig, resolve_device
-from .local_update import (
-    ClientTimeout,
-    ClientValues,
-    LocalResult,
-    LocalUpdateConfig,
-    TrainStats,
-    client_values,
-    evaluate,
-    local_update,
-    parameter_groups,
-)
-from .messages import (
-    Failure,
-    QueryReply,
-    QueryTask,
-    TrainReply,
-    TrainTask,
-    handle_query,
-    handle_train,
-)
-from .rng import client_seed, derive_seed, round_rng
-from .run_dir import read_manifest, read_rounds
-from .runtimes import InProcessRuntime, Runtime
-from .sampling import inclusion_probabilities, num_to_select, sample_without_replacement
-from .server import FederatedServer, RoundRecord, RunResult, initial_model, run_federated
-from .strategies import Strategy, build_strategy, strategy_names
+from __future__ import annotations
 
-__all__ = [
-    "ClientData", "ClientInfo", "ClientPool", "ClientTimeout", "ClientValues", "Failure", "FederatedConfig",
-    "FederatedServer", "InMemoryClient", "InProcessRuntime", "LazyClient", "LocalResult", "LocalUpdateConfig",
-    "PooledClient", "QueryReply", "QueryTask", "RoundRecord", "RunResult", "Runtime", "ShardClient", "StaticPool",
-    "Strategy", "TrainReply", "TrainStats", "TrainTask", "WeightedMean", "aggregation_weights", "as_pool",
-    "build_strategy", "check_update", "client_infos", "client_seed", "client_values", "derive_seed", "evaluate",
-    "handle_query", "handle_train", "inclusion_probabilities", "initial_model", "local_update", "num_to_select",
-    "parameter_groups", "read_manifest", "read_rounds", "resolve_device", "round_rng", "run_centralised",
-    "run_federated", "run_local_only", "sample_without_replacement", "state_bytes", "strategy_names",
-    "weighted_average",
-]
+import importlib
+from typing import Any
+
+#: each re-exported name -> the module that defines it
+_EXPORTS = {
+    "ClientData": ".engine.clients",
+    "ClientInfo": ".engine.clients",
+    "ClientPool": ".engine.clients",
+    "InMemoryClient": ".engine.clients",
+    "LazyClient": ".engine.clients",
+    "PooledClient": ".engine.clients",
+    "ShardClient": ".engine.clients",
+    "StaticPool": ".engine.clients",
+    "as_pool": ".engine.clients",
+    "client_infos": ".engine.clients",
+    "ClientTimeout": ".engine.local_update",
+    "ClientValues": ".engine.local_update",
+    "LocalResult": ".engine.local_update",
+    "LocalUpdateConfig": ".engine.local_update",
+    "TrainStats": ".engine.local_update",
+    "client_values": ".engine.local_update",
+    "evaluate": ".engine.local_update",
+    "local_update": ".engine.local_update",
+    "parameter_groups": ".engine.local_update",
+    "Failure": ".engine.messages",
+    "QueryReply": ".engine.messages",
+    "QueryTask": ".engine.messages",
+    "TrainReply": ".engine.messages",
+    "TrainTask": ".engine.messages",
+    "handle_query": ".engine.messages",
+    "handle_train": ".engine.messages",
+    "FederatedConfig": ".engine.config",
+    "resolve_device": ".engine.config",
+    "FederatedServer": ".engine.server",
+    "RoundRecord": ".engine.server",
+    "initial_model": ".engine.server",
+    "InProcessRuntime": ".engine.runtimes",
+    "Runtime": ".engine.runtimes",
+    "RunResult": ".experiments.training",
+    "run_federated": ".experiments.training",
+    "Strategy": ".engine.strategies",
+    "build_strategy": ".engine.strategies",
+    "strategy_names": ".engine.strategies",
+    "WeightedMean": ".engine.aggregation",
+    "aggregation_weights": ".engine.aggregation",
+    "check_update": ".engine.aggregation",
+    "state_bytes": ".engine.aggregation",
+    "weighted_average": ".engine.aggregation",
+    "client_seed": ".engine.rng",
+    "derive_seed": ".engine.rng",
+    "round_rng": ".engine.rng",
+    "inclusion_probabilities": ".engine.sampling",
+    "num_to_select": ".engine.sampling",
+    "sample_without_replacement": ".engine.sampling",
+    "read_manifest": ".experiments.run_dir",
+    "read_rounds": ".experiments.run_dir",
+    "run_centralised": ".experiments.baselines",
+    "run_local_only": ".experiments.baselines",
+}
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'fltp.fl' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_EXPORTS[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_EXPORTS})

@@ -2,7 +2,7 @@
 
 from .checkpoint import CheckpointError, import_hivt_checkpoint, load_model, save_model
 from .constant_velocity import ConstantVelocity, constant_velocity_prediction
-from .errors import FltpError, MissingExtraError, require_extra
+from .errors import FltpError, MissingExtraError, did_you_mean, require_extra
 from .hivt import HiVT, HiVTConfig
 from .lane_following import LaneFollowing, lane_following_prediction
 from .losses import LossTerms, hivt_loss
@@ -23,13 +23,22 @@ from .scene import (
     SceneError,
     collate,
 )
-from .scene_io import atomic_path, atomic_torch_save, atomic_write_bytes, atomic_write_text, load_batch, load_scenes, save_scenes, slug
+from .scene_io import (
+    atomic_path,
+    atomic_torch_save,
+    atomic_write_bytes,
+    atomic_write_text,
+    load_batch,
+    load_scenes,
+    save_scenes,
+    slug,
+)
 from .synthetic import synthetic_scene, synthetic_scenes
 
 __all__ = [
     "FUTURE_STEPS", "HISTORY_STEPS", "LOCAL_RADIUS", "TOTAL_STEPS", "TURN_LEFT", "TURN_NONE", "TURN_RIGHT",
     "CheckpointError", "ConstantVelocity", "FltpError", "MissingExtraError", "HiVT", "HiVTConfig", "Lane", "LaneFollowing", "Lanes", "LossTerms", "NearestNeighbour", "Prediction", "Scene", "SceneBatch", "SceneError", "atomic_path", "atomic_torch_save", "atomic_write_bytes", "atomic_write_text", "collate",
-    "load_batch", "load_scenes", "save_scenes", "require_extra", "slug", "scene_from_world", "synthetic_scene", "synthetic_scenes",
+    "did_you_mean", "load_batch", "load_scenes", "save_scenes", "require_extra", "slug", "scene_from_world", "synthetic_scene", "synthetic_scenes",
     "ForecastMetrics", "TargetMetrics", "TargetValues", "hivt_loss", "import_hivt_checkpoint", "load_model", "save_model",
     "constant_velocity_prediction", "lane_following_prediction", "target_values",
 ]

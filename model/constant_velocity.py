@@ -80,7 +80,7 @@ def fixed_prediction(loc: Tensor) -> Prediction:
 
 class ConstantVelocity(nn.Module):
     """The baseline as a parameter-free module, so every evaluation path that takes a model
-    (``fltp.fl.local_update.evaluate``, the metrics, the plots) takes it too."""
+    (``fltp.fl.engine.local_update.evaluate``, the metrics, the plots) takes it too."""
 
     def __init__(self, accelerations: Sequence[float] = ACCELERATIONS) -> None:
         super().__init__()

@@ -6,6 +6,8 @@ library callers can catch the one type.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 
 class FltpError(Exception):
     """An expected failure: bad input, a refused operation or an unusable file."""
@@ -28,3 +30,11 @@ def require_extra(module: str, extra: str, needed_by: str) -> None:
     if not found:
         raise MissingExtraError(f"{needed_by} needs {module.split('.')[0]}, which is not installed: "
                                 f"pip install 'fltp[{extra}]'")
+
+
+def did_you_mean(word: str, valid: Iterable[str]) -> str:
+    """``"; did you mean 'X'?"`` for the closest of ``valid`` to a misspelt ``word``, or ""."""
+    import difflib
+
+    near = difflib.get_close_matches(word, list(valid), n=1)
+    return f"; did you mean {near[0]!r}?" if near else ""

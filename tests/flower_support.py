@@ -180,9 +180,9 @@ def plain_round(cfg, clients, weights, round_num, selected, factory):
     """What plain FedAvg makes of round ``round_num`` from ``weights``: each selected
     client's local update, seeded as the server seeds it, and their K_c-weighted mean
     (returns the mean and the client replies)."""
-    from fltp.fl.aggregation import weighted_average
-    from fltp.fl.messages import TrainTask, handle_train
-    from fltp.fl.rng import client_seed
+    from fltp.fl.engine.aggregation import weighted_average
+    from fltp.fl.engine.messages import TrainTask, handle_train
+    from fltp.fl.engine.rng import client_seed
 
     by_id = {c.client_id: c for c in clients}
     model = factory()

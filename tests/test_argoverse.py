@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 import torch
 from argoverse_fixtures import AV_ID, COLUMNS, FixtureLane, make_dataset, write_csv, write_map
-from fltp.fl.data import (
+from fltp.fl.experiments.data import (
     ArgoverseDataError,
     cache_index,
     iter_cached,
@@ -20,7 +20,7 @@ from fltp.fl.data import (
     prepare,
     scene_from_csv,
 )
-from fltp.fl.data.argoverse import load_maps_present
+from fltp.fl.experiments.data.argoverse import load_maps_present
 from fltp.model import load_scenes
 
 
@@ -325,7 +325,7 @@ def test_parallel_cache_equals_serial_and_resumes(dataset, tmp_path):
 
 
 def test_cli_prepare_and_partition(dataset, tmp_path):
-    from fltp.fl.cli import main
+    from fltp.fl.cli.main import main
 
     assert main(["--quiet", "argoverse", "prepare", str(dataset), "--split", "test", "--out", str(tmp_path / "c"),
                  "--workers", "1"]) == 0

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from argoverse_fixtures import FixtureLane, grid_lanes, write_map
-from fltp.fl.data import MapError, hallucinated_boxes, load_city_map
+from fltp.fl.experiments.data import MapError, hallucinated_boxes, load_city_map
 from fltp.model import TURN_LEFT, TURN_NONE, TURN_RIGHT
 
 

@@ -12,17 +12,17 @@ import pyarrow.parquet as pq
 import pytest
 import torch
 from av2_fixtures import FixtureTrack, make_dataset, straight_segment, write_scenario
-from fltp.fl.data import (
+from fltp.fl.experiments.data import (
     Av2DataError,
+    av2_map,
     cache_index,
     iter_cached,
     make_partition,
     read_log_map,
     read_scenario,
 )
-from fltp.fl.data.av2 import prepare, scenario_paths, scene_from_scenario
-from fltp.fl.data import av2_map
-from fltp.fl.data.av2_map import centerlines_from_boundaries, turn_directions
+from fltp.fl.experiments.data.av2 import prepare, scenario_paths, scene_from_scenario
+from fltp.fl.experiments.data.av2_map import centerlines_from_boundaries, turn_directions
 from fltp.model import (
     TURN_LEFT,
     TURN_NONE,
@@ -388,8 +388,8 @@ def test_city_partitions_follow_each_citys_share(av2_root, tmp_path):
 
 
 def test_two_round_fltp_run_on_a_city_partition(av2_root, tmp_path):
-    from fltp.fl.cli import main
-    from fltp.fl.experiment import load_config, run_experiment
+    from fltp.fl.cli.main import main
+    from fltp.fl.experiments.experiment import load_config, run_experiment
 
     for split in ("train", "val"):
         assert main(["--quiet", "av2", "prepare", str(av2_root), "--split", split, "--out", str(tmp_path / split),
@@ -414,7 +414,7 @@ _RUN_MODEL = '[model]\npreset = "hivt64-av2"\nembed_dim = 16\nnum_heads = 2\nnum
 
 def _caches(av2_root, tmp_path):
     """The train and val caches and a proportional city partition of the train one."""
-    from fltp.fl.data.partition import write_partition
+    from fltp.fl.experiments.data.partition import write_partition
 
     for split in ("train", "val"):
         prepare(av2_root, split, tmp_path / split, workers=1, progress=False)
@@ -425,8 +425,8 @@ def _caches(av2_root, tmp_path):
 
 def test_an_av2_run_records_av2_metrics_of_its_final_model(av2_root, tmp_path):
     import pandas as pd
-    from fltp.fl.evaluate import load_model
-    from fltp.fl.experiment import load_config, run_experiment
+    from fltp.fl.experiments.evaluate import load_model
+    from fltp.fl.experiments.experiment import load_config, run_experiment
 
     partition = _caches(av2_root, tmp_path)
     config = tmp_path / "run.toml"
@@ -461,8 +461,8 @@ def test_an_av2_run_records_av2_metrics_of_its_final_model(av2_root, tmp_path):
 
 
 def test_only_av2_runs_add_av2_metrics():
-    from fltp.fl.experiment import load_config
-    from fltp.fl.local_update import AV2_K1_METRICS, evaluate
+    from fltp.fl.engine.local_update import AV2_K1_METRICS, evaluate
+    from fltp.fl.experiments.experiment import load_config
 
     assert load_config(None, []).fl.eval_metrics == "target"
     assert load_config(None, ['data.source="av2"', 'data.partition="p.json"', 'data.cache="c"']).fl.eval_metrics == "av2"
@@ -479,7 +479,7 @@ def test_only_av2_runs_add_av2_metrics():
 
 def test_an_av2_study_tables_the_k1_metrics(av2_root, tmp_path):
     import pandas as pd
-    from fltp.fl.cli import main
+    from fltp.fl.cli.main import main
 
     for split in ("train", "val"):
         prepare(av2_root, split, tmp_path / split, workers=1, progress=False)
@@ -544,7 +544,7 @@ def test_segments_with_many_points_resample_like_the_reference(tmp_path):
 
 def test_a_study_takes_av2_caches_and_proportional_city_partitions(av2_root, tmp_path):
     import tomllib
-    from fltp.fl.study import Study, parse_spec
+    from fltp.fl.experiments.study import Study, parse_spec
 
     prepare(av2_root, "train", tmp_path / "train", workers=1, progress=False)
     text = (

@@ -19,8 +19,13 @@ from pathlib import Path
 import pytest
 import torch
 from argoverse_fixtures import make_dataset, write_csv
-from fltp.fl.cli import main
-from fltp.fl.run_dir import CHECKPOINT_FORMAT, checkpoint_path, load_checkpoint, save_checkpoint
+from fltp.fl.cli.main import main
+from fltp.fl.engine.checkpoint import (
+    CHECKPOINT_FORMAT,
+    checkpoint_path,
+    load_checkpoint,
+    save_checkpoint,
+)
 from fltp.model import HiVT, HiVTConfig, save_model, save_scenes, synthetic_scenes
 
 SMALL_MODEL = ["--set", "model.embed_dim=16", "--set", "model.num_heads=2", "--set", "model.num_temporal_layers=1",
@@ -414,7 +419,7 @@ def test_a_full_disk_is_one_line_not_a_torch_error(tmp_path):
         import resource, signal, sys
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
         resource.setrlimit(resource.RLIMIT_FSIZE, (64 * 1024, 64 * 1024))
-        from fltp.fl.cli import main
+        from fltp.fl.cli.main import main
         sys.exit(main(["--quiet", "train", "--out", {str(tmp_path / "run")!r}, *{TINY!r}, "--set", "model.embed_dim=32"]))
     """)
     proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, check=False)

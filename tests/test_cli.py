@@ -7,8 +7,8 @@ import sys
 
 import pandas as pd
 import pytest
-from fltp.fl.cli import main
-from fltp.fl.experiment import apply_overrides, load_config
+from fltp.fl.cli.main import main
+from fltp.fl.experiments.experiment import apply_overrides, load_config
 
 TINY = [
     "--set", "data.clients=4", "--set", "data.scenes_min=4", "--set", "data.scenes_max=8",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import errno
 
-from fltp.fl.cli import describe_error, main
+from fltp.fl.cli.main import describe_error, main
 
 
 def test_a_sumo_error_says_the_recording_stays_and_how_to_go_on():

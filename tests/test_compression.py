@@ -6,12 +6,13 @@ from collections import OrderedDict
 import pytest
 import torch
 from fltp.fl import FederatedConfig, InMemoryClient, read_rounds, run_federated
-from fltp.fl.aggregation import learned_names, state_bytes
-from fltp.fl.compression import EncodedUpdate, decode_update, encode_update, topk_count
-from fltp.fl.run_dir import checkpoint_path, load_checkpoint, save_checkpoint, write_rounds
-from fltp.fl.runtimes import InProcessRuntime
-from fltp.fl.server import initial_model
-from fltp.fl.testing import tiny_model
+from fltp.fl.engine.aggregation import learned_names, state_bytes
+from fltp.fl.engine.checkpoint import checkpoint_path, load_checkpoint, save_checkpoint
+from fltp.fl.engine.compression import EncodedUpdate, decode_update, encode_update, topk_count
+from fltp.fl.engine.runtimes import InProcessRuntime
+from fltp.fl.engine.server import initial_model
+from fltp.fl.engine.testing import tiny_model
+from fltp.fl.experiments.run_dir import write_rounds
 
 CFG = FederatedConfig(strategy="fltp", rounds=3, f1=0.5, epochs=1, batch_size=4, eval_every=3, progress=False, seed=2)
 

@@ -408,7 +408,7 @@ def test_one_simulation_per_process(cross):
 
 
 def test_simulate_cli(cross, tmp_path, capsys):
-    from fltp.fl.cli import main
+    from fltp.fl.cli.main import main
 
     out = tmp_path / "sim"
     assert main(["simulate", str(cross), "--egos", "2", "--duration", "20", "--out", str(out), "--quiet"]) == 0

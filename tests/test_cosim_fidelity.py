@@ -16,7 +16,6 @@ from fltp.cosim.sanity import find_jumps
 from fltp.cosim.schema import CosimError, FleetConfig, SumoRunError
 from fltp.model.scene import HISTORY_STEPS
 from fltp.scenarios.sumo_tools import binary, run
-
 from test_cosim import cross  # noqa: F401 - the shared crossroads fixture
 
 # A north-south road through a signalised crossing: traffic from the south drives north.

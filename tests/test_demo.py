@@ -4,9 +4,8 @@ for real, the baselines on the same egos, the report."""
 import json
 
 import pandas as pd
-
-from fltp.fl.baselines import FIXED_BASELINES
-from fltp.fl.demo import DEMO_RUNS, run_demo
+from fltp.fl.experiments.baselines import FIXED_BASELINES
+from fltp.fl.experiments.demo import DEMO_RUNS, run_demo
 
 SMALL = {"egos": 6, "duration": 70.0, "rounds": 2, "progress": False, "pretrain_duration": 60.0, "pretrain_rounds": 1}
 

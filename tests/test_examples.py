@@ -3,8 +3,8 @@
 from pathlib import Path
 
 import pytest
-from fltp.fl.experiment import load_config
-from fltp.fl.study.cli import load_spec_text
+from fltp.fl.experiments.experiment import load_config
+from fltp.fl.experiments.study.spec import load_spec_text
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[1] / "examples").glob("*.toml"))
 

@@ -2,7 +2,7 @@ from collections import OrderedDict
 
 import pytest
 import torch
-from fltp.fl.aggregation import (
+from fltp.fl.engine.aggregation import (
     WeightedMean,
     aggregation_weights,
     check_update,

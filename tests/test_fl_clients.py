@@ -1,8 +1,7 @@
 from functools import partial
 
 import pytest
-
-from fltp.fl.clients import (
+from fltp.fl.engine.clients import (
     ClientData,
     InMemoryClient,
     LazyClient,

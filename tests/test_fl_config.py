@@ -1,6 +1,6 @@
 import pytest
 import torch
-from fltp.fl.config import FederatedConfig, resolve_device
+from fltp.fl.engine.config import FederatedConfig, resolve_device
 
 
 def test_defaults_are_the_papers():
@@ -61,8 +61,8 @@ def test_cuda_device_is_clear_about_its_absence():
 
 
 def test_secagg_settings_and_what_a_sum_only_round_refuses():
-    from fltp.fl.experiment import config_from_dict
-    from fltp.fl.secagg import SecAggConfig, max_weight, quantisation_bound
+    from fltp.fl.engine.secagg import SecAggConfig, max_weight, quantisation_bound
+    from fltp.fl.experiments.experiment import config_from_dict
 
     on = {"enabled": True}
     cfg = FederatedConfig(secagg={**on, "num_shares": 3, "reconstruction_threshold": 2})

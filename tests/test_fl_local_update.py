@@ -2,7 +2,7 @@ import math
 
 import pytest
 import torch
-from fltp.fl.local_update import (
+from fltp.fl.engine.local_update import (
     ClientTimeout,
     LocalUpdateConfig,
     client_values,
@@ -12,7 +12,7 @@ from fltp.fl.local_update import (
     make_optimizer,
     parameter_groups,
 )
-from fltp.fl.testing import TinyPredictor
+from fltp.fl.engine.testing import TinyPredictor
 from torch import nn
 
 CFG = LocalUpdateConfig(epochs=2, batch_size=3)

@@ -1,6 +1,10 @@
 import numpy as np
 import pytest
-from fltp.fl.sampling import inclusion_probabilities, num_to_select, sample_without_replacement
+from fltp.fl.engine.sampling import (
+    inclusion_probabilities,
+    num_to_select,
+    sample_without_replacement,
+)
 
 WORKED = 0.1 + 0.2 * 0.1 / 0.8 + 0.7 * 0.1 / 0.3  # the paper's example for client 1
 

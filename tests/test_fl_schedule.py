@@ -4,9 +4,9 @@ import math
 
 import pytest
 import torch
-from fltp.fl.config import FederatedConfig
-from fltp.fl.local_update import LocalUpdateConfig, local_update
-from fltp.fl.schedule import epoch_learning_rates
+from fltp.fl.engine.config import FederatedConfig
+from fltp.fl.engine.local_update import LocalUpdateConfig, local_update
+from fltp.fl.engine.lr_schedule import epoch_learning_rates
 from fltp.model import HiVT, HiVTConfig, synthetic_scenes
 
 

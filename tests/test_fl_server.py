@@ -16,8 +16,8 @@ from fltp.fl import (
     run_federated,
     run_local_only,
 )
-from fltp.fl.server import initial_model
-from fltp.fl.testing import FaultInjector, tiny_model
+from fltp.fl.engine.server import initial_model
+from fltp.fl.engine.testing import FaultInjector, tiny_model
 from fltp.model import synthetic_scenes
 
 
@@ -244,7 +244,7 @@ def test_pool_state_is_checkpointed(fleet, tmp_path):
 def test_unresponsive_clients_are_the_same_whichever_strategy_runs(fleet, tmp_path):
     """[fl] unresponsive: a selected client fails to answer with a probability drawn from
     (seed, round, client), so two strategies on one seed lose the same clients."""
-    from fltp.fl.rng import client_draw
+    from fltp.fl.engine.rng import client_draw
 
     cfg = CFG.with_(unresponsive=0.5, rounds=4, f1=0.67, eval_every=0)
     runs = {s: run_federated(cfg.with_(strategy=s), _clients(fleet), fleet[1], tmp_path / s, tiny_model).history

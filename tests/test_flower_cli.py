@@ -6,9 +6,8 @@ import torch
 
 pytest.importorskip("flwr")
 
+from fltp.fl.cli.main import main  # noqa: E402
 from test_cli import TINY  # noqa: E402
-
-from fltp.fl.cli import main  # noqa: E402
 
 
 def test_train_on_flower_simulation_matches_inprocess(tmp_path, monkeypatch):

@@ -13,7 +13,6 @@ import pytest
 
 pytest.importorskip("flwr")
 
-from fltp.fl import read_manifest, read_rounds
 from flower_support import (
     bin_path,
     flower_env,
@@ -29,6 +28,7 @@ from flower_support import (
     write_node_keys,
     write_tls,
 )
+from fltp.fl import read_manifest, read_rounds
 
 pytestmark = pytest.mark.slow
 
@@ -128,12 +128,12 @@ def _warm_node(tmp_path: Path, env: dict[str, str], port: int, i: int, procs: li
     """SuperNode ``i`` by fltp's launcher with its warm executor (it answers within a second,
     not after a ClientApp's start-up): the two processes, also appended to ``procs``."""
     api = free_port()
-    node = start([python(), "-m", "fltp.fl.flower_app.supernode", "--insecure", "--superlink",
+    node = start([python(), "-m", "fltp.fl.experiments.flower_app.supernode", "--insecure", "--superlink",
                   f"127.0.0.1:{port}", "--port", str(api), "--isolation", "process",
                   "--node-config", f"partition-id={i} synthetic-scenes=2"], env, tmp_path / f"node{i}.log")
     procs.append(node)
     wait_for_port(api, 60, node)
-    executor = start([python(), "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
+    executor = start([python(), "-m", "fltp.fl.experiments.flower_app.executor", "--runtime-api-address",
                       f"127.0.0.1:{api}", "--insecure"], env, tmp_path / f"executor{i}.log")
     procs.append(executor)
     return node, executor
@@ -148,9 +148,9 @@ def test_warm_executor_deployment_equals_the_inprocess_run(tmp_path):
     turn the deployment's rounding differences into different picks among near-tied
     entries, each one Adam step, 1e-3, off; the simulation test covers its residuals.)"""
     from fltp.fl import FederatedConfig, run_federated
-    from fltp.fl.flower_app.data import synthetic_clients
-    from fltp.fl.flower_app.models import model_factory, model_spec
-    from fltp.fl.run_dir import checkpoint_path, load_checkpoint
+    from fltp.fl.engine.checkpoint import checkpoint_path, load_checkpoint
+    from fltp.fl.experiments.flower_app.data import synthetic_clients
+    from fltp.fl.experiments.flower_app.models import model_factory, model_spec
 
     env = _env(tmp_path)
     procs: list = []

@@ -17,6 +17,7 @@ import torch
 
 pytest.importorskip("flwr")
 
+from flower_support import max_excess, plain_round, secagg_bound
 from fltp.fl import (
     ClientValues,
     Failure,
@@ -31,17 +32,13 @@ from fltp.fl import (
     read_rounds,
     run_federated,
 )
-from fltp.fl.compression import PAYLOAD, encode_update
-from fltp.fl.aggregation import weighted_average
-from fltp.fl.flower_app.client_app import RESIDUAL_KEY, config_data, make_client_app
-from fltp.fl.flower_app.data import client_from_config, synthetic_clients
-from fltp.fl.flower_app.models import build_model, model_factory, model_spec
-from fltp.fl.flower_app.server_app import settings_from_run_config
-from fltp.fl.runtimes.flower import (
+from fltp.fl.engine.aggregation import weighted_average
+from fltp.fl.engine.checkpoint import checkpoint_path, load_checkpoint
+from fltp.fl.engine.compression import PAYLOAD, encode_update
+from fltp.fl.engine.runtimes.flower.runtime import FlowerRuntime, NodeInfo
+from fltp.fl.engine.runtimes.flower.wire import (
     LAYOUT_KEY,
     TRAIN,
-    FlowerRuntime,
-    NodeInfo,
     WireError,
     payload_bytes,
     query_task_from,
@@ -53,11 +50,13 @@ from fltp.fl.runtimes.flower import (
     update_record,
     weights_record,
 )
-from fltp.fl.run_dir import checkpoint_path, load_checkpoint
-from fltp.fl.secagg import max_weight, quantisation_bound
-from fltp.fl.server import initial_model
+from fltp.fl.engine.secagg import max_weight, quantisation_bound
+from fltp.fl.engine.server import initial_model
+from fltp.fl.experiments.flower_app.client_app import RESIDUAL_KEY, config_data, make_client_app
+from fltp.fl.experiments.flower_app.data import client_from_config, synthetic_clients
+from fltp.fl.experiments.flower_app.models import build_model, model_factory, model_spec
+from fltp.fl.experiments.flower_app.server_app import settings_from_run_config
 from fltp.model import save_scenes, synthetic_scenes
-from flower_support import max_excess, plain_round, secagg_bound
 from flwr.app import Context, Error, Message, RecordDict
 
 TINY = model_spec("tiny")
@@ -348,7 +347,7 @@ def test_a_node_that_missed_the_hello_is_waited_for_briefly_until_it_answers():
 
 def test_a_deployment_tracks_its_rounds_from_the_run_config(tmp_path):
     pytest.importorskip("tensorboard")
-    from fltp.fl.flower_app.server_app import serve
+    from fltp.fl.experiments.flower_app.server_app import serve
 
     settings = settings_from_run_config({"run-dir": str(tmp_path / "run"), "tracking.tensorboard": "run"})
     assert settings["tracking"].tensorboard == "run"
@@ -450,7 +449,7 @@ def test_example_app_config_and_overrides(tmp_path):
     app = Path(__file__).resolve().parents[1] / "examples" / "flower"
     project = tomllib.loads((app / "pyproject.toml").read_text())
     assert project["tool"]["flwr"]["app"]["components"] == {
-        "serverapp": "fltp.fl.flower_app.server_app:app", "clientapp": "fltp.fl.flower_app.client_app:app",
+        "serverapp": "fltp.fl.experiments.flower_app.server_app:app", "clientapp": "fltp.fl.experiments.flower_app.client_app:app",
     }
     base = flatten_dict(project["tool"]["flwr"]["app"]["config"])
     s = settings_from_run_config(base)
@@ -481,7 +480,7 @@ def test_resume_over_flower_equals_uninterrupted(tmp_path):
     full = run(tmp_path / "full")
     with pytest.raises(_Stop):
         run(tmp_path / "cut", callbacks=[stop_after_2])
-    from fltp.fl.report import load_run
+    from fltp.fl.experiments.run_report import load_run
 
     # a ServerApp that died leaves its run marked incomplete (flwr run's exit code does not say)
     assert load_run(tmp_path / "cut").incomplete.startswith("incomplete: stopped after round 2 of 3")
@@ -493,7 +492,7 @@ def test_resume_over_flower_equals_uninterrupted(tmp_path):
 
 
 def test_supernode_launcher_reads_its_poll_interval(monkeypatch):
-    from fltp.fl.flower_app.supernode import POLL_INTERVAL, CappedTime, poll_interval
+    from fltp.fl.experiments.flower_app.supernode import POLL_INTERVAL, CappedTime, poll_interval
 
     monkeypatch.delenv("FLTP_SUPERNODE_POLL_INTERVAL", raising=False)
     assert poll_interval() == POLL_INTERVAL

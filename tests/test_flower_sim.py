@@ -12,13 +12,21 @@ import torch
 pytest.importorskip("flwr")
 pytest.importorskip("ray")
 
+from flower_support import (
+    flower_env,
+    max_excess,
+    plain_round,
+    python,
+    run_bounded,
+    secagg_bound,
+    tail,
+)
 from fltp.fl import FederatedConfig, read_rounds, run_federated
-from fltp.fl.aggregation import weighted_average
-from fltp.fl.flower_app.data import SYNTHETIC_KWARGS, synthetic_clients
-from fltp.fl.flower_app.models import model_factory, model_spec
-from fltp.fl.server import initial_model
+from fltp.fl.engine.aggregation import weighted_average
+from fltp.fl.engine.server import initial_model
+from fltp.fl.experiments.flower_app.data import SYNTHETIC_KWARGS, synthetic_clients
+from fltp.fl.experiments.flower_app.models import model_factory, model_spec
 from fltp.model import synthetic_scenes
-from flower_support import flower_env, max_excess, plain_round, python, run_bounded, secagg_bound, tail
 
 pytestmark = pytest.mark.slow
 
@@ -32,7 +40,7 @@ CLIENTS, SCENES, DATA_SEED, VAL = 4, 2, 40, 3
 def _simulate(tmp_path, cfg, *options):
     """The simulated run, in a child process, into ``tmp_path / "flower"``."""
     cmd = [
-        python(), "-m", "fltp.fl.flower_app.simulation", "--clients", str(CLIENTS), "--scenes", str(SCENES),
+        python(), "-m", "fltp.fl.experiments.flower_app.simulation", "--clients", str(CLIENTS), "--scenes", str(SCENES),
         "--data-seed", str(DATA_SEED), "--config", json.dumps(cfg.to_dict()), "--model", MODEL,
         "--validation", str(VAL), "--run-dir", str(tmp_path / "flower"), *options,
     ]

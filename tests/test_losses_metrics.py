@@ -5,7 +5,6 @@ import math
 import numpy as np
 import pytest
 import torch
-
 from fltp.model import TOTAL_STEPS, collate, scene_from_world
 from fltp.model.losses import hivt_loss
 from fltp.model.metrics import TargetMetrics, target_values

@@ -3,8 +3,7 @@
 import json
 
 import pandas as pd
-
-from fltp.fl.cli import main
+from fltp.fl.cli.main import main
 
 SMALL = ["--set", "model.embed_dim=16", "--set", "model.num_heads=2", "--set", "model.num_temporal_layers=1",
          "--set", "model.num_global_layers=1", "--set", "fl.rounds=3", "--set", "fl.f1=0.5", "--set", "fl.epochs=1",
@@ -41,8 +40,7 @@ def test_online_run_needs_the_online_source(tmp_path, capsys):
 
 def test_online_resume_equals_uninterrupted(tmp_path):
     import torch
-
-    from fltp.fl.run_dir import checkpoint_path, load_checkpoint
+    from fltp.fl.engine.checkpoint import checkpoint_path, load_checkpoint
 
     base = ["--quiet", "run", "--set", 'data.source="sumo-online"', "--set", "data.validation_fraction=0.25",
             "--set", 'cosim.scenario="grid"', "--set", "cosim.egos=5", "--set", "cosim.stride=2.0",

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 import torch
 from argoverse_fixtures import make_dataset
-from fltp.fl.data import SceneRecord, cache_index, prepare
-from fltp.fl.data.partition import (
+from fltp.fl.experiments.data import SceneRecord, cache_index, prepare
+from fltp.fl.experiments.data.partition import (
     load_partition,
     make_partition,
     open_partition,

@@ -10,9 +10,9 @@ import sys
 import pytest
 import torch
 from fltp.fl import FederatedConfig, InMemoryClient, read_manifest, run_federated
-from fltp.fl.experiment import config_from_dict
-from fltp.fl.local_update import LocalUpdateConfig, cpu_state, evaluate, local_update
-from fltp.fl.testing import tiny_model
+from fltp.fl.engine.local_update import LocalUpdateConfig, cpu_state, evaluate, local_update
+from fltp.fl.engine.testing import tiny_model
+from fltp.fl.experiments.experiment import config_from_dict
 from fltp.model import collate, synthetic_scenes
 from fltp.model import precision as prec
 from fltp.model.hivt import HiVT, HiVTConfig
@@ -69,9 +69,8 @@ def test_edge_attention_mixes_no_dtypes_in_bf16_and_sums_over_edges_in_fp32():
     """An elementwise op over bf16 and fp32 operands runs several times slower than either
     alone; the edge attention's forward and backward have none, and accumulate over edges
     in fp32."""
-    from torch.utils._python_dispatch import TorchDispatchMode
-
     from fltp.model.embedding import _attention_backward, _attention_forward
+    from torch.utils._python_dispatch import TorchDispatchMode
 
     floats = {torch.float32, torch.bfloat16}
 

@@ -11,11 +11,10 @@ import pytest
 import torch
 from dp_accounting.rdp import RdpAccountant
 from fltp.fl import FederatedConfig, InMemoryClient, read_manifest, read_rounds, run_federated
-from fltp.fl.aggregation import learned_names
-from fltp.fl.clients import ClientInfo
-from fltp.fl.experiment import config_from_dict
-from fltp.fl.local_update import local_update
-from fltp.fl.privacy import (
+from fltp.fl.engine.aggregation import learned_names
+from fltp.fl.engine.clients import ClientInfo
+from fltp.fl.engine.local_update import local_update
+from fltp.fl.engine.privacy import (
     RDP_ORDERS,
     DPFedAvg,
     PrivacyConfig,
@@ -24,11 +23,12 @@ from fltp.fl.privacy import (
     epsilon,
     update_norm,
 )
-from fltp.fl.rng import derive_seed
-from fltp.fl.sampling import inclusion_bound, inclusion_probabilities
-from fltp.fl.server import initial_model
-from fltp.fl.strategies import Strategy, build_strategy, rank_by_value
-from fltp.fl.testing import tiny_model
+from fltp.fl.engine.rng import derive_seed
+from fltp.fl.engine.sampling import inclusion_bound, inclusion_probabilities
+from fltp.fl.engine.server import initial_model
+from fltp.fl.engine.strategies import Strategy, build_strategy, rank_by_value
+from fltp.fl.engine.testing import tiny_model
+from fltp.fl.experiments.experiment import config_from_dict
 
 DP = {"clip": 0.05, "noise_multiplier": 1.0, "delta": 1e-5}
 
@@ -190,7 +190,7 @@ def test_bad_privacy_settings_get_one_line_errors(table, key, fix):
 
 def test_flower_run_config_sets_the_privacy_table():
     pytest.importorskip("flwr")
-    from fltp.fl.flower_app.server_app import settings_from_run_config
+    from fltp.fl.experiments.flower_app.server_app import settings_from_run_config
 
     config = settings_from_run_config({"run-dir": "r", "fl.privacy.clip": 0.5, "fl.privacy.noise-multiplier": 1.0,
                                        "fl.compression": "fp16"})["config"]
@@ -206,8 +206,8 @@ def test_flower_run_config_sets_the_privacy_table():
 
 
 def test_a_study_puts_the_noise_multiplier_on_a_factor_axis():
-    from fltp.fl.study import parse_spec
-    from fltp.fl.study.spec import cell_document
+    from fltp.fl.experiments.study import parse_spec
+    from fltp.fl.experiments.study.spec import cell_document
 
     base = {"data": {"source": "synthetic", "clients": 4}, "model": {"preset": "hivt64", "embed_dim": 16},
             "fl": {"rounds": 2, "privacy": {"clip": 0.5, "delta": 1e-6}}}
@@ -222,7 +222,7 @@ def test_a_study_puts_the_noise_multiplier_on_a_factor_axis():
 
 
 def test_report_sets_epsilon_and_upload_beside_the_metrics(fleet, tmp_path):
-    from fltp.fl.report import write_report
+    from fltp.fl.experiments.run_report import write_report
 
     plain = CFG.with_(rounds=2, eval_every=1)
     run_federated(plain, _clients(fleet), fleet[1], tmp_path / "plain", tiny_model)
@@ -238,7 +238,7 @@ def test_report_sets_epsilon_and_upload_beside_the_metrics(fleet, tmp_path):
 
 
 def test_a_run_made_before_privacy_and_compression_existed_still_resumes():
-    from fltp.fl.server import _config_differences
+    from fltp.fl.engine.server import _config_differences
 
     old = {k: v for k, v in CFG.to_dict().items() if k not in ("privacy", "compression", "topk_fraction")}
     assert _config_differences(old, CFG.to_dict()) == []

@@ -7,7 +7,7 @@ from __future__ import annotations
 import shlex
 from pathlib import Path
 
-from fltp.fl.cli import main
+from fltp.fl.cli.main import main
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL_MODEL = ["--set", "model.embed_dim=16", "--set", "model.num_heads=2", "--set", "model.num_temporal_layers=1"]
@@ -52,7 +52,7 @@ def test_importing_fltp_leaves_the_matplotlib_backend_alone():
 
     code = (
         "import matplotlib; before = dict.__getitem__(matplotlib.rcParams, 'backend')\n"
-        "import fltp.fl.experiment, fltp.fl.report, fltp.fl.study.report, fltp.fl.demo, fltp.model.plots, fltp.cosim.plots\n"
+        "import fltp.fl.experiments.experiment, fltp.fl.experiments.run_report, fltp.fl.experiments.study.report, fltp.fl.experiments.demo, fltp.model.plots, fltp.cosim.plots\n"
         "import sys; assert 'matplotlib.pyplot' not in sys.modules, 'pyplot imported'\n"
         "assert dict.__getitem__(matplotlib.rcParams, 'backend') == before, 'backend changed'\n"
     )

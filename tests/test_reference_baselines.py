@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 import torch
-from fltp.fl.experiment import build_data, config_from_dict, run_experiment
-from fltp.fl.local_update import evaluate
-from fltp.fl.run_dir import read_rounds
+from fltp.fl.engine.local_update import evaluate
+from fltp.fl.experiments.experiment import build_data, config_from_dict, run_experiment
+from fltp.fl.experiments.run_dir import read_rounds
 from fltp.model import (
     TOTAL_STEPS,
     ConstantVelocity,

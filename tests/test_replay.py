@@ -8,9 +8,9 @@ import pandas as pd
 import pytest
 from fltp.cosim.dataset import open_recording
 from fltp.cosim.schema import CosimError
-from fltp.fl.cli import main
-from fltp.fl.clients import InMemoryClient, client_infos, fingerprint
-from fltp.fl.replay import ReplayPool, RollingValidation
+from fltp.fl.cli.main import main
+from fltp.fl.engine.clients import InMemoryClient, client_infos, fingerprint
+from fltp.fl.experiments.replay import ReplayPool, RollingValidation
 
 SMALL = ["--set", "model.embed_dim=16", "--set", "model.num_heads=2", "--set", "model.num_temporal_layers=1",
          "--set", "model.num_global_layers=1", "--set", "fl.rounds=3", "--set", "fl.f1=0.5", "--set", "fl.epochs=1",
@@ -60,7 +60,7 @@ def fleet_rounds(tmp_path_factory):
     """A live fleet driven by FleetPool through ROUNDS rounds: its recording, clients.csv, and
     per round each client's scene ids; the validation scene ids."""
     from fltp.cosim.fleet import Fleet
-    from fltp.fl.online import FleetPool, fleet_config
+    from fltp.fl.experiments.online import FleetPool, fleet_config
 
     root = tmp_path_factory.mktemp("fleet")
     config = fleet_config({"scenario": "highway", "egos": 5, "stride": 1.0, "seed": 3})
@@ -112,9 +112,9 @@ def test_the_rolling_window_holds_only_the_held_out_egos_recent_scenes(fleet_rou
 def test_the_server_scores_each_round_on_its_window(tmp_path):
     from functools import partial
 
-    from fltp.fl.config import FederatedConfig
-    from fltp.fl.local_update import evaluate
-    from fltp.fl.server import run_federated
+    from fltp.fl.engine.config import FederatedConfig
+    from fltp.fl.engine.local_update import evaluate
+    from fltp.fl.experiments.training import run_federated
     from fltp.model import ConstantVelocity, synthetic_scenes
     from fltp.model.hivt import HiVT, HiVTConfig
 
@@ -167,8 +167,8 @@ online = [true]
 
 
 def test_an_online_cell_records_its_fleet_as_long_as_its_longest_label():
-    from fltp.fl.study.analysis import event_rounds
-    from fltp.fl.study.cli import load_spec_text
+    from fltp.fl.experiments.study.analysis import event_rounds
+    from fltp.fl.experiments.study.spec import load_spec_text
 
     text = SPEC.replace('"local_only"', '{label = "long", fl = {strategy = "fltp", rounds = 6}}')
     text = text.replace("online = [true]", 'online = [true]\ndrift = ["strong"]')

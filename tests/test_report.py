@@ -4,9 +4,8 @@ import json
 
 import pandas as pd
 import pytest
-
-from fltp.fl.report import run_label, write_report
-from fltp.fl.run_dir import write_rounds
+from fltp.fl.experiments.run_dir import write_rounds
+from fltp.fl.experiments.run_report import run_label, write_report
 
 
 def _run(path, strategy, seed, fde_at_50, params=None, f2=0.15):

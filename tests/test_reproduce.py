@@ -3,11 +3,10 @@ two-round FLTP run through 'fltp argoverse reproduce', and the report beside the
 
 import pandas as pd
 import pytest
-
 from argoverse_fixtures import make_dataset
-from fltp.fl.cli import main
-from fltp.fl.reproduce import PAPER_EXPERIMENTS, experiment_doc
-from fltp.fl.experiment import config_from_dict
+from fltp.fl.cli.main import main
+from fltp.fl.experiments.experiment import config_from_dict
+from fltp.fl.experiments.reproduce import PAPER_EXPERIMENTS, experiment_doc
 
 SMALL = ["--set", "model.embed_dim=16", "--set", "model.num_heads=2", "--set", "model.num_temporal_layers=1",
          "--set", "model.num_global_layers=1", "--set", "fl.rounds=2", "--set", "fl.f1=0.5", "--set", "fl.epochs=1",

@@ -12,17 +12,11 @@ import textwrap
 import numpy as np
 import pytest
 import torch
-from fltp.model.locks import LOCK_FILE, FolderLocked, exclusive_lock, is_locked_here, probe_lock
-from fltp.fl.rng import global_rng_state, set_global_rng_state
-from fltp.fl.run_dir import (
-    RunDirError,
-    check_out_dir,
-    config_changes,
-    load_checkpoint,
-    open_run_dir,
-    save_checkpoint,
-)
+from fltp.fl.engine.checkpoint import RunDirError, load_checkpoint, save_checkpoint
+from fltp.fl.engine.rng import global_rng_state, set_global_rng_state
+from fltp.fl.experiments.run_dir import check_out_dir, config_changes, open_run_dir
 from fltp.model import atomic_write_text, save_scenes, synthetic_scenes
+from fltp.model.locks import LOCK_FILE, FolderLocked, exclusive_lock, is_locked_here, probe_lock
 from fltp.model.scene_io import remove_stale_temp_files
 
 

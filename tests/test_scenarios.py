@@ -66,7 +66,7 @@ def test_generator_is_deterministic(tmp_path):
 
 
 def test_generate_grid_small_and_cli(tmp_path):
-    from fltp.fl.cli import main
+    from fltp.fl.cli.main import main
 
     assert main(["scenarios", "generate", "grid", "--seed", "2", "--out", str(tmp_path / "g"),
                  "--size", "3", "--duration", "90"]) == 0

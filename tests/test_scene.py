@@ -5,7 +5,6 @@ import math
 import numpy as np
 import pytest
 import torch
-
 from fltp.model import (
     HISTORY_STEPS,
     TOTAL_STEPS,

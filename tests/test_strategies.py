@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
-from fltp.fl.clients import ClientInfo
-from fltp.fl.rng import round_rng
-from fltp.fl.sampling import inclusion_probabilities
-from fltp.fl.strategies import (
+from fltp.fl.engine.clients import ClientInfo
+from fltp.fl.engine.rng import round_rng
+from fltp.fl.engine.sampling import inclusion_probabilities
+from fltp.fl.engine.strategies import (
     ALFLTP,
     FLTP,
     Fixed,

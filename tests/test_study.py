@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fltp.fl.cli import main
-from fltp.fl.study import Study, StudySpecError, parse_spec, stats
-from fltp.fl.study.cli import load_spec_text
+from fltp.fl.cli.main import main
+from fltp.fl.experiments.study import Study, StudySpecError, parse_spec, stats
+from fltp.fl.experiments.study.spec import load_spec_text
 from scipy import stats as sps
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -220,7 +220,7 @@ def test_the_quick_study_end_to_end_killed_and_resumed(tmp_path):
     """examples/study_quick.toml with two workers, SIGKILLed once its first run finished, then
     resumed: finished runs are kept, the rest complete, the report has every section."""
     out = tmp_path / "quick"
-    cmd = [sys.executable, "-m", "fltp.fl.cli", "--quiet", "study", str(ROOT / "examples" / "study_quick.toml"),
+    cmd = [sys.executable, "-m", "fltp.fl.cli.main", "--quiet", "study", str(ROOT / "examples" / "study_quick.toml"),
            "--out", str(out), "--workers", "2"]
     env = {**os.environ, "FLWR_TELEMETRY_ENABLED": "0"}
     proc = subprocess.Popen(cmd, start_new_session=True, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
@@ -269,7 +269,7 @@ def test_spec_survives_a_round_trip_through_the_stored_toml(tmp_path):
 
 def test_an_argoverse_study_makes_one_partition_per_scheme_and_seed(tmp_path):
     from argoverse_fixtures import make_dataset
-    from fltp.fl.data import prepare
+    from fltp.fl.experiments.data import prepare
 
     root = make_dataset(tmp_path / "av", {"train": 16, "val": 4}, tracks=(3, 8))
     for split in ("train", "val"):

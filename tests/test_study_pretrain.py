@@ -8,11 +8,10 @@ import json
 import pandas as pd
 import pytest
 import torch
-from fltp.fl.cli import main
-from fltp.fl.run_dir import checkpoint_path, load_checkpoint
-from fltp.fl.study import Study, StudySpecError
-from fltp.fl.study.cli import load_spec_text
-
+from fltp.fl.cli.main import main
+from fltp.fl.engine.checkpoint import checkpoint_path, load_checkpoint
+from fltp.fl.experiments.study import Study, StudySpecError
+from fltp.fl.experiments.study.spec import load_spec_text
 from test_study import SYNTHETIC
 
 PRETRAINED = SYNTHETIC + """
@@ -41,7 +40,7 @@ def test_every_label_of_a_seed_starts_from_its_pretraining_run(tmp_path, monkeyp
         runs = [r for r in manifest["runs"] if r["seed"] == seed and r["label"] in ("FLTP", "ALFLTP-AU", "Pretrained")]
         inits = {_init_of(out / "runs" / r["run_id"])["fingerprint"] for r in runs}
         assert len(inits) == 1  # bit-identical start for every label of the seed
-        from fltp.fl.warm_start import weights_fingerprint
+        from fltp.fl.engine.warm_start import weights_fingerprint
 
         assert inits == {weights_fingerprint(final)}
     a, b = ({_init_of(out / "runs" / r["run_id"])["fingerprint"] for r in manifest["runs"]
@@ -53,7 +52,7 @@ def test_every_label_of_a_seed_starts_from_its_pretraining_run(tmp_path, monkeyp
     assert rounds["Pretrained"]["val_min_fde"].iloc[0] == pytest.approx(rounds["FLTP"]["val_min_fde"].iloc[0])
     # the overlap check is kept with what it read; a resume on the same recordings trusts it
     assert len({p["disjoint_key"] for p in manifest["pretrain"]}) == 1 and manifest["pretrain"][0]["disjoint_key"]
-    monkeypatch.setattr("fltp.fl.clients.scene_digests", lambda *a, **k: pytest.fail("a resume hashed the scenes again"))
+    monkeypatch.setattr("fltp.fl.engine.clients.scene_digests", lambda *a, **k: pytest.fail("a resume hashed the scenes again"))
     assert main(["--quiet", "study", str(spec_file), "--out", str(out)]) == 0
     resumed = json.loads((out / "study.json").read_text())["pretrain"]
     assert [p["shared_validation_scenes"] for p in resumed] == [p["shared_validation_scenes"] for p in manifest["pretrain"]]

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from fltp.fl.study import analysis, stats
+from fltp.fl.experiments.study import analysis, stats
 from scipy import stats as sps
 
 # ----------------------------------------------------------------------------- power
@@ -163,7 +163,7 @@ def _fabricate(study, events: dict[str, list[int]]) -> None:
     rounds after each event round."""
     import json
 
-    from fltp.fl.run_dir import write_rounds
+    from fltp.fl.experiments.run_dir import write_rounds
 
     for run in study.runs:
         rng = np.random.default_rng([run.seed, len(run.entry.label)])
@@ -185,9 +185,9 @@ def _fabricate(study, events: dict[str, list[int]]) -> None:
 
 
 def test_an_online_study_reports_recovery_power_and_the_baselines(tmp_path):
-    from fltp.fl.study import Study
-    from fltp.fl.study.cli import load_spec_text
-    from fltp.fl.study.report import write_study_report
+    from fltp.fl.experiments.study import Study
+    from fltp.fl.experiments.study.report import write_study_report
+    from fltp.fl.experiments.study.spec import load_spec_text
 
     study = Study(load_spec_text(ONLINE, "spec.toml"), ONLINE, tmp_path / "study")
     events = {c.name: analysis.event_rounds(next(r.doc for r in study.runs if r.cell == c)) for c in study.spec.cells()}
@@ -231,8 +231,8 @@ def test_an_online_study_reports_recovery_power_and_the_baselines(tmp_path):
 def test_the_results_table_names_the_start_model_and_the_gain_over_it():
     from types import SimpleNamespace
 
-    from fltp.fl.study.report import result_table
-    from fltp.fl.study.spec import Cell, StrategyEntry
+    from fltp.fl.experiments.study.report import result_table
+    from fltp.fl.experiments.study.spec import Cell, StrategyEntry
 
     entries = (StrategyEntry("FLTP", {"strategy": "fltp"}), StrategyEntry("Pretrained", baseline="pretrained"),
                StrategyEntry("Constant velocity", baseline="constant_velocity"))

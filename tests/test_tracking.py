@@ -12,8 +12,8 @@ import sys
 
 import pandas as pd
 import pytest
-from fltp.fl.cli import main
-from fltp.fl.run_dir import read_rounds
+from fltp.fl.cli.main import main
+from fltp.fl.experiments.run_dir import read_rounds
 
 pytest.importorskip("tensorboard")
 pytest.importorskip("mlflow")

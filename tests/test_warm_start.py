@@ -2,10 +2,17 @@
 
 import pytest
 import torch
-from fltp.fl import FederatedConfig, InMemoryClient, read_manifest, run_centralised, run_federated, run_local_only
-from fltp.fl.run_dir import RunDirError, checkpoint_path, load_checkpoint
-from fltp.fl.testing import TinyPredictor, tiny_model
-from fltp.fl.warm_start import load_init, weights_fingerprint
+from fltp.fl import (
+    FederatedConfig,
+    InMemoryClient,
+    read_manifest,
+    run_centralised,
+    run_federated,
+    run_local_only,
+)
+from fltp.fl.engine.checkpoint import RunDirError, checkpoint_path, load_checkpoint
+from fltp.fl.engine.testing import TinyPredictor, tiny_model
+from fltp.fl.engine.warm_start import load_init, weights_fingerprint
 
 CFG = FederatedConfig(strategy="fltp", rounds=2, f1=0.5, epochs=1, batch_size=4, eval_every=1, progress=False, seed=3)
 
@@ -69,7 +76,7 @@ def test_resume_refuses_a_changed_init(fleet, source, tmp_path):
     # the same path now holds other weights
     state = load_checkpoint(checkpoint_path(src))
     state["weights"] = {k: v + 1.0 if v.is_floating_point() else v for k, v in state["weights"].items()}
-    from fltp.fl.run_dir import save_checkpoint
+    from fltp.fl.engine.checkpoint import save_checkpoint
 
     save_checkpoint(checkpoint_path(src), state)
     with pytest.raises(RunDirError, match="cannot resume: the run started from"):

@@ -25,7 +25,6 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 
 from argoverse_fixtures import grid_lanes, scene_rows, write_csv, write_map
-
 from results import publish
 
 SPACING = 100.0  # m between roads: with a 30 m spread of the tracks, about as many lane
@@ -46,8 +45,8 @@ def make_bench_dataset(root: Path, scenes: int, extent: float, seed: int) -> Non
 
 def stage_times(root: Path, files: list[Path]) -> dict[str, float]:
     """Mean milliseconds per scene of each stage, on this process."""
-    from fltp.fl.data import read_sequence, scene_from_csv
-    from fltp.fl.data.argoverse import load_maps_present
+    from fltp.fl.experiments.data import read_sequence, scene_from_csv
+    from fltp.fl.experiments.data.argoverse import load_maps_present
     from fltp.model import save_scenes
 
     t0 = time.perf_counter()
@@ -89,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     import torch
-    from fltp.fl.data import prepare
+    from fltp.fl.experiments.data import prepare
 
     torch.set_num_threads(1)
     work = Path(args.dir) if args.dir else Path(tempfile.mkdtemp(prefix="bench-argoverse-"))

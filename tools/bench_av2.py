@@ -2,7 +2,7 @@
 """Benchmark Argoverse 2 preprocessing on generated scenarios in the released layout.
 
 Writes scenarios (tests/av2_fixtures.py: ~50 tracks over 110 steps and ~150 lane segments
-of 3-11 boundary points each, six cities), then times ``fltp.fl.data.av2.prepare`` on one
+of 3-11 boundary points each, six cities), then times ``fltp.fl.experiments.data.av2.prepare`` on one
 worker and one thread (``scenes_per_s_per_core``, wall time: parquet, map JSON,
 centerlines, lane query and scene, shard writing included; ``scenes_per_cpu_s``, the same
 over the process's CPU time, which a busy machine inflates less) and the stages of one
@@ -28,14 +28,13 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 
 from av2_fixtures import CITIES, make_dataset
-
 from results import publish
 
 
 def stage_times(folders: list[Path]) -> dict[str, float]:
     """Mean milliseconds per scenario of each stage, and the scenes' mean sizes."""
-    from fltp.fl.data.av2 import read_scenario, scenario_paths, scene_from_scenario
-    from fltp.fl.data.av2_map import read_log_map
+    from fltp.fl.experiments.data.av2 import read_scenario, scenario_paths, scene_from_scenario
+    from fltp.fl.experiments.data.av2_map import read_log_map
 
     t_parquet = t_map = t_scene = 0.0
     scenes = []
@@ -72,8 +71,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     import torch
-    from fltp.fl.data.av2 import prepare, scene_from_scenario, split_folders
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.experiments.data.av2 import prepare, scene_from_scenario, split_folders
+    from fltp.fl.experiments.run_dir import cpu_model
 
     torch.set_num_threads(1)
     work = Path(args.dir) if args.dir else Path(tempfile.mkdtemp(prefix="bench-av2-"))

@@ -32,7 +32,6 @@ from concurrent.futures import Future
 
 import numpy as np
 import torch
-
 from results import publish
 
 PREROLL_STEPS = 60  # after loading the state, so egos have full windows when timing starts
@@ -211,7 +210,7 @@ def main(argv: list[str] | None = None) -> int:
     from fltp.cosim.driver import SumoDriver
     from fltp.cosim.extract import windows_to_scenes
     from fltp.cosim.fleet import lane_map_for
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.experiments.run_dir import cpu_model
     from fltp.scenarios.generate import generate
 
     with tempfile.TemporaryDirectory(prefix="fltp-bench-") as tmp:

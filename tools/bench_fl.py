@@ -22,7 +22,6 @@ from functools import partial
 from pathlib import Path
 
 import torch
-
 from results import publish
 
 

@@ -14,9 +14,9 @@ thread (as in every simulated client). JSON keys:
   in-process round, from ``rounds.csv``): the hello, packing, polling, actor calls;
 * ``same_selection``/``max_abs_weight_diff``: the two runs agree;
 * ``deployment_round_overhead_s``: mean extra seconds of a loopback deployment's rounds
-  (a SuperLink and two SuperNodes started by :mod:`fltp.fl.flower_app.supernode`, which
+  (a SuperLink and two SuperNodes started by :mod:`fltp.fl.experiments.flower_app.supernode`, which
   caps the SuperNode's idle waits, in ``--isolation process``, each served by the warm
-  executor of :mod:`fltp.fl.flower_app.executor`; round 1 left out) over the in-process
+  executor of :mod:`fltp.fl.experiments.flower_app.executor`; round 1 left out) over the in-process
   rounds of the same run (``deployment_inprocess_round_s``, measured just before, on the
   same machine); ``deployment_flower_supernode_round_overhead_s``: the same with Flower's
   ``flower-supernode`` (3 s idle sleep); ``deployment_subprocess_round_overhead_s``: Flower's
@@ -85,13 +85,13 @@ def deploy(tmp: Path, clients: int, scenes: int, rounds: int, strategy: str, war
         _wait_for_port(port)
         for i in range(clients):
             api = _free_port()
-            supernode = [sys.executable, "-m", "fltp.fl.flower_app.supernode"] if fast else [str(bin_dir / "flower-supernode")]
+            supernode = [sys.executable, "-m", "fltp.fl.experiments.flower_app.supernode"] if fast else [str(bin_dir / "flower-supernode")]
             start([*supernode, "--insecure", "--superlink", f"127.0.0.1:{port}",
                    "--port", str(api), "--node-config", f"partition-id={i} synthetic-scenes={scenes}",
                    *(["--isolation", "process"] if warm else [])], f"supernode{i}")
             if warm:
                 _wait_for_port(api)
-                start([sys.executable, "-m", "fltp.fl.flower_app.executor", "--runtime-api-address",
+                start([sys.executable, "-m", "fltp.fl.experiments.flower_app.executor", "--runtime-api-address",
                        f"127.0.0.1:{api}", "--insecure"], f"executor{i}")
         run_dir = tmp / "run"
         overrides = (f'run-dir="{run_dir}" fl.rounds={rounds} fl.strategy="{strategy}" fl.eval-every=0 '
@@ -130,10 +130,10 @@ def main(argv: list[str] | None = None) -> int:
 
     import torch
     from fltp.fl import FederatedConfig, read_rounds, run_federated
-    from fltp.fl.flower_app.data import synthetic_clients
-    from fltp.fl.flower_app.models import model_factory, model_spec
-    from fltp.fl.flower_app.simulation import Synthetic, simulate
-    from fltp.fl.run_dir import package_versions
+    from fltp.fl.experiments.flower_app.data import synthetic_clients
+    from fltp.fl.experiments.flower_app.models import model_factory, model_spec
+    from fltp.fl.experiments.flower_app.simulation import Synthetic, simulate
+    from fltp.fl.experiments.run_dir import package_versions
 
     torch.set_num_threads(1)
     cfg = FederatedConfig(

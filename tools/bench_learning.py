@@ -2,7 +2,7 @@
 
 A fixed recording (the shipped grid, 20 egos driving at any time, 600 s, a window every
 second; a stable fifth of the egos held out for validation) is scored by the
-constant-velocity baseline and trained on, with the recipe of ``fltp.fl.recipe`` (its
+constant-velocity baseline and trained on, with the recipe of ``fltp.fl.experiments.recipe`` (its
 ``CENTRALISED_MODEL`` for the centralised run), by:
 
 * ``centralised``: every training ego's scenes pooled, a round = E epochs over the pool;
@@ -53,7 +53,12 @@ def data_config(recording: Path, validation_fraction: float = 0.2) -> dict[str, 
 def train(task: dict[str, Any]) -> dict[str, Any]:
     """One (run, seed) in a worker: the run's final validation metrics and its seconds (its
     rounds' own seconds, which a run read back from ``--out`` keeps)."""
-    from fltp.fl.experiment import DataConfig, config_from_dict, run_experiment, sumo_recording
+    from fltp.fl.experiments.experiment import (
+        DataConfig,
+        config_from_dict,
+        run_experiment,
+        sumo_recording,
+    )
 
     clients, validation = sumo_recording(DataConfig(**task["config"]["data"]))
     config = config_from_dict(task["config"], where="bench_learning")
@@ -72,7 +77,7 @@ def train(task: dict[str, Any]) -> dict[str, Any]:
 
 def run_plans(args: argparse.Namespace) -> dict[str, tuple[str, dict[str, Any]]]:
     """run key -> (baseline, [fl] fields)."""
-    from fltp.fl.recipe import ADAPTATION
+    from fltp.fl.experiments.recipe import ADAPTATION
 
     return {
         "cv": ("constant_velocity", {"rounds": 1}),
@@ -134,9 +139,14 @@ def main(argv: list[str] | None = None) -> int:
 
     from fltp.cosim.fleet import record_fleet
     from fltp.cosim.schema import FleetConfig
-    from fltp.fl.recipe import ADAPTED_MODEL, CENTRALISED_MODEL, FAST_TRAINING, SMALL_MODEL
-    from fltp.fl.run_dir import package_versions
-    from fltp.fl.study.runner import make_executor
+    from fltp.fl.experiments.executors import make_executor
+    from fltp.fl.experiments.recipe import (
+        ADAPTED_MODEL,
+        CENTRALISED_MODEL,
+        FAST_TRAINING,
+        SMALL_MODEL,
+    )
+    from fltp.fl.experiments.run_dir import package_versions
 
     with tempfile.TemporaryDirectory() as tmp:
         out = args.out or Path(tmp)
@@ -218,7 +228,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def describe(data: dict[str, Any]) -> tuple[int, int, int]:
     """(training egos, validation scenes, training scenes) of the recording."""
-    from fltp.fl.experiment import DataConfig, sumo_recording
+    from fltp.fl.experiments.experiment import DataConfig, sumo_recording
 
     clients, validation = sumo_recording(DataConfig(**data))
     return len(clients), len(validation), sum(c.num_scenes for c in clients)

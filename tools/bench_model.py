@@ -35,7 +35,6 @@ from pathlib import Path
 from typing import Any
 
 import torch
-
 from results import publish
 
 TOOLS = Path(__file__).resolve().parent
@@ -186,7 +185,7 @@ def main(argv: list[str] | None = None) -> int:
         print(json.dumps(worker(args)))
         return 0
 
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.experiments.run_dir import cpu_model
     from fltp.model.memory import CPU_MEMORY_ENV, cpu_memory_env
     from fltp.model.precision import cpu_flags
 

@@ -18,7 +18,6 @@ import time
 from pathlib import Path
 
 import torch
-
 from results import publish
 
 
@@ -27,7 +26,7 @@ class Run:
     dropout masks), so the two see the same machine load and the same masks as if run alone."""
 
     def __init__(self, precision: str, batches: list, args: argparse.Namespace) -> None:
-        from fltp.fl.local_update import LocalUpdateConfig, make_optimizer
+        from fltp.fl.engine.local_update import LocalUpdateConfig, make_optimizer
         from fltp.model.hivt import HiVT, HiVTConfig
 
         self.precision, self.batches, self.args = precision, batches, args
@@ -57,7 +56,7 @@ class Run:
         self.rng = torch.get_rng_state()
 
     def result(self, validation: list) -> dict:
-        from fltp.fl.local_update import evaluate
+        from fltp.fl.engine.local_update import evaluate
 
         metrics = evaluate(self.model, None, validation, self.args.batch_size, precision=self.precision)
         return {"last_losses_mean": statistics.mean(self.losses[-50:]), "first_loss": self.losses[0],
@@ -92,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", type=Path)
     args = p.parse_args(argv)
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.experiments.run_dir import cpu_model
     from fltp.model.memory import CPU_MEMORY_ENV, apply_cpu_memory_settings
     from fltp.model.precision import cpu_flags
 

@@ -10,7 +10,7 @@ beforehand; one run per ``--value-noise``). JSON keys:
 
 * ``epsilon_final``: ε after the last round (rounds.csv), at ``delta``;
 * ``epsilon_independent``: the same ε computed here from the data alone: q from the
-  clients' sizes (:func:`~fltp.fl.sampling.inclusion_bound`), one Poisson-subsampled
+  clients' sizes (:func:`~fltp.fl.engine.sampling.inclusion_bound`), one Poisson-subsampled
   Gaussian event a round composed with dp-accounting's RDP accountant;
   ``epsilon_rel_diff`` is their relative difference; ``epsilon_no_amplification`` is what
   q = 1 (ALFLTP's rule) would state;
@@ -55,10 +55,10 @@ def main(argv: list[str] | None = None) -> int:
     import torch
     from dp_accounting.rdp import RdpAccountant
     from fltp.fl import read_rounds
-    from fltp.fl.experiment import config_from_dict, run_experiment, synthetic_data
-    from fltp.fl.privacy import RDP_ORDERS, combined_multiplier, epsilon
-    from fltp.fl.run_dir import package_versions
-    from fltp.fl.sampling import inclusion_bound, num_to_select
+    from fltp.fl.engine.privacy import RDP_ORDERS, combined_multiplier, epsilon
+    from fltp.fl.engine.sampling import inclusion_bound, num_to_select
+    from fltp.fl.experiments.experiment import config_from_dict, run_experiment, synthetic_data
+    from fltp.fl.experiments.run_dir import package_versions
 
     torch.set_num_threads(1)
     fl = {"strategy": "fltp", "rounds": args.rounds, "f1": 0.3, "epochs": 1, "batch_size": 8,

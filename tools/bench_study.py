@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _study(spec: Path, out: Path, workers: int) -> dict:
-    cmd = [sys.executable, "-m", "fltp.fl.cli", "--quiet", "study", str(spec), "--out", str(out),
+    cmd = [sys.executable, "-m", "fltp.fl.cli.main", "--quiet", "study", str(spec), "--out", str(out),
            "--workers", str(workers), "--threads", "1"]
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
@@ -41,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--spec", type=Path, default=ROOT / "examples" / "study_quick.toml")
     p.add_argument("--json", type=Path, help="write the figures here")
     args = p.parse_args(argv)
-    from fltp.fl.run_dir import cpu_model
+    from fltp.fl.experiments.run_dir import cpu_model
 
     with tempfile.TemporaryDirectory() as tmp:
         one = _study(args.spec, Path(tmp) / "w1", 1)

@@ -54,8 +54,8 @@ class RoundFaults:
     every: int
 
     def __call__(self, model, weights, client, task):
-        from fltp.fl.rng import derive_seed
-        from fltp.fl.testing import FaultInjector
+        from fltp.fl.engine.rng import derive_seed
+        from fltp.fl.engine.testing import FaultInjector
 
         faults = {}
         if task.round % self.every == 0 and derive_seed(0, task.round, "soak", task.client_id) % 3 == 0:
@@ -65,9 +65,9 @@ class RoundFaults:
 
 def child(out: str, rounds: int, fault_every: int, resume: bool) -> None:
     """One run (or resume) of the online experiment with faults injected."""
-    from fltp.fl.experiment import load_config
-    from fltp.fl.online import run_online
-    from fltp.fl.runtimes import InProcessRuntime
+    from fltp.fl.engine.runtimes import InProcessRuntime
+    from fltp.fl.experiments.experiment import load_config
+    from fltp.fl.experiments.online import run_online
     from fltp.model.hivt import HiVT
 
     config = load_config(None, overrides(rounds))
@@ -119,7 +119,8 @@ def interrupted(out: Path, args: argparse.Namespace, rng: random.Random, log) ->
 def compare(whole: Path, cut: Path) -> dict[str, object]:
     import pandas as pd
     import torch
-    from fltp.fl.run_dir import checkpoint_path, load_checkpoint, read_rounds
+    from fltp.fl.engine.checkpoint import checkpoint_path, load_checkpoint
+    from fltp.fl.experiments.run_dir import read_rounds
 
     a = load_checkpoint(checkpoint_path(whole))["weights"]
     b = load_checkpoint(checkpoint_path(cut))["weights"]

@@ -1,8 +1,0 @@
-"""Studies: strategies compared over seeds and a grid of fleet factors, paired on shared
-recordings, with intervals, paired tests and the paper's claims checked (``fltp study``)."""
-
-from .runner import LocalExecutor, RayExecutor, Study, make_executor
-from .spec import Cell, RunSpec, StrategyEntry, StudySpec, StudySpecError, parse_spec
-
-__all__ = ["Cell", "LocalExecutor", "RayExecutor", "RunSpec", "StrategyEntry", "Study", "StudySpec", "StudySpecError",
-           "make_executor", "parse_spec"]
