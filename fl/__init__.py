@@ -48,7 +48,7 @@ _EXPORTS = {
     "FederatedConfig": ".engine.config",
     "resolve_device": ".engine.config",
     "FederatedServer": ".engine.server",
-    "RoundRecord": ".engine.server",
+    "RoundRecord": ".engine.records",
     "initial_model": ".engine.server",
     "InProcessRuntime": ".engine.runtimes",
     "Runtime": ".engine.runtimes",

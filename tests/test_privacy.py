@@ -238,7 +238,7 @@ def test_report_sets_epsilon_and_upload_beside_the_metrics(fleet, tmp_path):
 
 
 def test_a_run_made_before_privacy_and_compression_existed_still_resumes():
-    from fltp.fl.engine.server import _config_differences
+    from fltp.fl.experiments.training import _config_differences
 
     old = {k: v for k, v in CFG.to_dict().items() if k not in ("privacy", "compression", "topk_fraction")}
     assert _config_differences(old, CFG.to_dict()) == []

@@ -45,6 +45,7 @@ from torch import Tensor
 
 from .rng import derive_seed
 from .types import StateDict
+from .update_steps import RoundInfo
 
 if TYPE_CHECKING:
     from .clients import ClientInfo
@@ -266,6 +267,35 @@ class DPFedAvg:
     def load_state_dict(self, state: Mapping[str, Any]) -> None:
         self.clip = float(state["clip"])
         self.accountant.load(state["events"])
+
+
+class DPStep:
+    """DP-FedAvg as an update step: each client's update clipped to the current clip, the
+    aggregate noised and the round accounted (:meth:`DPFedAvg.finish`)."""
+
+    def __init__(self, dp: DPFedAvg) -> None:
+        self.dp = dp
+        self.info = RoundInfo(0, ())
+        self.norms: list[float] = []
+
+    def begin(self, info: RoundInfo) -> None:
+        self.info = info
+        self.norms = []
+
+    def update(self, reference: StateDict, weights: StateDict) -> StateDict:
+        norm = update_norm(reference, weights, self.info.names)
+        self.norms.append(norm)
+        return clip_update(reference, weights, self.dp.clip, self.info.names, norm)
+
+    def aggregate(self, reference: StateDict, weights: StateDict, shares: Sequence[float]) -> tuple[StateDict, dict[str, Any]]:
+        return self.dp.finish(self.info.round, weights, self.info.names, shares, self.norms, self.info.sample_rate,
+                              self.info.values_noised)
+
+    def released_nothing(self) -> dict[str, Any]:
+        """Only noised values, where the selection read them, cost privacy."""
+        if self.info.values_noised:
+            return self.dp.record_values(self.info.sample_rate)
+        return {"epsilon": self.dp.accountant.epsilon(), "dp_clip": self.dp.clip}
 
 
 class Accountant:

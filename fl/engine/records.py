@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass, field
 from typing import Any
 
 METRIC_KEYS = ("nll", "au", "min_ade", "min_fde", "mr", "brier_min_fde", "coverage_50", "coverage_90", "loss")
@@ -25,3 +26,51 @@ def current_row(row: Mapping[str, Any]) -> dict[str, Any]:
         if old in row and new not in row:
             out[new] = row[old]
     return out
+
+
+@dataclass
+class RoundRecord:
+    """One round as the server saw it; :attr:`row` is its ``rounds.csv`` row."""
+
+    round: int
+    strategy: str
+    num_available: int
+    candidates: list[str]
+    #: the candidates' values as the strategy read them (None: no value came back)
+    candidate_values: list[float | None]
+    selected: list[str]
+    selected_sizes: list[int]
+    #: the clients whose updates were aggregated, in the order they came back
+    returned: list[str]
+    #: client -> why it was left out
+    failures: dict[str, str]
+    train_reg: float | None
+    train_cls: float | None
+    train_steps: int
+    #: the validation metrics, where the round was evaluated (``val_`` columns)
+    metrics: dict[str, float] = field(default_factory=dict)
+    #: the update steps' and the secure sum's entries (privacy accounting, clipped values)
+    extra: dict[str, Any] = field(default_factory=dict)
+    download_bytes: int = 0
+    upload_bytes: int = 0
+    client_seconds: float = 0.0
+    query_seconds: float = 0.0
+    seconds: float = 0.0
+
+    @property
+    def train_loss(self) -> float | None:
+        return None if self.train_reg is None or self.train_cls is None else self.train_reg + self.train_cls
+
+    @property
+    def row(self) -> dict[str, Any]:
+        return {
+            "round": self.round, "strategy": self.strategy, "num_available": self.num_available,
+            "candidates": self.candidates, "candidate_values": self.candidate_values, "selected": self.selected,
+            "selected_sizes": self.selected_sizes, "returned": self.returned, "failures": self.failures,
+            "train_reg": self.train_reg, "train_cls": self.train_cls, "train_loss": self.train_loss,
+            "train_steps": self.train_steps,
+            **{f"val_{k}": v for k, v in self.metrics.items()},
+            **self.extra,
+            "download_bytes": self.download_bytes, "upload_bytes": self.upload_bytes,
+            "client_seconds": self.client_seconds, "query_seconds": self.query_seconds, "seconds": self.seconds,
+        }

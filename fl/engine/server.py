@@ -1,4 +1,4 @@
-"""The federated server loop: select, deliver, aggregate, evaluate, record, checkpoint.
+"""The federated server loop: select, deliver, aggregate, evaluate, record.
 
 One round (Algorithms 1 and 2):
 
@@ -9,17 +9,20 @@ One round (Algorithms 1 and 2):
 3. ``strategy.select_train`` names the clients to train; the runtime delivers the train
    tasks, each seeded from (seed, round, client);
 4. the replies, encoded by the clients as ``[fl] compression`` asks
-   (:mod:`fltp.fl.engine.compression`), are decoded; those that pass
-   :func:`~fltp.fl.engine.aggregation.check_update` are clipped under ``[fl.privacy]`` and
-   averaged with weights K_c, and the average is noised (:mod:`fltp.fl.engine.privacy`); a round
-   where none passes keeps the previous global model. Under ``[fl.secagg]`` the runtime
-   returns only the K_c-weighted mean update (SecAgg+, :mod:`fltp.fl.engine.runtimes.flower.secagg`)
-   and per-client statistics, and the server adds the mean to the global model;
+   (:mod:`fltp.fl.engine.compression`), are decoded and checked
+   (:func:`~fltp.fl.engine.aggregation.check_update`); each usable one goes through the
+   round's update steps (under ``[fl.privacy]``, clipping) into the aggregator (the K_c
+   weighted mean), and the aggregate through the steps again (noise and accounting): the
+   update path of :mod:`fltp.fl.engine.update_steps`. A round where none passes keeps the
+   previous global model. Under ``[fl.secagg]`` the runtime returns only the K_c-weighted
+   mean update (SecAgg+, :mod:`fltp.fl.engine.runtimes.flower.secagg`) and per-client
+   statistics, and the server adds the mean to the global model;
 5. every ``eval_every`` rounds the global model is evaluated on the validation set (a
    rolling one, whose scenes move with the rounds: on that round's scenes);
-6. the round is appended to ``rounds.csv`` and an atomic checkpoint is written (global
-   weights, strategy state, RNG states, the round log), so a killed run resumes where it
-   stopped and ends with the same weights as an uninterrupted one.
+6. the round's :class:`~fltp.fl.engine.records.RoundRecord` goes to every round callback of
+   :meth:`FederatedServer.fit`: a run directory's checkpoint, ``rounds.csv``, manifest and
+   progress bar are such callbacks (:mod:`fltp.fl.experiments.training`), so a killed run
+   resumes where it stopped and ends with the same weights as an uninterrupted one.
 
 All randomness is a function of (seed, round): see :mod:`fltp.fl.engine.rng`.
 """
@@ -31,7 +34,7 @@ import math
 import time
 from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -40,13 +43,13 @@ from fltp.model import ConstantVelocity, Scene
 from torch import Tensor, nn
 
 from .aggregation import WeightedMean, add_delta, check_update, learned_names, state_bytes
-from .clients import ClientData, ClientPool, client_infos, fingerprint
+from .clients import ClientData, ClientInfo, ClientPool, client_infos, fingerprint
 from .compression import EncodedUpdate, decode_update
 from .config import FederatedConfig, resolve_device
 from .local_update import TrainStats, batches, cpu_state, evaluate
 from .messages import Failure, QueryReply, QueryTask, SecureRound, TrainReply, TrainTask
-from .privacy import DPFedAvg, amplification, clip_update, update_norm
-from .records import current_row
+from .privacy import DPFedAvg, DPStep, amplification
+from .records import RoundRecord, current_row
 from .rng import (
     client_draw,
     client_seed,
@@ -58,6 +61,7 @@ from .rng import (
 from .runtimes import Runtime
 from .runtimes.inprocess import ModelFactory
 from .strategies import Strategy
+from .update_steps import Aggregator, RoundInfo, UpdateStep
 from .warm_start import load_init
 
 log = logging.getLogger(__name__)
@@ -69,16 +73,35 @@ REFERENCE_METRICS = ("min_ade", "min_fde", "mr", "brier_min_fde")
 VALUE_REPLY_BYTES = 32
 
 
-@dataclass
-class RoundRecord:
-    """One row of ``rounds.csv``, as a dict in :attr:`row`."""
-
-    round: int
-    row: dict[str, Any]
-
-
 #: what :meth:`FederatedServer.fit` calls after each round, in order
 RoundCallback = Callable[["FederatedServer", RoundRecord], None]
+
+
+@dataclass
+class _Round:
+    """What a round gathers as it goes: the available clients, the failures, the bytes."""
+
+    round: int
+    by_id: dict[str, ClientData]
+    infos: list[ClientInfo]
+    failures: dict[str, str] = field(default_factory=dict)
+    download_bytes: int = 0
+    upload_bytes: int = 0
+    sizes: dict[str, int] = field(init=False)  # K_c by client
+
+    def __post_init__(self) -> None:
+        self.sizes = {i.client_id: i.num_scenes for i in self.infos}
+
+
+@dataclass
+class _Collected:
+    """A round's collected updates: the aggregator holding them (or the secure sum in their
+    place), and each returned client's training statistics and K_c, in reply order."""
+
+    aggregator: Aggregator
+    secure: SecureRound | None = None
+    stats: dict[str, TrainStats] = field(default_factory=dict)
+    scenes: dict[str, int] = field(default_factory=dict)
 
 
 def initial_model(model_factory: ModelFactory, seed: int) -> nn.Module:
@@ -156,6 +179,8 @@ class FederatedServer:
         self.history: list[dict[str, Any]] = []
         self.round1_infos: list[Any] | None = None
         self.dp = DPFedAvg(config.privacy, config.seed) if config.privacy.enabled else None
+        #: what every usable update and the aggregate go through (:mod:`fltp.fl.engine.update_steps`)
+        self.update_steps: list[UpdateStep] = [DPStep(self.dp)] if self.dp is not None else []
         self.privacy_rule: str | None = None  # which amplification rule the accountant used
         if hasattr(runtime, "load_client_state"):  # a runtime that plays the clients starts them afresh
             runtime.load_client_state({})
@@ -192,157 +217,165 @@ class FederatedServer:
 
     # --- one round ---
 
-    def run_round(self, round_num: int) -> dict[str, Any]:
-        cfg = self.config
+    def run_round(self, round_num: int) -> RoundRecord:
+        """One round: the value phase, the selection, the update collection, the aggregation,
+        the evaluation; the round's record (also appended to :attr:`history` as its row)."""
         t0 = time.perf_counter()
         available = list(self.pool.available(round_num))
-        by_id = {c.client_id: c for c in available}
-        infos = client_infos(available)
-        sizes = {i.client_id: i.num_scenes for i in infos}
+        ctx = _Round(round_num, {c.client_id: c for c in available}, client_infos(available))
         if round_num == 1:
-            self.round1_infos = infos
-        timeout = cfg.timeout or None
-        failures: dict[str, str] = {}
-        bytes_sent = bytes_received = 0
+            self.round1_infos = ctx.infos
+        candidates, values, query_seconds = self._value_phase(ctx)
+        info = self._privatise(ctx, candidates, values)
+        selected = self.strategy.select_train(round_num, ctx.infos, round_rng(self.config.seed, round_num, "train"), values)
+        self._check_ids(selected, ctx.sizes, "select_train")
+        collected = self._collect_updates(ctx, selected, info)
+        extra = self._aggregate(ctx, selected, collected)
+        self.strategy.observe_train(round_num, collected.stats, collected.scenes)
+        metrics = self.evaluate(round_num=round_num) if self._due(round_num) else {}
+        stats = list(collected.stats.values())
+        record = RoundRecord(
+            round=round_num, strategy=self.strategy_label, num_available=len(ctx.infos),
+            candidates=list(candidates), candidate_values=[values.get(c) for c in candidates],
+            selected=list(selected), selected_sizes=[ctx.sizes[c] for c in selected],
+            returned=list(collected.stats), failures=ctx.failures,
+            train_reg=_mean([s.reg for s in stats]), train_cls=_mean([s.cls for s in stats]),
+            train_steps=sum(s.steps for s in stats), metrics=metrics, extra=extra,
+            download_bytes=ctx.download_bytes, upload_bytes=ctx.upload_bytes,
+            client_seconds=sum(s.seconds for s in stats), query_seconds=query_seconds,
+            seconds=time.perf_counter() - t0,
+        )
+        self.round = round_num
+        self.history.append(record.row)
+        return record
 
-        # value phase
-        candidates = self.strategy.select_candidates(round_num, infos, round_rng(cfg.seed, round_num, "candidates"))
-        self._check_ids(candidates, sizes, "select_candidates")
+    def _value_phase(self, ctx: _Round) -> tuple[list[str], dict[str, float], float]:
+        """The candidates, their finite values of the strategy's kind (NaN for a strategy that
+        reads none), and the seconds the queries took."""
+        cfg = self.config
+        candidates = self.strategy.select_candidates(ctx.round, ctx.infos, round_rng(cfg.seed, ctx.round, "candidates"))
+        self._check_ids(candidates, ctx.sizes, "select_candidates")
         reported: dict[str, Any] = {}
-        tq = time.perf_counter()
+        t0 = time.perf_counter()
         if candidates:
             options = self.strategy.query_options()
             tasks = [
-                QueryTask(round_num, cid, sizes[cid], cfg.eval_batch_size, cfg.device, timeout,
-                          seed=derive_seed(cfg.seed, round_num, "query", cid), precision=cfg.precision, **options)
-                for cid in self._answering(candidates, round_num, failures, "query")
+                QueryTask(ctx.round, cid, ctx.sizes[cid], cfg.eval_batch_size, cfg.device, cfg.timeout or None,
+                          seed=derive_seed(cfg.seed, ctx.round, "query", cid), precision=cfg.precision, **options)
+                for cid in self._answering(candidates, ctx.round, ctx.failures, "query")
             ]
-            bytes_sent += self.model_bytes * len(tasks)
-            for reply in self.runtime.query(self.weights, tasks, by_id):
+            ctx.download_bytes += self.model_bytes * len(tasks)
+            for reply in self.runtime.query(self.weights, tasks, ctx.by_id):
                 if isinstance(reply, Failure):
-                    failures[reply.client_id] = "query " + reply.describe()
+                    ctx.failures[reply.client_id] = "query " + reply.describe()
                     continue
                 if not isinstance(reply, QueryReply) or reply.client_id not in candidates:
-                    log.warning("round %d: dropping an unexpected query reply %r", round_num, type(reply).__name__)
+                    log.warning("round %d: dropping an unexpected query reply %r", ctx.round, type(reply).__name__)
                     continue
-                bytes_received += VALUE_REPLY_BYTES
+                ctx.upload_bytes += VALUE_REPLY_BYTES
                 reported[reply.client_id] = reply.values
-        query_seconds = time.perf_counter() - tq
+        seconds = time.perf_counter() - t0
         kind = self.strategy.value_kind
         values: dict[str, float] = {}
         for cid, v in reported.items():
             value = float(getattr(v, kind)) if kind else float("nan")
             if kind and not math.isfinite(value):
-                failures[cid] = f"query nonfinite: {kind} = {value}"
+                ctx.failures[cid] = f"query nonfinite: {kind} = {value}"
                 continue
             values[cid] = value
-        values_noised = False
-        q = 1.0  # the sampling rate the accountant may claim; a round without clients releases nothing
-        if self.dp is not None and infos:
-            values_noised = cfg.privacy.value_noise > 0 and kind is not None and bool(values)
-            q, rule = amplification(cfg.privacy, self.strategy, infos, values_noised)  # may refuse: before the strategy reads a value
+        return list(candidates), values, seconds
+
+    def _privatise(self, ctx: _Round, candidates: Sequence[str], values: dict[str, float]) -> RoundInfo:
+        """Under DP: the round's sampling rate for the accountant, and the values noised in
+        place before the strategy reads them (here, so every runtime gets it); the round's
+        :class:`RoundInfo` for the update steps."""
+        q, values_noised = 1.0, False  # a round without clients releases nothing
+        if self.dp is not None and ctx.infos:
+            values_noised = self.config.privacy.value_noise > 0 and self.strategy.value_kind is not None and bool(values)
+            q, rule = amplification(self.config.privacy, self.strategy, ctx.infos, values_noised)  # may refuse
             if rule != self.privacy_rule:
                 log.info("DP accounting: amplification %s", rule)
                 self.privacy_rule = rule
-            if values_noised:  # here, before select_train reads them, so every runtime gets it
-                values = self.dp.privatise_values(round_num, candidates, values)
+            if values_noised:  # in candidate order, as the strategy reads them
+                noised = self.dp.privatise_values(ctx.round, candidates, values)
+                values.clear()
+                values.update(noised)
+        return RoundInfo(ctx.round, learned_names(self.weights), q, values_noised)
 
-        # training phase
-        selected = self.strategy.select_train(round_num, infos, round_rng(cfg.seed, round_num, "train"), values)
-        self._check_ids(selected, sizes, "select_train")
-        tasks_t = [
-            TrainTask(round_num, cid, sizes[cid], client_seed(cfg.seed, round_num, cid), cfg.local_update(round_num), timeout,
-                      compression=cfg.compression, topk_fraction=cfg.topk_fraction)
-            for cid in self._answering(selected, round_num, failures, "train")
+    def _collect_updates(self, ctx: _Round, selected: Sequence[str], info: RoundInfo) -> _Collected:
+        """Deliver the train tasks and take each usable reply through the update path:
+        decoded, checked, through every update step, into the aggregator; or, under
+        ``[fl.secagg]``, the runtime's secure sum in place of all of it."""
+        cfg = self.config
+        tasks = [
+            TrainTask(ctx.round, cid, ctx.sizes[cid], client_seed(cfg.seed, ctx.round, cid), cfg.local_update(ctx.round),
+                      cfg.timeout or None, compression=cfg.compression, topk_fraction=cfg.topk_fraction)
+            for cid in self._answering(selected, ctx.round, ctx.failures, "train")
         ]
-        bytes_sent += self.model_bytes * len(tasks_t)
-        names = learned_names(self.weights)  # once a round: decoding and clipping share them
-        norms: list[float] = []
-        mean = WeightedMean()
-        returned: list[str] = []
-        regs, clss, steps, client_seconds = [], [], 0, 0.0
-        trained_stats: dict[str, TrainStats] = {}
-        trained_scenes: dict[str, int] = {}
-        secure = self._train_secure(round_num, tasks_t, by_id, sizes) if cfg.secagg.enabled else None
-        replies = secure.replies if secure is not None else self.runtime.train(self.weights, tasks_t, by_id)
-        bytes_received += secure.upload_bytes if secure is not None else 0
+        ctx.download_bytes += self.model_bytes * len(tasks)
+        for step in self.update_steps:
+            step.begin(info)
+        out = _Collected(WeightedMean())
+        if cfg.secagg.enabled:
+            out.secure = self._train_secure(ctx.round, tasks, ctx.by_id, ctx.sizes)
+            ctx.upload_bytes += out.secure.upload_bytes
+        replies = out.secure.replies if out.secure is not None else self.runtime.train(self.weights, tasks, ctx.by_id)
         for reply in replies:
             if isinstance(reply, Failure):
-                failures[reply.client_id] = reply.describe()
-                log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reply.describe())
+                ctx.failures[reply.client_id] = reply.describe()
+                log.warning("round %d: client %s left out (%s)", ctx.round, reply.client_id, reply.describe())
                 continue
-            if not isinstance(reply, TrainReply) or reply.client_id not in selected or reply.client_id in returned:
-                log.warning("round %d: dropping an unexpected train reply %r", round_num, type(reply).__name__)
+            if not isinstance(reply, TrainReply) or reply.client_id not in selected or reply.client_id in out.stats:
+                log.warning("round %d: dropping an unexpected train reply %r", ctx.round, type(reply).__name__)
                 continue
-            if secure is None:  # a sum-only round has no single update to check, clip or add
-                update, reason, received = self._decode(reply, names)
-                bytes_received += received
-                if reason is None:
-                    reason = check_update(self.weights, update)
-                if reason is None and (bad := _size_reason(reply, sizes)):
-                    reason = f"shape: {bad}"
+            if out.secure is None:  # a sum-only round has no single update to check, transform or add
+                weights, reason = self._receive(ctx, reply, info.names)
                 if reason is not None:
-                    failures[reply.client_id] = reason
-                    log.warning("round %d: client %s left out (%s)", round_num, reply.client_id, reason)
+                    ctx.failures[reply.client_id] = reason
+                    log.warning("round %d: client %s left out (%s)", ctx.round, reply.client_id, reason)
                     continue
-                if self.dp is not None:
-                    norm = update_norm(self.weights, update, names)
-                    norms.append(norm)
-                    update = clip_update(self.weights, update, self.dp.clip, names, norm)
-                mean.add(update, reply.num_scenes)
-            returned.append(reply.client_id)
-            regs.append(reply.stats.reg)
-            clss.append(reply.stats.cls)
-            steps += reply.stats.steps
-            client_seconds += reply.stats.seconds
-            trained_stats[reply.client_id] = reply.stats
-            trained_scenes[reply.client_id] = reply.num_scenes
-        privacy: dict[str, Any] = {}
+                for step in self.update_steps:
+                    weights = step.update(self.weights, weights)
+                out.aggregator.add(weights, reply.num_scenes)
+            out.stats[reply.client_id] = reply.stats
+            out.scenes[reply.client_id] = reply.num_scenes
+        return out
+
+    def _receive(self, ctx: _Round, reply: TrainReply, names: Sequence[str]) -> tuple[Any, str | None]:
+        """A reply's weights as the server can aggregate them, or why it cannot."""
+        weights, reason, received = self._decode(reply, names)
+        ctx.upload_bytes += received
+        if reason is None:
+            reason = check_update(self.weights, weights)
+        if reason is None and (bad := _size_reason(reply, ctx.sizes)):
+            reason = f"shape: {bad}"
+        return weights, reason
+
+    def _aggregate(self, ctx: _Round, selected: Sequence[str], collected: _Collected) -> dict[str, Any]:
+        """The new global model from what was collected (the previous one where nothing
+        usable came back); the entries the update steps and the secure sum record."""
+        extra: dict[str, Any] = {}
+        secure, aggregator = collected.secure, collected.aggregator
         if secure is not None:
-            if secure.mean_delta is not None and returned:
+            if secure.mean_delta is not None and collected.stats:
                 self.weights = add_delta(self.weights, secure.mean_delta)
             elif selected:
-                log.warning("round %d: secure aggregation gave no update; keeping the previous global model", round_num)
-        elif mean.count and self.dp is not None:
-            shares = [trained_scenes[c] / mean.total_weight for c in returned]
-            self.weights, privacy = self.dp.finish(round_num, mean.result(), names, shares, norms, q, values_noised)
-        elif mean.count:
-            self.weights = mean.result()
+                log.warning("round %d: secure aggregation gave no update; keeping the previous global model", ctx.round)
+        elif aggregator.count:
+            weights = aggregator.result()
+            shares = [collected.scenes[c] / aggregator.total_weight for c in collected.stats]
+            for step in self.update_steps:
+                weights, entries = step.aggregate(self.weights, weights, shares)
+                extra.update(entries)
+            self.weights = OrderedDict(weights)
         elif selected:
-            log.warning("round %d: no client returned usable weights; keeping the previous global model", round_num)
-        if self.dp is not None and not privacy:  # no update released: only noised values, if read, cost
-            privacy = (self.dp.record_values(q) if values_noised
-                       else {"epsilon": self.dp.accountant.epsilon(), "dp_clip": self.dp.clip})
-        self.strategy.observe_train(round_num, trained_stats, trained_scenes)
-
-        metrics = self.evaluate(round_num=round_num) if self._due(round_num) else {}
-        reg, cls = _mean(regs), _mean(clss)
-        row: dict[str, Any] = {
-            "round": round_num,
-            "strategy": self.strategy_label,
-            "num_available": len(infos),
-            "candidates": list(candidates),
-            "candidate_values": [values.get(c) for c in candidates],
-            "selected": list(selected),
-            "selected_sizes": [sizes[c] for c in selected],
-            "returned": returned,
-            "failures": failures,
-            "train_reg": reg,
-            "train_cls": cls,
-            "train_loss": None if reg is None or cls is None else reg + cls,
-            "train_steps": steps,
-            **{f"val_{k}": v for k, v in metrics.items()},
-            **privacy,
-            **({"secagg_clipped": secure.clipped} if secure is not None else {}),
-            "download_bytes": bytes_sent,
-            "upload_bytes": bytes_received,
-            "client_seconds": client_seconds,
-            "query_seconds": query_seconds,
-            "seconds": time.perf_counter() - t0,
-        }
-        self.round = round_num
-        self.history.append(row)
-        return row
+            log.warning("round %d: no client returned usable weights; keeping the previous global model", ctx.round)
+        if not extra:
+            for step in self.update_steps:
+                extra.update(step.released_nothing())
+        if secure is not None:
+            extra["secagg_clipped"] = secure.clipped
+        return extra
 
     def _train_secure(
         self, round_num: int, tasks: Sequence[TrainTask], by_id: Mapping[str, ClientData], sizes: Mapping[str, int]
@@ -405,7 +438,7 @@ class FederatedServer:
         in order (checkpoints, logs, progress: the caller's); an exception in one stops the
         loop after that round."""
         for r in range(self.round + 1, rounds + 1):
-            record = RoundRecord(r, self.run_round(r))
+            record = self.run_round(r)
             for callback in callbacks:
                 callback(self, record)
 

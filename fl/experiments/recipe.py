@@ -1,23 +1,19 @@
 """A training recipe under which a small HiVT learns SUMO traffic within minutes on a CPU.
 
-Chosen by measurement (``tools/bench_learning.py``; docs/benchmarks.md has the numbers):
+Chosen by measurement (``tools/bench_learning.py``; the figures are in docs/configs.md and
+docs/benchmarks.md):
 
-* a small HiVT (32 wide, 2 temporal layers, 1 global layer): on 2 cores it takes several
-  times more optimiser steps per minute than HiVT-64, and within minutes steps matter more
-  than width;
-* the official schedule, cosine annealing of AdamW's rate, over rounds x local epochs
-  (:mod:`fltp.fl.engine.lr_schedule`), after one round of warm-up, from a peak of 3e-3 with batches of
-  16 scenes;
+* a small HiVT (32 wide, 2 temporal layers, 1 global layer): within minutes on a CPU,
+  optimiser steps matter more than width, and the small model takes several times more;
+* the official schedule, cosine annealing of AdamW's rate over rounds x local epochs
+  (:mod:`fltp.fl.engine.lr_schedule`), after one round of warm-up, from a peak of 3e-3 with
+  batches of 16 scenes;
 * ten times that rate on the location output layer (``output_lr_scale``): without it the
   model spends its first thousands of steps predicting too short (see
   :func:`fltp.fl.engine.local_update.make_optimizer`);
 * dropout 0.1 where a client runs E epochs over one ego's few scenes (federated and
-  local-only runs), none for the centralised baseline over the pooled data: there the model
-  underfits within minutes: over seeds 0-2 the centralised run of 6 epochs ended at
-  0.51-0.68x constant velocity's minFDE without dropout (median 0.61x) against 0.56-0.81x
-  with it, while FLTP went the other way, 0.70-0.96x (median 0.73x) with dropout,
-  0.67-0.88x (median 0.88x) without; 8 epochs without dropout (what the faster training
-  step buys in the same minutes) ended at 0.46-0.50x.
+  local-only runs), none for the centralised baseline over the pooled data, which underfits
+  within minutes rather than overfits.
 
 Nothing here changes HiVT itself: official weights load and predict as before.
 """
@@ -38,11 +34,9 @@ FAST_TRAINING: Final[dict[str, Any]] = {
     "weight_decay": 1e-4,
 }
 #: the [fl] fields that adapt a pretrained model ([fl] init): a tenth of the peak, no warm-up
-#: and no boost of the output layer, which the pretraining has grown already. Measured on the
-#: demo's fleet from a model pretrained on another (seed 0): FedAvg over a tenth or more of
-#: the egos at 1e-4 to 3e-4 with E = 1 ended 1-2% above its start after 6 rounds, with E = 4
-#: at 3e-4 1% below it; the centralised run at 3e-4 6% below
+#: and no boost of the output layer, which the pretraining has grown already (a higher rate
+#: moves the model away from its start faster than a few rounds bring it back)
 ADAPTATION: Final[dict[str, Any]] = {**FAST_TRAINING, "lr": 3e-4, "warmup_rounds": 0, "output_lr_scale": 1.0}
 #: the [model] fields of adapting runs: the pretraining's (no dropout); dropout switched on
-#: for the adaptation alone moved the model away from its start (+4% minFDE in 6 rounds)
+#: for the adaptation alone moves the model away from its start
 ADAPTED_MODEL: Final[dict[str, Any]] = CENTRALISED_MODEL

@@ -267,7 +267,7 @@ class Tracker:
         return int(self.state.get("sent_through", -1))
 
     def __call__(self, record: Any) -> None:
-        """The server loop's round callback (a :class:`~fltp.fl.engine.server.RoundRecord`): rounds.csv
+        """The server loop's round callback (a :class:`~fltp.fl.engine.records.RoundRecord`): rounds.csv
         already holds the round, and the rows before it that were not sent (round 0's)."""
         if self.sinks is None:  # this process's first round: catch up from rounds.csv
             from .run_dir import read_rounds

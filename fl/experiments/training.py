@@ -26,10 +26,11 @@ from torch import Tensor
 from ..engine.checkpoint import RunDirError, checkpoint_path, load_checkpoint, save_checkpoint
 from ..engine.clients import ClientData, ClientPool, StaticPool, as_pool, client_infos, fingerprint
 from ..engine.config import RESUMABLE_CHANGES, FederatedConfig
+from ..engine.records import RoundRecord
 from ..engine.rng import derive_seed
 from ..engine.runtimes import InProcessRuntime, Runtime
 from ..engine.runtimes.inprocess import ModelFactory
-from ..engine.server import FederatedServer, RoundRecord, Validation
+from ..engine.server import FederatedServer, Validation
 from ..engine.strategies import Strategy
 from ..engine.warm_start import check_init_unchanged
 from .run_dir import RUN_FORMAT, package_versions, read_manifest, write_manifest, write_rounds

@@ -17,7 +17,8 @@ from typing import Any
 from fltp.fl.engine.checkpoint import checkpoint_path, load_checkpoint
 from fltp.fl.engine.clients import ClientData
 from fltp.fl.engine.config import FederatedConfig
-from fltp.fl.engine.server import RoundRecord, Validation
+from fltp.fl.engine.records import RoundRecord
+from fltp.fl.engine.server import Validation
 from fltp.fl.experiments.training import RunResult
 from flwr.app import Context
 
