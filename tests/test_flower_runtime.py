@@ -288,6 +288,18 @@ def test_selectors_that_need_the_new_fields_run_as_inprocess(tmp_path, strategy)
         assert all(v > 0 for v in ref.iloc[-1]["candidate_values"])
 
 
+def test_a_robust_aggregation_with_a_server_optimizer_and_fedprox_runs_as_inprocess(tmp_path):
+    """Aggregation and the server optimiser are the server loop's: on the Flower runtime the
+    same replies give the same weights; FedProx's mu crosses the wire to the ClientApps."""
+    cfg = CFG.with_(aggregation="trimmed_mean", aggregation_params={"trim": 0.25}, server_optimizer="adam",
+                    server_optimizer_params={"lr": 0.01}, proximal_mu=0.05)
+    ref = run_federated(cfg, synthetic_clients(4, 3, 20), None, tmp_path / "ref", model_factory(TINY))
+    runtime = FlowerRuntime(LoopbackGrid(_nodes(4)), model=TINY, poll_interval=0.001)
+    got = run_federated(cfg, runtime.pool(), None, tmp_path / "flower", model_factory(TINY), runtime=runtime)
+    for name, t in ref.weights.items():
+        assert torch.equal(t, got.weights[name]), name
+
+
 def test_missing_replies_become_client_failures(tmp_path):
     nodes = _nodes(4)
     ids = list(nodes)
@@ -413,10 +425,13 @@ def test_run_config_maps_onto_the_fl_config(tmp_path):
     s = settings_from_run_config(
         {"run-dir": str(tmp_path), "fl.strategy": "alfltp", "fl.strategy-params.metric": "au", "fl.rounds": 4,
          "fl.batch-size": 8, "model.name": "hivt", "model.embed-dim": 16, "model.num-heads": 2,
-         "validation.synthetic": 2, "min-nodes": 3}
+         "validation.synthetic": 2, "min-nodes": 3, "fl.aggregation": "krum", "fl.aggregation-params.f": 1,
+         "fl.server-optimizer": "yogi", "fl.server-optimizer-params.lr": 0.02}
     )
     cfg = s["config"]
     assert (cfg.strategy, cfg.rounds, cfg.batch_size, dict(cfg.strategy_params)) == ("alfltp", 4, 8, {"metric": "au"})
+    assert (cfg.aggregation, dict(cfg.aggregation_params)) == ("krum", {"f": 1})
+    assert (cfg.server_optimizer, dict(cfg.server_optimizer_params)) == ("yogi", {"lr": 0.02})
     assert len(s["validation"]) == 2 and s["min_nodes"] == 3
     assert build_model(s["model"]).__class__.__name__ == "HiVT"
     with pytest.raises(ValueError, match="unknown key"):

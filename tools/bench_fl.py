@@ -6,9 +6,12 @@ Measures, on the sequential in-process runtime:
   aggregation, rounds.csv and the atomic checkpoint included) over the sum of the trained
   clients' own local-update seconds in those rounds (target <= 1.05);
 * ``peak_rss_mb``: the process's peak resident memory with all clients' scenes in memory
-  (target <= 2048 MB for 100 HiVT-64 clients).
+  (target <= 2048 MB for 100 HiVT-64 clients);
+* with ``--aggregations``, ``round_overhead_ratio_<name>`` of each aggregation and server
+  optimiser named (``trimmed_mean``, ``krum``, ``adam``, ...), the same run otherwise
+  (targets: robust means <= 1.10, server optimisers <= 1.05).
 
-Usage: ``python tools/bench_fl.py --json OUT.json [--clients 100 --rounds 4 ...]``
+Usage: ``python tools/bench_fl.py --json OUT.json [--clients 100 --rounds 4 --aggregations median,krum,adam ...]``
 """
 
 from __future__ import annotations
@@ -39,6 +42,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--preset", default="hivt64")
     p.add_argument("--threads", type=int, default=0, help="torch threads (0 = leave as is)")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--aggregations", default="",
+                   help="comma-separated aggregations and server optimisers to time beside the mean")
     args = p.parse_args(argv)
     if args.rounds < 2:
         p.error("--rounds must be at least 2 (round 1 is warm-up)")
@@ -61,21 +66,38 @@ def main(argv: list[str] | None = None) -> int:
         strategy=args.strategy, rounds=args.rounds, f1=args.f1, f2=args.f2, epochs=args.epochs,
         batch_size=args.batch_size, eval_every=0, seed=args.seed, progress=False,
     )
-    ends: dict[int, float] = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        t_run = time.perf_counter()
-        result = run_federated(
-            cfg, clients, None, Path(tmp) / "run", factory,
-            callbacks=[lambda rec: ends.__setitem__(rec.round, time.perf_counter())],
-        )
-        run_seconds = time.perf_counter() - t_run
+    from fltp.fl.engine.aggregators import AGGREGATIONS
+    from fltp.fl.engine.server_optimizers import SERVER_OPTIMIZERS
+
+    def timed_run(fl_config: FederatedConfig):
+        """(the run's result, its seconds, the wall and client seconds of rounds 2..R)."""
+        ends: dict[int, float] = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            t_run = time.perf_counter()
+            result = run_federated(fl_config, clients, None, Path(tmp) / "run", factory,
+                                   callbacks=[lambda rec: ends.__setitem__(rec.round, time.perf_counter())])
+            seconds = time.perf_counter() - t_run
+        timed = [r for r in result.history if r.get("round", 0) >= 2]
+        return result, seconds, ends[args.rounds] - ends[1], sum(r["client_seconds"] for r in timed)
+
+    result, run_seconds, wall, client = timed_run(cfg)
+    extra: dict[str, float | None] = {}
+    for name in filter(None, args.aggregations.split(",")):
+        if name in AGGREGATIONS:
+            variant = cfg.with_(aggregation=name)
+        elif name in SERVER_OPTIMIZERS:
+            variant = cfg.with_(server_optimizer=name)
+        else:
+            p.error(f"--aggregations: {name!r} is neither an aggregation ({', '.join(AGGREGATIONS)}) "
+                    f"nor a server optimiser ({', '.join(SERVER_OPTIMIZERS)})")
+        _, _, wall_v, client_v = timed_run(variant)
+        extra[f"round_overhead_ratio_{name}"] = wall_v / client_v if client_v else None
     rows = [r for r in result.history if r.get("round", 0) > 0]
     timed = [r for r in rows if r["round"] >= 2]
-    wall = ends[args.rounds] - ends[1]
-    client = sum(r["client_seconds"] for r in timed)
     peak_rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     out = {
         "round_overhead_ratio": wall / client if client else None,
+        **extra,
         "peak_rss_mb": peak_rss_mb,
         "rounds": args.rounds,
         "clients": args.clients,

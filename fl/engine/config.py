@@ -29,11 +29,13 @@ import torch
 from fltp.model import did_you_mean
 from fltp.model.precision import PRECISIONS
 
+from .aggregators import check_aggregation
 from .compression import COMPRESSIONS
 from .local_update import EVAL_METRICS, LocalUpdateConfig
 from .lr_schedule import SCHEDULES, epoch_learning_rates
 from .privacy import PrivacyConfig
 from .secagg import SecAggConfig
+from .server_optimizers import check_server_optimizer
 
 #: one line per field, for --help and error messages
 FIELD_HELP: dict[str, str] = {
@@ -71,6 +73,11 @@ FIELD_HELP: dict[str, str] = {
         "[fl.privacy] client-level DP-FedAvg: clip, noise_multiplier, delta, adaptive_clip, amplification, "
         "value_noise and value_range (privatised selection values)"
     ),
+    "aggregation": "how the round's updates are combined: mean (K_c-weighted), median, trimmed_mean, krum, multi_krum",
+    "aggregation_params": "the aggregation's parameters: trim (trimmed_mean), f and m (krum, multi_krum)",
+    "server_optimizer": "an optimiser on the aggregated update: none, sgd_momentum (FedAvgM), adam, yogi, adagrad (FedOpt)",
+    "server_optimizer_params": "its parameters: lr, momentum (sgd_momentum); lr, beta1, beta2, tau (adam, yogi, adagrad)",
+    "proximal_mu": "FedProx: weight mu of the proximal term (mu / 2) |w - w_global|^2 in the local objective; 0 = off",
     "secagg": (
         "[fl.secagg] secure aggregation with Flower's SecAgg+ (Flower runtimes): enabled, num_shares, "
         "reconstruction_threshold, clipping_range, quantization_range"
@@ -118,9 +125,16 @@ class FederatedConfig:
     secagg: SecAggConfig = field(default_factory=SecAggConfig)
     #: w_0 from trained weights (a run directory or a checkpoint); "" = a fresh model (the paper's regime)
     init: str = ""
+    aggregation: str = "mean"
+    aggregation_params: Mapping[str, Any] = field(default_factory=dict)
+    server_optimizer: str = "none"
+    server_optimizer_params: Mapping[str, Any] = field(default_factory=dict)
+    proximal_mu: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "strategy_params", dict(self.strategy_params))
+        object.__setattr__(self, "aggregation_params", dict(self.aggregation_params))
+        object.__setattr__(self, "server_optimizer_params", dict(self.server_optimizer_params))
         object.__setattr__(self, "privacy", _table(self.privacy, PrivacyConfig, "privacy"))
         object.__setattr__(self, "secagg", _table(self.secagg, SecAggConfig, "secagg"))
         object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
@@ -130,7 +144,7 @@ class FederatedConfig:
             if isinstance(value, bool) or not isinstance(value, int):
                 raise ValueError(f"[fl] {name} must be an integer, got {value!r}")
         for name in ("f1", "f2", "lr", "lr_min", "output_lr_scale", "weight_decay", "eps", "timeout", "unresponsive",
-                     "topk_fraction"):
+                     "topk_fraction", "proximal_mu"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f"[fl] {name} must be a number, got {value!r}")
@@ -166,8 +180,13 @@ class FederatedConfig:
                              f"{did_you_mean(str(self.compression), list(COMPRESSIONS))}")
         if not 0.0 < self.topk_fraction <= 1.0:
             raise ValueError(f"[fl] topk_fraction must be in (0, 1], got {self.topk_fraction:g} (e.g. 0.01 sends 1%)")
+        check_aggregation(self.aggregation, self.aggregation_params)
+        check_server_optimizer(self.server_optimizer, self.server_optimizer_params)
         self._check_secagg()
-        self.local_update()  # validates epochs, batch_size, lr, weight_decay
+        if self.aggregation != "mean" and self.privacy.enabled:
+            raise ValueError(f"[fl] aggregation = {self.aggregation!r} cannot run with [fl.privacy] clip > 0: DP-FedAvg's "
+                             "noise is calibrated to the mean of the clipped updates; use aggregation = \"mean\"")
+        self.local_update()  # validates epochs, batch_size, lr, weight_decay, proximal_mu
         self.build_strategy()  # validates the strategy name and parameters
 
     def _check_secagg(self) -> None:
@@ -177,6 +196,9 @@ class FederatedConfig:
         if self.compression != "none":
             raise ValueError(f"[fl.secagg] enabled needs [fl] compression = \"none\" (got {self.compression!r}): masked "
                              "sums need dense updates, and SecAgg+ quantises them itself")
+        if self.aggregation != "mean":
+            raise ValueError(f"[fl.secagg] enabled needs [fl] aggregation = \"mean\" (got {self.aggregation!r}): a "
+                             "sum-only round never sees the single updates a robust rule compares")
         if self.privacy.enabled:
             raise ValueError("[fl.secagg] enabled cannot run with [fl.privacy] clip > 0: DP-FedAvg clips every single "
                              "update on the server, which a sum-only round never sees; set clip = 0 or turn secagg off")
@@ -231,7 +253,7 @@ class FederatedConfig:
             epochs=self.epochs, batch_size=self.batch_size, lr=rates[0], weight_decay=self.weight_decay,
             betas=self.betas, eps=self.eps, device=self.device, output_lr_scale=self.output_lr_scale,
             epoch_lrs=() if self.lr_schedule == "constant" and not self.warmup_rounds else rates,
-            precision=self.precision,
+            precision=self.precision, proximal_mu=self.proximal_mu,
         )
 
     def strategy_arguments(self) -> dict[str, Any]:

@@ -62,6 +62,9 @@ class LocalUpdateConfig:
     #: fp32, bf16, fp16 (CUDA) or auto (bf16 on a CUDA device that has it, else fp32); the
     #: client resolves it on its own device (see fltp.model.precision)
     precision: str = "fp32"
+    #: FedProx's mu: (mu / 2) |w - w_global|^2 joins the loss, which keeps a client with
+    #: data unlike the fleet's near the global model (0 = plain FedAvg)
+    proximal_mu: float = 0.0
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1:
@@ -72,6 +75,8 @@ class LocalUpdateConfig:
         object.__setattr__(self, "epoch_lrs", tuple(float(r) for r in self.epoch_lrs))
         if self.epoch_lrs and (len(self.epoch_lrs) != self.epochs or min(self.epoch_lrs) < 0):
             raise ValueError(f"epoch_lrs must hold {self.epochs} rates >= 0, got {self.epoch_lrs}")
+        if not self.proximal_mu >= 0:
+            raise ValueError(f"proximal_mu must be >= 0, got {self.proximal_mu}")
         if not self.output_lr_scale > 0:
             raise ValueError(f"output_lr_scale must be > 0, got {self.output_lr_scale}")
         if self.precision not in PRECISIONS:
@@ -184,6 +189,12 @@ def batches(scenes: Sequence[Scene], batch_size: int, order: Sequence[int] | Non
         yield collate([scenes[i] for i in idx[start : start + batch_size]])
 
 
+def proximal_term(anchor: Sequence[tuple[Tensor, Tensor]], mu: float) -> Tensor:
+    """FedProx's (mu / 2) sum |w - w_global|^2 over the trainable parameters (``anchor``:
+    each parameter with its value at the start of the round)."""
+    return (mu / 2) * sum(((p - p0) ** 2).sum() for p, p0 in anchor)
+
+
 def local_update(
     model: nn.Module,
     weights: StateDict,
@@ -214,6 +225,7 @@ def local_update(
     scaler = grad_scaler(device, used)
     torch.manual_seed(seed)
     shuffle = np.random.default_rng(seed)
+    anchor = [(p, p.detach().clone()) for p in model.parameters() if p.requires_grad] if config.proximal_mu > 0 else []
     reg_sum = cls_sum = sq_sum = 0.0
     steps = 0
     for epoch in range(config.epochs):
@@ -226,12 +238,13 @@ def local_update(
             with autocast(device, used):
                 pred = model(batch)
             terms = hivt_loss(pred, batch)  # fp32: the model's outputs are fp32
+            loss = terms.total + proximal_term(anchor, config.proximal_mu) if anchor else terms.total
             optimizer.zero_grad(set_to_none=True)
             if scaler is None:
-                terms.total.backward()
+                loss.backward()
                 optimizer.step()
             else:
-                scaler.scale(terms.total).backward()
+                scaler.scale(loss).backward()
                 scaler.step(optimizer)
                 scaler.update()
             reg, cls = float(terms.reg.detach()), float(terms.cls.detach())

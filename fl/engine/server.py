@@ -42,7 +42,8 @@ import torch
 from fltp.model import ConstantVelocity, Scene
 from torch import Tensor, nn
 
-from .aggregation import WeightedMean, add_delta, check_update, learned_names, state_bytes
+from .aggregation import add_delta, check_update, learned_names, state_bytes
+from .aggregators import build_aggregator, check_round_size
 from .clients import ClientData, ClientInfo, ClientPool, client_infos, fingerprint
 from .compression import EncodedUpdate, decode_update
 from .config import FederatedConfig, resolve_device
@@ -60,7 +61,9 @@ from .rng import (
 )
 from .runtimes import Runtime
 from .runtimes.inprocess import ModelFactory
+from .server_optimizers import ServerOptimizer
 from .strategies import Strategy
+from .types import StateDict
 from .update_steps import Aggregator, RoundInfo, UpdateStep
 from .warm_start import load_init
 
@@ -179,8 +182,12 @@ class FederatedServer:
         self.history: list[dict[str, Any]] = []
         self.round1_infos: list[Any] | None = None
         self.dp = DPFedAvg(config.privacy, config.seed) if config.privacy.enabled else None
-        #: what every usable update and the aggregate go through (:mod:`fltp.fl.engine.update_steps`)
-        self.update_steps: list[UpdateStep] = [DPStep(self.dp)] if self.dp is not None else []
+        self.server_optimizer = (ServerOptimizer(config.server_optimizer, config.server_optimizer_params)
+                                 if config.server_optimizer != "none" else None)
+        #: what every usable update and the aggregate go through (:mod:`fltp.fl.engine.update_steps`),
+        #: in order: DP's clipping and noise, then the server optimiser
+        self.update_steps: list[UpdateStep] = [step for step in (DPStep(self.dp) if self.dp is not None else None,
+                                                                 self.server_optimizer) if step is not None]
         self.privacy_rule: str | None = None  # which amplification rule the accountant used
         if hasattr(runtime, "load_client_state"):  # a runtime that plays the clients starts them afresh
             runtime.load_client_state({})
@@ -313,9 +320,12 @@ class FederatedServer:
             for cid in self._answering(selected, ctx.round, ctx.failures, "train")
         ]
         ctx.download_bytes += self.model_bytes * len(tasks)
+        reason = check_round_size(cfg.aggregation, cfg.aggregation_params, len(selected)) if selected else None
+        if reason is not None:
+            raise ValueError(reason)
         for step in self.update_steps:
             step.begin(info)
-        out = _Collected(WeightedMean())
+        out = _Collected(build_aggregator(cfg.aggregation, cfg.aggregation_params))
         if cfg.secagg.enabled:
             out.secure = self._train_secure(ctx.round, tasks, ctx.by_id, ctx.sizes)
             ctx.upload_bytes += out.secure.upload_bytes
@@ -352,24 +362,28 @@ class FederatedServer:
         return weights, reason
 
     def _aggregate(self, ctx: _Round, selected: Sequence[str], collected: _Collected) -> dict[str, Any]:
-        """The new global model from what was collected (the previous one where nothing
-        usable came back); the entries the update steps and the secure sum record."""
+        """The new global model from what was collected, through every update step on the
+        aggregate (the previous one where nothing usable came back); the entries the steps
+        and the secure sum record."""
         extra: dict[str, Any] = {}
         secure, aggregator = collected.secure, collected.aggregator
+        weights: StateDict | None = None
         if secure is not None:
             if secure.mean_delta is not None and collected.stats:
-                self.weights = add_delta(self.weights, secure.mean_delta)
+                weights = add_delta(self.weights, secure.mean_delta)
             elif selected:
                 log.warning("round %d: secure aggregation gave no update; keeping the previous global model", ctx.round)
         elif aggregator.count:
             weights = aggregator.result()
-            shares = [collected.scenes[c] / aggregator.total_weight for c in collected.stats]
+        elif selected:
+            log.warning("round %d: no client returned usable weights; keeping the previous global model", ctx.round)
+        if weights is not None:
+            total = sum(collected.scenes.values())
+            shares = [collected.scenes[c] / total for c in collected.stats]
             for step in self.update_steps:
                 weights, entries = step.aggregate(self.weights, weights, shares)
                 extra.update(entries)
             self.weights = OrderedDict(weights)
-        elif selected:
-            log.warning("round %d: no client returned usable weights; keeping the previous global model", ctx.round)
         if not extra:
             for step in self.update_steps:
                 extra.update(step.released_nothing())
@@ -454,6 +468,7 @@ class FederatedServer:
             # a pool that changes over rounds (a SUMO fleet) may keep its own state
             "pool": self.pool.state_dict() if hasattr(self.pool, "state_dict") else None,
             "privacy": self.dp.state_dict() if self.dp is not None else None,
+            "server_optimizer": self.server_optimizer.state_dict() if self.server_optimizer is not None else None,
             # what the clients keep between rounds, where the runtime plays them (in-process)
             "clients": self.runtime.client_state() if hasattr(self.runtime, "client_state") else None,
         }
@@ -471,6 +486,8 @@ class FederatedServer:
             self.pool.load_state_dict(state["pool"])
         if self.dp is not None:
             self.dp.load_state_dict(state["privacy"])
+        if self.server_optimizer is not None and state.get("server_optimizer") is not None:
+            self.server_optimizer.load_state_dict(state["server_optimizer"])
         if hasattr(self.runtime, "load_client_state"):
             self.runtime.load_client_state(_client_state(state))
 

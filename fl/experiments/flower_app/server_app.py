@@ -15,7 +15,8 @@ The run config (``[tool.flwr.app.config]``, or ``flwr run --run-config``), flat 
 ``node-wait``              seconds to wait for them (default 120)
 ``fl-config``              a TOML file whose ``[fl]`` table is the base config (optional)
 ``fl.<field>``             a :class:`~fltp.fl.FederatedConfig` field (``-`` or ``_``),
-                           e.g. ``fl.strategy``, ``fl.rounds``; ``fl.strategy-params.<k>``;
+                           e.g. ``fl.strategy``, ``fl.rounds``; ``fl.strategy-params.<k>``,
+                           ``fl.aggregation-params.<k>``, ``fl.server-optimizer-params.<k>``;
                            ``fl.privacy.<k>``: an ``[fl.privacy]`` key, e.g. ``fl.privacy.clip``;
                            ``fl.privacy.value-range = "lo,hi"`` (a run config has no arrays)
                            ``fl.secagg.<k>``: an ``[fl.secagg]`` key, e.g. ``fl.secagg.enabled``
@@ -69,6 +70,9 @@ _TOP_KEYS = {
 }
 
 
+#: the [fl] tables of parameters a run config sets key by key (``fl.<table>.<k>``)
+PARAM_TABLES = ("strategy_params", "aggregation_params", "server_optimizer_params")
+
 def _field(key: str) -> str:
     return key.replace("-", "_")
 
@@ -85,7 +89,7 @@ def _bounds(value: str) -> list[float] | str:
 def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
     """The keyword arguments of :func:`serve` a run config describes; unknown keys raise."""
     fl: dict[str, Any] = {}
-    params: dict[str, Any] = {}
+    params: dict[str, dict[str, Any]] = {name: {} for name in PARAM_TABLES}
     privacy: dict[str, Any] = {}
     secagg: dict[str, Any] = {}
     model: dict[str, Any] = {}
@@ -94,8 +98,9 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
     for key, value in run_config.items():
         head, _, rest = key.partition(".")
         if head == "fl" and rest:
-            if rest.startswith(("strategy-params.", "strategy_params.")):
-                params[rest.split(".", 1)[1]] = value
+            table, _, sub = rest.partition(".")
+            if _field(table) in PARAM_TABLES and sub:
+                params[_field(table)][sub] = value
             elif rest.startswith("privacy."):
                 name = _field(rest.split(".", 1)[1])
                 privacy[name] = _bounds(value) if name == "value_range" and isinstance(value, str) else value
@@ -114,8 +119,9 @@ def settings_from_run_config(run_config: Mapping[str, Any]) -> dict[str, Any]:
     base = FederatedConfig()
     if run_config.get("fl-config"):
         base = FederatedConfig.from_toml(str(run_config["fl-config"]))
-    if params:
-        fl["strategy_params"] = {**base.strategy_params, **params}
+    for table, values in params.items():
+        if values:
+            fl[table] = {**getattr(base, table), **values}
     if privacy:
         fl["privacy"] = {**base.to_dict()["privacy"], **privacy}
     if secagg:

@@ -162,6 +162,7 @@ def task_config(task: TrainTask | QueryTask, model: str = "") -> dict[str, Any]:
                 "eps": float(u.eps),
                 "device": str(u.device),
                 "precision": str(u.precision),
+                "proximal-mu": float(u.proximal_mu),
                 "compression": str(task.compression),
                 "topk-fraction": float(task.topk_fraction),
             }
@@ -188,6 +189,7 @@ def train_task_from(cfg: Mapping[str, Any]) -> TrainTask:
         epoch_lrs=tuple(float(r) for r in cfg.get("epoch-lrs", [])),
         output_lr_scale=float(cfg.get("output-lr-scale", 1.0)),
         precision=str(cfg.get("precision", "fp32")),  # absent: an older server
+        proximal_mu=float(cfg.get("proximal-mu", 0.0)),
     )
     return TrainTask(
         int(cfg["round"]), str(cfg["client-id"]), int(cfg["num-scenes"]), int(cfg["seed"]), update,
