@@ -196,6 +196,9 @@ def test_a_killed_run_resumes_to_the_uninterrupted_weights(fleet, tmp_path, fl):
     ({"aggregation": "median", "privacy": {"clip": 0.1}}, "[fl.privacy]"),
     ({"aggregation": "median", "secagg": {"enabled": True}}, "[fl.secagg]"),
     ({"proximal_mu": -1.0}, "proximal_mu"),
+    ({"byzantine": {"share": 1.0}}, "[fl.byzantine] share"),
+    ({"byzantine": {"attack": "flip"}}, "did you mean 'sign_flip'"),
+    ({"byzantine": {"share": 0.2}, "secagg": {"enabled": True}}, "[fl.byzantine]"),
 ])
 def test_bad_aggregation_settings_are_refused_in_one_line(fl, key):
     with pytest.raises(ValueError, match=None) as info:
@@ -209,3 +212,48 @@ def test_krum_refuses_a_round_too_small_for_its_f(fleet, tmp_path):
     cfg = RUN.with_(aggregation="krum", aggregation_params={"f": 3})
     with pytest.raises(ValueError, match=r"\[fl.aggregation_params\] f = 3 is too large"):
         run_federated(cfg, _clients(fleet), None, tmp_path / "r", tiny_model)
+
+
+# --- hostile clients ----------------------------------------------------------------------
+
+
+def test_hostile_clients_are_drawn_once_from_the_seed():
+    from fltp.fl.engine.faults import ByzantineConfig
+
+    config = ByzantineConfig(share=0.3)
+    ids = [f"c{i}" for i in range(200)]
+    hostile = {c for c in ids if config.is_hostile(7, c)}
+    assert hostile == {c for c in ids if config.is_hostile(7, c)}
+    assert 40 <= len(hostile) <= 80 and hostile != {c for c in ids if config.is_hostile(8, c)}
+    assert not any(ByzantineConfig().is_hostile(7, c) for c in ids)
+
+
+@pytest.mark.parametrize("attack", ["sign_flip", "scale", "random"])
+def test_an_attack_replaces_the_honest_update(attack):
+    from fltp.fl.engine.faults import ByzantineConfig
+
+    reference = OrderedDict(a=torch.zeros(5), steps=torch.tensor([3]))
+    honest = OrderedDict(a=torch.tensor([1.0, 0.0, 0.0, 0.0, 0.0]), steps=torch.tensor([3]))
+    sent = ByzantineConfig(share=0.5, attack=attack, scale=4.0).attack_weights(reference, honest, ["a"], 0, 1, "c1")
+    assert float(sent["a"].norm()) == pytest.approx(4.0)
+    assert torch.equal(sent["steps"], honest["steps"])
+    if attack != "random":
+        assert float(sent["a"][0]) == (-4.0 if attack == "sign_flip" else 4.0)
+
+
+def test_hostile_clients_pull_the_mean_and_krum_leaves_them_out(fleet, tmp_path):
+    clients = [InMemoryClient(f"c{i}", fleet[0][i % 6]) for i in range(12)]
+    base = RUN.with_(rounds=2, f1=0.75)
+    hostile = {"share": 0.2, "attack": "sign_flip", "scale": 20.0}
+    clean = run_federated(base, clients, None, tmp_path / "clean", tiny_model)
+    attacked = run_federated(base.with_(byzantine=hostile), clients, None, tmp_path / "mean", tiny_model)
+    krum = run_federated(base.with_(byzantine=hostile, aggregation="multi_krum", aggregation_params={"f": 3, "m": 4}),
+                         clients, None, tmp_path / "krum", tiny_model)
+    names = learned_names(clean.weights)
+
+    def distance(a, b):
+        return sum(float((a[n] - b[n]).pow(2).sum()) for n in names) ** 0.5
+
+    assert sum(r["byzantine_returned"] for r in attacked.history if r["round"] > 0) > 0
+    assert distance(krum.weights, clean.weights) < 0.5 * distance(attacked.weights, clean.weights)
+    assert sum(r["byzantine_returned"] for r in krum.history if r["round"] > 0) > 0  # trained, then left out by Krum

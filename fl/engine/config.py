@@ -31,6 +31,7 @@ from fltp.model.precision import PRECISIONS
 
 from .aggregators import check_aggregation
 from .compression import COMPRESSIONS
+from .faults import ByzantineConfig
 from .local_update import EVAL_METRICS, LocalUpdateConfig
 from .lr_schedule import SCHEDULES, epoch_learning_rates
 from .privacy import PrivacyConfig
@@ -77,6 +78,7 @@ FIELD_HELP: dict[str, str] = {
     "aggregation_params": "the aggregation's parameters: trim (trimmed_mean), f and m (krum, multi_krum)",
     "server_optimizer": "an optimiser on the aggregated update: none, sgd_momentum (FedAvgM), adam, yogi, adagrad (FedOpt)",
     "server_optimizer_params": "its parameters: lr, momentum (sgd_momentum); lr, beta1, beta2, tau (adam, yogi, adagrad)",
+    "byzantine": "[fl.byzantine] hostile clients for stress tests: share, attack (sign_flip, scale, random), scale",
     "proximal_mu": "FedProx: weight mu of the proximal term (mu / 2) |w - w_global|^2 in the local objective; 0 = off",
     "secagg": (
         "[fl.secagg] secure aggregation with Flower's SecAgg+ (Flower runtimes): enabled, num_shares, "
@@ -130,6 +132,7 @@ class FederatedConfig:
     server_optimizer: str = "none"
     server_optimizer_params: Mapping[str, Any] = field(default_factory=dict)
     proximal_mu: float = 0.0
+    byzantine: ByzantineConfig = field(default_factory=ByzantineConfig)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "strategy_params", dict(self.strategy_params))
@@ -137,6 +140,7 @@ class FederatedConfig:
         object.__setattr__(self, "server_optimizer_params", dict(self.server_optimizer_params))
         object.__setattr__(self, "privacy", _table(self.privacy, PrivacyConfig, "privacy"))
         object.__setattr__(self, "secagg", _table(self.secagg, SecAggConfig, "secagg"))
+        object.__setattr__(self, "byzantine", _table(self.byzantine, ByzantineConfig, "byzantine"))
         object.__setattr__(self, "betas", tuple(float(b) for b in self.betas))
         ints = ("rounds", "epochs", "batch_size", "eval_every", "eval_batch_size", "seed", "workers", "warmup_rounds")
         for name in ints:
@@ -199,6 +203,9 @@ class FederatedConfig:
         if self.aggregation != "mean":
             raise ValueError(f"[fl.secagg] enabled needs [fl] aggregation = \"mean\" (got {self.aggregation!r}): a "
                              "sum-only round never sees the single updates a robust rule compares")
+        if self.byzantine.enabled:
+            raise ValueError("[fl.secagg] enabled cannot run with [fl.byzantine] share > 0: fltp plays the hostile "
+                             "uploads where the server receives them, which a sum-only round never does")
         if self.privacy.enabled:
             raise ValueError("[fl.secagg] enabled cannot run with [fl.privacy] clip > 0: DP-FedAvg clips every single "
                              "update on the server, which a sum-only round never sees; set clip = 0 or turn secagg off")

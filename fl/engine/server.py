@@ -90,6 +90,8 @@ class _Round:
     failures: dict[str, str] = field(default_factory=dict)
     download_bytes: int = 0
     upload_bytes: int = 0
+    #: the clients whose uploads were attacks ([fl.byzantine])
+    hostile: list[str] = field(default_factory=list)
     sizes: dict[str, int] = field(init=False)  # K_c by client
 
     def __post_init__(self) -> None:
@@ -352,9 +354,14 @@ class FederatedServer:
         return out
 
     def _receive(self, ctx: _Round, reply: TrainReply, names: Sequence[str]) -> tuple[Any, str | None]:
-        """A reply's weights as the server can aggregate them, or why it cannot."""
+        """A reply's weights as the server can aggregate them, or why it cannot (a hostile
+        client's upload is its attack, ``[fl.byzantine]``)."""
         weights, reason, received = self._decode(reply, names)
         ctx.upload_bytes += received
+        hostile = self.config.byzantine
+        if reason is None and hostile.is_hostile(self.config.seed, reply.client_id) and not check_update(self.weights, weights):
+            weights = hostile.attack_weights(self.weights, weights, names, self.config.seed, ctx.round, reply.client_id)
+            ctx.hostile.append(reply.client_id)
         if reason is None:
             reason = check_update(self.weights, weights)
         if reason is None and (bad := _size_reason(reply, ctx.sizes)):
@@ -389,6 +396,8 @@ class FederatedServer:
                 extra.update(step.released_nothing())
         if secure is not None:
             extra["secagg_clipped"] = secure.clipped
+        if self.config.byzantine.enabled:  # of the returned updates, how many were attacks
+            extra["byzantine_returned"] = sum(1 for c in ctx.hostile if c in collected.stats)
         return extra
 
     def _train_secure(

@@ -386,8 +386,9 @@ def paired_table(per_run: pd.DataFrame, labels: Sequence[str], reference: str, c
 def participation(data: StudyData, client_info: Mapping[str, Mapping[str, Mapping[str, float]]]) -> pd.DataFrame:
     """Per federated run: Gini of train counts over the clients that could train, the share
     ever trained, and the rank correlation of train counts with K_c and with the client's
-    data shift (``client_info[recording][client] = {"size", "shift"}``), and, where the
-    strategy queried values, with being selected among the candidates."""
+    data shift (``client_info[recording][client] = {"size", "shift"}``), where the
+    strategy queried values, with being selected among the candidates, and the share of
+    aggregated updates that were hostile (``[fl.byzantine]``)."""
     rows = []
     for run in data.study.runs:
         if run.run_id not in data.rounds or not run.entry.trains_federated:
@@ -403,15 +404,18 @@ def participation(data: StudyData, client_info: Mapping[str, Mapping[str, Mappin
         pool = max(len(universe), int(df["num_available"].max()) if "num_available" in df else 0)
         train = [counts.get(c, 0) for c in universe] + [0] * (pool - len(universe))
         value_corr = _value_selection_correlation(df)
+        returned = sum(len(ids) for ids in df.get("returned", pd.Series(dtype=object)))
+        hostile = float(df["byzantine_returned"].fillna(0).sum()) if "byzantine_returned" in df else math.nan
         rows.append({
             "run_id": run.run_id, "cell": run.cell.name, "seed": run.seed, "label": run.entry.label,
             "clients": pool, "gini": stats.gini(train), "share_trained": len(counts) / pool if pool else math.nan,
             "corr_size": stats.spearman([counts.get(c, 0) for c in info], [info[c]["size"] for c in info]),
             "corr_shift": stats.spearman([counts.get(c, 0) for c in info], [info[c]["shift"] for c in info]),
             "corr_value": value_corr,
+            "share_byzantine": hostile / returned if returned else math.nan,
         })
     return pd.DataFrame(rows, columns=["run_id", "cell", "seed", "label", "clients", "gini", "share_trained",
-                                       "corr_size", "corr_shift", "corr_value"])
+                                       "corr_size", "corr_shift", "corr_value", "share_byzantine"])
 
 
 def _value_selection_correlation(df: pd.DataFrame) -> float:

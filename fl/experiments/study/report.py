@@ -511,10 +511,13 @@ def write_study_report(study: Study) -> Path:
     lines += ["", "## Participation and selection\n",
               ("Per label, mean over runs: Gini of train counts (0 = equal turns), share of clients ever trained, rank "
               "correlation of train counts with K_c and with the client's data shift (|its mean target speed - the "
-              "fleet's|), and of being trained with the reported value among candidates (strategies that query). "
+              "fleet's|), and of being trained with the reported value among candidates (strategies that query); "
+              "with hostile clients ([fl.byzantine]), the share of aggregated updates that were attacks. "
               "Communication and client compute are totals per run.\n")]
     if len(part):
-        agg = part.groupby("label", sort=False)[["gini", "share_trained", "corr_size", "corr_shift", "corr_value"]].mean()
+        columns = ["gini", "share_trained", "corr_size", "corr_shift", "corr_value"]
+        columns += ["share_byzantine"] if part["share_byzantine"].notna().any() else []
+        agg = part.groupby("label", sort=False)[columns].mean()
         cost = per_run[per_run["quantity"].isin(["total:download_bytes", "total:upload_bytes", "total:client_seconds"])]
         cost = cost.pivot_table(index="label", columns="quantity", values="value", aggfunc="mean")
         agg = agg.join(cost / [1e6 if "bytes" in c else 1.0 for c in cost.columns], how="left")

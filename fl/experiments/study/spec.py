@@ -63,6 +63,7 @@ FACTORS: dict[str, str] = {
     "online": "data.source",
     "partition": "data.partition_scheme",
     "noise_multiplier": "fl.privacy.noise_multiplier",
+    "byzantine": "fl.byzantine.share",
 }
 #: the short strategy forms that are baselines, and their labels
 BASELINE_LABELS = {"local_only": "Local only", "centralised": "Centralised", "constant_velocity": "Constant velocity",
