@@ -53,16 +53,21 @@ def data_config(recording: Path, validation_fraction: float = 0.2) -> dict[str, 
 def train(task: dict[str, Any]) -> dict[str, Any]:
     """One (run, seed) in a worker: the run's final validation metrics and its seconds (its
     rounds' own seconds, which a run read back from ``--out`` keeps)."""
+    from fltp.fl.experiments.baselines import FIXED_BASELINES
     from fltp.fl.experiments.experiment import (
         DataConfig,
         config_from_dict,
         run_experiment,
         sumo_recording,
     )
+    from fltp.fl.experiments.run_dir import read_rounds
 
+    out = Path(task["out"])
+    if task["config"]["baseline"] in FIXED_BASELINES and (out / "rounds.csv").is_file():  # scored before: read back
+        row = read_rounds(out).iloc[0]
+        return {"key": task["key"], "seed": task["seed"], "seconds": 0.0, **{m: float(row[f"val_{m}"]) for m in METRICS}}
     clients, validation = sumo_recording(DataConfig(**task["config"]["data"]))
     config = config_from_dict(task["config"], where="bench_learning")
-    out = Path(task["out"])
     t = time.perf_counter()
     result = run_experiment(config, out, resume=(out / "rounds.csv").is_file(), clients=clients, validation=validation)
     if not validation:  # a pretraining run: nothing held out to score

@@ -132,8 +132,7 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
         run_dirs[label] = run_dir
         if not (done and baseline in FIXED_BASELINES):  # a fixed baseline is one evaluation, kept once made
             tasks.append({"doc": doc, "data": data_json, "run_dir": str(run_dir), "resume": done})
-    # the trained runs first, longest first; the evaluations of the fixed predictors fill the tail
-    tasks.sort(key=lambda t: (t["doc"]["baseline"] in FIXED_BASELINES, t["doc"]["baseline"] != "centralised"))
+    tasks.sort(key=_expected_cost, reverse=True)  # longest first: two workers finish together
     executor = make_executor("local", max(1, min(workers, len(tasks))))
     with tqdm(total=len(tasks), desc="demo runs", unit="run", disable=not progress or workers == 1) as bar:
         for result in executor.map(_train, tasks):
@@ -143,6 +142,19 @@ def run_demo(out: str | Path, scenario: str = "grid", egos: int = 20, duration: 
     regime = "from scratch" if from_scratch else "from a model pretrained on a separate fleet"
     return write_report(list(run_dirs.values()), out, title=f"fltp demo: {scenario}, {egos} egos, {duration:g} s, {rounds} rounds, "
                         f"{regime}", extra_sections=extra)
+
+
+def _expected_cost(task: Mapping[str, Any]) -> int:
+    """A run's rank by cost: the centralised run trains on every ego, ALFLTP also queries
+    its candidates, the local-only ego trains alone, a fixed predictor is one evaluation."""
+    from .baselines import FIXED_BASELINES
+
+    doc = task["doc"]
+    if doc["baseline"] in FIXED_BASELINES:
+        return 0
+    if doc["baseline"] == "local_only":
+        return 1
+    return {"centralised": 4}.get(doc["baseline"], 3 if doc["fl"].get("strategy") == "alfltp" else 2)
 
 
 def _record(task: tuple[Path, Any, float, bool]) -> dict[str, Any]:
