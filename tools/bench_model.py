@@ -10,6 +10,11 @@ median of those ratios. With ``--official-repo`` the official HiVT (torch_geomet
 interpreter given by ``--official-python``) is measured on the same scenes in the same run,
 since timings on a shared machine are only comparable side by side.
 
+Ours also gets a roofline (fp32 on a CPU): ``gflop_per_step`` (PyTorch's flop counter over
+one training step), ``achieved_gflops`` (that over the median step time),
+``gemm_peak_gflops`` (the best fp32 product at the model's width, measured in the same
+process) and ``gemm_peak_share``, the part of that peak the step reaches.
+
 Every model runs under the process settings the ``fltp`` command applies
 (:mod:`fltp.model.memory`: huge-page allocation of large CPU tensors), and ``--plain-runs``
 more times without them (``plain_process`` in the JSON)::
@@ -24,6 +29,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import math
 import os
 import platform
 import resource
@@ -57,6 +63,29 @@ def _peak_rss_mb() -> float:
 def _sync(device: torch.device) -> None:
     if device.type == "cuda":
         torch.cuda.synchronize(device)
+
+
+def gemm_peak_gflops(width: int, rows: int = 30000, repeats: int = 20) -> float:
+    """The best fp32 GFLOP/s of a [rows x width] . [width x width] product on this process's
+    threads: the matrix products at the model's width, the ceiling of its training step."""
+    a, b = torch.randn(rows, width), torch.randn(width, width)
+    torch.mm(a, b)  # warm-up
+    best = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        torch.mm(a, b)
+        best = min(best, time.perf_counter() - start)
+    return 2.0 * rows * width * width / best / 1e9
+
+
+def step_gflop(step: Any) -> float:
+    """The floating-point operations of one call of ``step`` (PyTorch's flop counter: the
+    matrix products and convolutions, forward and backward), in GFLOP."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    with FlopCounterMode(display=False) as counter:
+        step()
+    return counter.get_total_flops() / 1e9
 
 
 def worker(args: argparse.Namespace) -> dict[str, Any]:
@@ -127,7 +156,16 @@ def worker(args: argparse.Namespace) -> dict[str, Any]:
         infer_step(i)
     infer_times = [infer_step(i) for i in range(args.steps)]
     agents = statistics.mean(b.num_agents for b in batches)
+    roofline: dict[str, float] = {}
+    if args.worker == "ours" and device.type == "cpu" and precision == "fp32":
+        model.train()
+        gflop = step_gflop(lambda: train_step(0))
+        achieved = gflop / statistics.median(train_times)
+        peak = gemm_peak_gflops(args.embed_dim)
+        roofline = {"gflop_per_step": round(gflop, 2), "achieved_gflops": round(achieved, 1),
+                    "gemm_peak_gflops": round(peak, 1), "gemm_peak_share": round(achieved / peak, 3)}
     return {
+        **roofline,
         "model": args.worker,
         "precision": precision,
         "train_scenes_per_s": args.batch_size / statistics.median(train_times),
@@ -210,6 +248,7 @@ def main(argv: list[str] | None = None) -> int:
 
     ours = best("ours")
     result: dict[str, Any] = {
+        **{k: ours[k] for k in ("gflop_per_step", "achieved_gflops", "gemm_peak_gflops", "gemm_peak_share") if k in ours},
         "train_scenes_per_s": round(ours["train_scenes_per_s"], 2),
         "infer_scenes_per_s": round(ours["infer_scenes_per_s"], 2),
         "peak_rss_mb": round(ours["peak_rss_mb"], 1),
