@@ -104,7 +104,7 @@ def test_the_pretrained_label_needs_a_pretraining_table():
 def test_threads_are_the_specs_whatever_the_workers(tmp_path):
     spec = load_spec_text(SYNTHETIC.replace("seeds = 2", "seeds = 2\nthreads = 2"), "spec")
     study = Study(spec, "", tmp_path / "s")
-    assert {t["threads"] for t in study.run_tasks()} == {2}
+    assert {t.threads for t in study.run_tasks()} == {2}
     with pytest.raises(StudySpecError, match="threads"):
         load_spec_text(SYNTHETIC.replace("seeds = 2", "seeds = 2\nthreads = 0"), "spec")
 

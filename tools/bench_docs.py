@@ -112,13 +112,14 @@ BENCHMARKS = (
     Benchmark(
         "Learning", "learning*.json",
         "A fixed SUMO recording of the grid (20 egos, 600 s): what the recipe's models reach against constant "
-        "velocity, medians over the seeds; with --init, FLTP adapting a pretrained model.",
+        "velocity, medians over the seeds (a single seed moves these figures by up to a third); with --init, FLTP "
+        "adapting a model pretrained on another fleet for 20 rounds.",
         "python tools/bench_learning.py --json OUT.json --seeds 0,1,2 [--init]",
         "centralised <= 0.6x constant velocity, FLTP <= 0.75x",
         (("seeds", "seeds"), ("CV minFDE", "cv_min_fde"), ("centralised x CV", "centralised_over_cv_min_fde"),
          ("FLTP x CV", "fltp_over_cv_min_fde"), ("local-only x CV", "local_only_over_cv_min_fde"),
          ("pretrained x CV", "pretrained_over_cv_min_fde"), ("FLTP from pretrained x CV", "fltp_init_over_cv_min_fde")),
-        ("init",),
+        ("init", "seeds"),
     ),
     Benchmark(
         "Study runner", "study.json",

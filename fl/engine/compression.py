@@ -26,6 +26,7 @@ import math
 from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from enum import Enum
 
 import torch
 from torch import Tensor
@@ -33,7 +34,17 @@ from torch import Tensor
 from .aggregation import learned_names
 from .types import StateDict
 
-COMPRESSIONS = ("none", "fp16", "int8", "topk")
+
+class Compression(str, Enum):
+    """``[fl] compression``: how a client encodes its upload."""
+
+    NONE = "none"
+    FP16 = "fp16"
+    INT8 = "int8"
+    TOPK = "topk"
+
+
+COMPRESSIONS = tuple(c.value for c in Compression)
 #: the payload arrays of each code, in the order they go on the wire
 PAYLOAD = {"fp16": ("values",), "int8": ("values", "scales"), "topk": ("values", "indices")}
 _DTYPES = {("fp16", "values"): torch.float16, ("int8", "values"): torch.int8, ("int8", "scales"): torch.float32,

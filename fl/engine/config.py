@@ -30,7 +30,7 @@ from fltp.model import did_you_mean
 from fltp.model.precision import PRECISIONS
 
 from .aggregators import check_aggregation
-from .compression import COMPRESSIONS
+from .compression import COMPRESSIONS, Compression
 from .faults import ByzantineConfig
 from .local_update import EVAL_METRICS, LocalUpdateConfig
 from .lr_schedule import SCHEDULES, epoch_learning_rates
@@ -197,7 +197,7 @@ class FederatedConfig:
         """Refuse what a sum-only round cannot do: it never sees one client's update."""
         if not self.secagg.enabled:
             return
-        if self.compression != "none":
+        if self.compression != Compression.NONE:
             raise ValueError(f"[fl.secagg] enabled needs [fl] compression = \"none\" (got {self.compression!r}): masked "
                              "sums need dense updates, and SecAgg+ quantises them itself")
         if self.aggregation != "mean":

@@ -18,7 +18,7 @@ from torch import Tensor, nn
 
 from .aggregation import check_update
 from .clients import ClientData
-from .compression import EncodedUpdate, Residual, encode_update
+from .compression import Compression, EncodedUpdate, Residual, encode_update
 from .local_update import (
     ClientTimeout,
     ClientValues,
@@ -146,7 +146,7 @@ def encode_reply(reply: TrainReply | Failure, reference: StateDict, task: TrainT
     """A train reply as its client sends it under ``task.compression``, and the client's
     residual afterwards (failures, and replies under ``none``, go as they are; weights that
     do not fit the model become the client's failure, as the server's check would make them)."""
-    if task.compression == "none" or not isinstance(reply, TrainReply):
+    if task.compression == Compression.NONE or not isinstance(reply, TrainReply):
         return reply, residual
     reason = check_update(reference, reply.weights)  # a client encodes only an update that fits
     if reason is not None:

@@ -20,6 +20,7 @@ from __future__ import annotations
 from collections import OrderedDict
 from collections.abc import Callable, Iterable, Sequence
 from datetime import datetime, timezone
+from enum import Enum
 from pathlib import Path
 from typing import Any
 
@@ -35,11 +36,26 @@ from .run_dir import RUN_FORMAT, package_versions, write_manifest, write_rounds
 from .training import RunResult, run_federated
 
 POOLED_ID = "centralised"
+
+
+class Baseline(str, Enum):
+    """A run's ``baseline``: "" trains federated; the others are the paper's and fltp's baselines."""
+
+    FEDERATED = ""
+    LOCAL_ONLY = "local_only"
+    CENTRALISED = "centralised"
+    CONSTANT_VELOCITY = "constant_velocity"
+    LANE_FOLLOWING = "lane_following"
+    NEAREST_NEIGHBOUR = "nearest_neighbour"
+    PRETRAINED = "pretrained"
+
+
+BASELINES = tuple(b.value for b in Baseline)
 #: the non-learned baselines, each a run of its own
-REFERENCE_BASELINES = ("constant_velocity", "lane_following", "nearest_neighbour")
+REFERENCE_BASELINES = (Baseline.CONSTANT_VELOCITY.value, Baseline.LANE_FOLLOWING.value, Baseline.NEAREST_NEIGHBOUR.value)
 #: the baselines whose runs are round 0 alone, a fixed predictor: the non-learned ones and
 #: the pretrained start model
-FIXED_BASELINES = (*REFERENCE_BASELINES, "pretrained")
+FIXED_BASELINES = (*REFERENCE_BASELINES, Baseline.PRETRAINED.value)
 
 
 def run_local_only(
@@ -72,7 +88,7 @@ def run_centralised(
 def reference_model(name: str, training: Iterable[Scene] | None = None) -> tuple[nn.Module, dict[str, Any]]:
     """The baseline ``name`` ready to predict (nearest neighbour fitted on ``training``), and
     the parameters its manifest records."""
-    if name == "constant_velocity":
+    if name == Baseline.CONSTANT_VELOCITY:
         return ConstantVelocity(), {}
     if name == "lane_following":
         return LaneFollowing(), {}
@@ -98,7 +114,7 @@ def run_reference_baseline(
         raise ValueError(f"baseline = \"{name}\" needs a validation set to score; the data gave none")
     model, params = reference_model(name, training)
     metrics = _displacement(model, config, validation)
-    cv = metrics if name == "constant_velocity" else _displacement(ConstantVelocity(), config, validation)
+    cv = metrics if name == Baseline.CONSTANT_VELOCITY else _displacement(ConstantVelocity(), config, validation)
     if on_start is not None:
         on_start()
     return _write_round_zero(run_dir, config, name, model, params, metrics, cv, validation)

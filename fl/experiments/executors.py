@@ -29,7 +29,7 @@ class LocalExecutor:
         self.workers = max(1, int(workers))
         self.threads = max(1, int(threads))
 
-    def map(self, fn: Callable[[dict[str, Any]], dict[str, Any]], tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+    def map(self, fn: Callable[[Any], dict[str, Any]], tasks: Sequence[Any]) -> Iterator[dict[str, Any]]:
         """Results as they finish (any order)."""
         if self.workers == 1 or len(tasks) <= 1:
             set_threads(self.threads)
@@ -60,7 +60,7 @@ class RayExecutor:
             ray.init(address=address or os.environ.get("RAY_ADDRESS") or None, include_dashboard=False,
                      log_to_driver=False, logging_level=logging.WARNING)
 
-    def map(self, fn: Callable[[dict[str, Any]], dict[str, Any]], tasks: Sequence[dict[str, Any]]) -> Iterator[dict[str, Any]]:
+    def map(self, fn: Callable[[Any], dict[str, Any]], tasks: Sequence[Any]) -> Iterator[dict[str, Any]]:
         ray = self.ray
         remote = ray.remote(num_cpus=self.threads)(_threaded)
         pending = [remote.remote(fn, self.threads, task) for task in tasks]
@@ -69,7 +69,7 @@ class RayExecutor:
             yield ray.get(done[0])
 
 
-def _threaded(fn: Callable[[dict[str, Any]], dict[str, Any]], threads: int, task: dict[str, Any]) -> dict[str, Any]:
+def _threaded(fn: Callable[[Any], dict[str, Any]], threads: int, task: Any) -> dict[str, Any]:
     set_threads(threads)
     return fn(task)
 

@@ -31,6 +31,7 @@ import logging
 import os
 import zlib
 from dataclasses import asdict, dataclass, field, fields
+from enum import Enum
 from functools import partial
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
@@ -42,8 +43,9 @@ from ..engine.clients import ClientData, ClientPool, InMemoryClient, LazyClient
 from ..engine.config import FederatedConfig
 from ..engine.toml_compat import tomllib
 from .baselines import (
-    FIXED_BASELINES,
+    BASELINES,
     REFERENCE_BASELINES,
+    Baseline,
     run_centralised,
     run_local_only,
     run_pretrained,
@@ -58,10 +60,22 @@ log = logging.getLogger(__name__)
 
 TOP_KEYS = ("name", "baseline", "baseline_client", "runtime", "data", "model", "fl", "cosim", "tracking")
 RUNTIMES = ("inprocess", "flower-simulation")
-BASELINES = ("", "local_only", "centralised", *FIXED_BASELINES)
-SOURCES = ("synthetic", "sumo", "argoverse", "av2", "sumo-online", "sumo-replay")
+
+
+class Source(str, Enum):
+    """``[data] source``: where a run's clients and validation scenes come from."""
+
+    SYNTHETIC = "synthetic"
+    SUMO = "sumo"
+    ARGOVERSE = "argoverse"
+    AV2 = "av2"
+    SUMO_ONLINE = "sumo-online"
+    SUMO_REPLAY = "sumo-replay"
+
+
+SOURCES = tuple(s.value for s in Source)
 #: the sources read from a scene cache and a partition manifest (fltp argoverse|av2 prepare|partition)
-CACHED_SOURCES = ("argoverse", "av2")
+CACHED_SOURCES = (Source.ARGOVERSE.value, Source.AV2.value)
 
 
 
@@ -104,12 +118,12 @@ class DataConfig:
         if isinstance(self.min_validation_egos, bool) or not isinstance(self.min_validation_egos, int) \
                 or self.min_validation_egos < 0:
             raise ValueError(f"[data] min_validation_egos must be an integer >= 0, got {self.min_validation_egos!r}")
-        if self.source in ("sumo", "sumo-replay") and not self.dir:
+        if self.source in (Source.SUMO, Source.SUMO_REPLAY) and not self.dir:
             raise ValueError(f"[data] source = \"{self.source}\" needs dir = a recording folder (make one with 'fltp simulate ... --out DIR')")
         if self.source in CACHED_SOURCES and not (self.partition and self.cache):
             raise ValueError(f"[data] source = \"{self.source}\" needs partition and cache "
                              f"(see 'fltp {self.source} prepare|partition')")
-        if self.source == "synthetic":
+        if self.source == Source.SYNTHETIC:
             for name in ("clients", "scenes_min"):
                 if getattr(self, name) < 1:
                     raise ValueError(f"[data] {name} must be >= 1, got {getattr(self, name)}")
@@ -138,7 +152,7 @@ class ExperimentConfig:
             raise ValueError(f"baseline {self.baseline!r} is not one of {', '.join(b for b in BASELINES if b)}{did_you_mean(self.baseline, BASELINES)}")
         if self.runtime not in RUNTIMES:
             raise ValueError(f"runtime {self.runtime!r} is not one of {', '.join(RUNTIMES)}{did_you_mean(self.runtime, RUNTIMES)}")
-        if self.baseline == "pretrained" and not self.fl.init:
+        if self.baseline == Baseline.PRETRAINED and not self.fl.init:
             raise ValueError("baseline = \"pretrained\" scores the model of [fl] init: set [fl] init to a run directory "
                              "or a checkpoint")
         if self.runtime != "inprocess" and self.baseline:
@@ -147,7 +161,7 @@ class ExperimentConfig:
             raise ValueError("[fl.secagg] enabled needs runtime = \"flower-simulation\" (or the Flower ServerApp): "
                              "the inprocess runtime runs no secure aggregation")
         self.hivt_config()  # validates [model]
-        if self.data.source == "av2" and self.fl.eval_metrics != "av2":  # AV2 runs report AV2's metrics too
+        if self.data.source == Source.AV2 and self.fl.eval_metrics != "av2":  # AV2 runs report AV2's metrics too
             object.__setattr__(self, "fl", self.fl.with_(eval_metrics="av2"))
 
     def hivt_config(self) -> HiVTConfig:
@@ -329,11 +343,11 @@ def argoverse_data(cfg: DataConfig) -> tuple[list[ClientData], list[Scene]]:
 
 
 def build_data(cfg: DataConfig) -> tuple[list[ClientData] | ClientPool, list[Scene]]:
-    if cfg.source in ("sumo-online", "sumo-replay"):
+    if cfg.source in (Source.SUMO_ONLINE, Source.SUMO_REPLAY):
         raise ValueError(f"[data] source = \"{cfg.source}\" gives its clients round by round: use 'fltp run', not 'fltp train'")
-    if cfg.source == "synthetic":
+    if cfg.source == Source.SYNTHETIC:
         return synthetic_data(cfg)
-    if cfg.source == "sumo":
+    if cfg.source == Source.SUMO:
         return sumo_recording(cfg)
     return argoverse_data(cfg)
 
@@ -406,17 +420,17 @@ def _run_checked(
     fl, val = config.fl, validation if hasattr(validation, "at_round") else list(validation or [])
     if config.baseline:
         pool = list(clients.available(1)) if hasattr(clients, "available") else list(clients)  # type: ignore[union-attr]
-    if config.baseline == "local_only":
+    if config.baseline == Baseline.LOCAL_ONLY:
         chosen = next((c for c in pool if c.client_id == config.baseline_client), None) if config.baseline_client else pool[0]
         if chosen is None:
             raise ValueError(f"baseline_client {config.baseline_client!r} is not a client (first ones: {[c.client_id for c in pool[:5]]})")
         result = run_local_only(fl, chosen, val, out, factory, resume, on_start=start, **kwargs)
-    elif config.baseline == "centralised":
+    elif config.baseline == Baseline.CENTRALISED:
         result = run_centralised(fl, pool, val, out, factory, resume, on_start=start, **kwargs)
     elif config.baseline in REFERENCE_BASELINES:
         training = (s for c in pool for s in c.scenes())  # nearest neighbour's: read client by client while fitting
         result = run_reference_baseline(config.baseline, fl, val, out, on_start=start, training=training)
-    elif config.baseline == "pretrained":
+    elif config.baseline == Baseline.PRETRAINED:
         result = run_pretrained(fl, val, out, factory, on_start=start)
     elif config.runtime == "flower-simulation":
         result = _flower_simulation(config, clients, val, out, resume, on_start=start, callbacks=kwargs.get("callbacks", ()))

@@ -24,7 +24,7 @@ import logging
 import os
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -49,46 +49,73 @@ RECORDING_MARKER = "study_recording.json"
 # ----------------------------------------------------------------------------- tasks
 
 
-def record_task(task: dict[str, Any]) -> dict[str, Any]:
+@dataclass(frozen=True)
+class RecordTask:
+    """One (cell, seed) recording to make: its folder, its [cosim] table, its length."""
+
+    key: str
+    out: str
+    cosim: Mapping[str, Any]
+    duration: float
+
+
+@dataclass(frozen=True)
+class RunTask:
+    """One run directory to run or resume, with the study's torch threads."""
+
+    run_id: str
+    run_dir: str
+    doc: Mapping[str, Any]
+    threads: int
+
+    @property
+    def data_dir(self) -> str | None:
+        return self.doc.get("data", {}).get("dir")
+
+    @property
+    def init(self) -> str | None:
+        return self.doc.get("fl", {}).get("init")
+
+
+def record_task(task: RecordTask) -> dict[str, Any]:
     """Make one (cell, seed) recording (a worker's entry point)."""
     from fltp.cosim.dataset import recording_fingerprint
     from fltp.cosim.fleet import record_fleet
 
     from ..online import fleet_config
 
-    out = Path(task["out"])
+    out = Path(task.out)
     t0 = time.perf_counter()
     try:
-        record_fleet(out, fleet_config(dict(task["cosim"])), float(task["duration"]), progress=False)
+        record_fleet(out, fleet_config(dict(task.cosim)), float(task.duration), progress=False)
     except Exception as exc:  # noqa: BLE001 - reported per recording, the study goes on
-        return {"key": task["key"], "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
-    info = {"fingerprint": recording_fingerprint(out), "seconds": time.perf_counter() - t0, "duration": task["duration"]}
+        return {"key": task.key, "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
+    info = {"fingerprint": recording_fingerprint(out), "seconds": time.perf_counter() - t0, "duration": task.duration}
     atomic_write_text(out / RECORDING_MARKER, json.dumps(info, indent=1))
-    return {"key": task["key"], "status": "done", **info}
+    return {"key": task.key, "status": "done", **info}
 
 
-def run_task(task: dict[str, Any]) -> dict[str, Any]:
+def run_task(task: RunTask) -> dict[str, Any]:
     """Run (or resume) one run directory (a worker's entry point), with the study's torch
     threads; never raises."""
     from ..experiment import run_experiment
     from ..online import run_online
     from ..replay import run_replay
 
-    out = Path(task["run_dir"])
-    if "threads" in task:
-        set_threads(int(task["threads"]))
+    out = Path(task.run_dir)
+    set_threads(task.threads)
     t0 = time.perf_counter()
     try:
-        config = experiment_config(task["doc"])
+        config = experiment_config(task.doc)
         resume = is_run_dir(out)
         runner = {"sumo-online": run_online, "sumo-replay": run_replay}.get(config.data.source, run_experiment)
         runner(config, out, resume=resume)
     except Exception as exc:
-        log.debug("run %s failed", task["run_id"], exc_info=True)
-        return {"run_id": task["run_id"], "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
+        log.debug("run %s failed", task.run_id, exc_info=True)
+        return {"run_id": task.run_id, "status": "failed", "error": f"{type(exc).__name__}: {exc}"}
     seconds = time.perf_counter() - t0
     data = read_manifest(out).get("data", {})
-    info = {"run_id": task["run_id"], "status": "done", "seconds": seconds, "resumed": resume,
+    info = {"run_id": task.run_id, "status": "done", "seconds": seconds, "resumed": resume,
             "data_fingerprint": data.get("fingerprint"), "validation_fingerprint": data.get("validation_fingerprint")}
     atomic_write_text(out / RUN_MARKER, json.dumps(info, indent=1))
     return info
@@ -170,8 +197,8 @@ class Study:
 
     # --- data ---
 
-    def recording_tasks(self) -> list[dict[str, Any]]:
-        tasks: dict[str, dict[str, Any]] = {}
+    def recording_tasks(self) -> list[RecordTask]:
+        tasks: dict[str, RecordTask] = {}
         for run in [*self.pretrain_runs, *self.runs]:
             if not run.recording or run.recording in tasks:
                 continue
@@ -179,7 +206,7 @@ class Study:
                 continue
             cosim = dict(run.doc.get("cosim", {}))
             duration = float(cosim.pop("duration", 300.0))  # fleet_config drops the online keys itself
-            tasks[run.recording] = {"key": run.recording, "out": run.recording, "cosim": cosim, "duration": duration}
+            tasks[run.recording] = RecordTask(run.recording, run.recording, cosim, duration)
         return list(tasks.values())
 
     def make_partitions(self) -> None:
@@ -211,8 +238,8 @@ class Study:
 
     # --- running ---
 
-    def run_tasks(self, runs: Sequence[RunSpec] | None = None) -> list[dict[str, Any]]:
-        return [{"run_id": self._task_id(r), "run_dir": str(self.run_dir(r)), "doc": self._tracked(r), "threads": self.spec.threads}
+    def run_tasks(self, runs: Sequence[RunSpec] | None = None) -> list[RunTask]:
+        return [RunTask(self._task_id(r), str(self.run_dir(r)), self._tracked(r), self.spec.threads)
                 for r in (self.runs if runs is None else runs) if not self.finished(r)]
 
     def _tracked(self, run: RunSpec) -> dict[str, Any]:
@@ -295,12 +322,12 @@ class Study:
             _run_phase(executor, record_task, self.recording_tasks(), "recording", "key", failed, progress)
             self.make_partitions()
             self.check_pretraining_disjoint()
-            pretraining = [t for t in self.run_tasks(self.pretrain_runs) if t["doc"].get("data", {}).get("dir") not in failed]
+            pretraining = [t for t in self.run_tasks(self.pretrain_runs) if t.data_dir not in failed]
             _run_phase(executor, run_task, pretraining, "pretraining", "run_id", failed, progress)
             unready = {str(self.run_dir(r)) for r in self.pretrain_runs if not read_json(self.run_dir(r) / RUN_MARKER)}
             pending = self.run_tasks()
-            tasks = [t for t in pending if t["doc"].get("data", {}).get("dir") not in failed  # its recording failed
-                     and t["doc"].get("fl", {}).get("init") not in unready]  # or its pretraining did
+            tasks = [t for t in pending if t.data_dir not in failed  # its recording failed
+                     and t.init not in unready]  # or its pretraining did
             done = len(self.runs) - len(pending)
             with tqdm(total=len(self.runs), initial=done, desc="study runs", unit="run", disable=not progress) as bar:
                 for result in executor.map(run_task, tasks):
@@ -380,8 +407,8 @@ class Study:
                 "data_fingerprint": marker.get("data_fingerprint") if marker else None}
 
 
-def _run_phase(executor: LocalExecutor | RayExecutor, fn: Callable[[dict[str, Any]], dict[str, Any]],
-               tasks: Sequence[dict[str, Any]], what: str, key: str, failed: dict[str, str], progress: bool) -> None:
+def _run_phase(executor: LocalExecutor | RayExecutor, fn: Callable[[Any], dict[str, Any]],
+               tasks: Sequence[RecordTask | RunTask], what: str, key: str, failed: dict[str, str], progress: bool) -> None:
     """Run the tasks of one phase under a progress bar; failures go into ``failed`` by ``key``."""
     from tqdm.auto import tqdm
 

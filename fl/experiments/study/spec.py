@@ -42,7 +42,8 @@ from typing import Any
 from fltp.model import did_you_mean, slug
 
 from ...engine.toml_compat import tomllib
-from ..experiment import BASELINES, CACHED_SOURCES, TOP_KEYS, ExperimentConfig, config_from_dict
+from ..baselines import BASELINES
+from ..experiment import CACHED_SOURCES, TOP_KEYS, ExperimentConfig, config_from_dict
 
 STUDY_KEYS = ("seeds", "strategies", "factors", "reference", "rounds", "targets", "metric", "threads", "pretrain")
 #: the keys of [study.pretrain]
