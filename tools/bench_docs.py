@@ -42,15 +42,18 @@ class Benchmark:
 BENCHMARKS = (
     Benchmark(
         "HiVT training and inference", "model_*.json",
-        "HiVT-64 (batch 32, generated scenes with 5-40 agents and 150-600 lane vectors): training and inference "
-        "throughput and peak memory, the official HiVT measured side by side in the same run.",
+        "HiVT-64 (batch 32, generated scenes with 5-40 agents and 150-600 lane vectors) and the recipe's small "
+        "model (--recipe-model --embed-dim 32, batch 16, one thread): training and inference throughput, peak "
+        "memory and the share of the GEMM peak a training step reaches; the official HiVT side by side in the "
+        "same run where given.",
         "python tools/bench_model.py --json OUT.json --official-repo HIVT_CHECKOUT --official-python OFFICIAL/bin/python "
         "--repeat 2 [--precision bf16]",
-        "training >= 2.5x the official, inference >= 3x, peak RSS <= 1 GB",
-        (("precision", "precision"), ("threads", "threads"), ("train scenes/s", "train_scenes_per_s"),
+        "training >= 2.5x the official, inference >= 3x, peak RSS <= 1 GB; a step at >= 65% of the GEMM peak",
+        (("precision", "precision"), ("width", "embed_dim"), ("recipe model", "recipe_model"), ("threads", "threads"),
+         ("train scenes/s", "train_scenes_per_s"),
          ("x official", "train_speedup"), ("infer scenes/s", "infer_scenes_per_s"), ("x official", "infer_speedup"),
-         ("peak RSS MB", "peak_rss_mb")),
-        ("precision", "embed_dim", "threads"),
+         ("peak RSS MB", "peak_rss_mb"), ("GFLOP/step", "gflop_per_step"), ("share of GEMM peak", "gemm_peak_share")),
+        ("precision", "embed_dim", "threads", "recipe_model"),
     ),
     Benchmark(
         "Mixed precision", "precision*.json",

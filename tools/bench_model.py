@@ -88,6 +88,16 @@ def step_gflop(step: Any) -> float:
     return counter.get_total_flops() / 1e9
 
 
+def _layers(args: argparse.Namespace) -> dict[str, Any]:
+    """The recipe's layer counts, heads and dropout where ``--recipe-model`` asks (the width
+    stays ``--embed-dim``'s)."""
+    if not args.recipe_model:
+        return {}
+    from fltp.fl.experiments.recipe import ADAPTED_MODEL
+
+    return {k: v for k, v in ADAPTED_MODEL.items() if k != "embed_dim"}
+
+
 def worker(args: argparse.Namespace) -> dict[str, Any]:
     """Measure one model in this process; returns the result record."""
     torch.set_num_threads(args.threads)
@@ -101,7 +111,7 @@ def worker(args: argparse.Namespace) -> dict[str, Any]:
     device = torch.device(args.device)
     precision = args.precision if args.worker == "ours" else "fp32"  # the official model runs as released
     torch.manual_seed(args.seed)
-    cfg = HiVTConfig.preset("hivt64", embed_dim=args.embed_dim)
+    cfg = HiVTConfig.preset("hivt64", embed_dim=args.embed_dim, **_layers(args))
     scenes = synthetic_scenes(args.batch_size * args.batches, seed=args.seed)
     groups = [scenes[i * args.batch_size : (i + 1) * args.batch_size] for i in range(args.batches)]
     batches = [collate(g).to(device) for g in groups]
@@ -182,6 +192,7 @@ def _run_worker(python: str, kind: str, args: argparse.Namespace, env: dict[str,
     cmd = [
         python, str(Path(__file__).resolve()), "--worker", kind,
         "--embed-dim", str(args.embed_dim), "--batch-size", str(args.batch_size),
+        *(["--recipe-model"] if args.recipe_model else []),
         "--steps", str(args.steps), "--warmup", str(args.warmup), "--batches", str(args.batches),
         "--threads", str(args.threads), "--seed", str(args.seed), "--device", args.device,
         "--precision", args.precision,
@@ -198,6 +209,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--json", type=Path, help="write the results here")
     parser.add_argument("--embed-dim", type=int, default=64)
+    parser.add_argument("--recipe-model", action="store_true",
+                        help="the recipe's small HiVT (fltp.fl.experiments.recipe: 2 temporal layers, 1 global, "
+                             "4 heads, no dropout; --embed-dim 32 for its width), as the selection study trains it")
     parser.add_argument("--batch-size", type=int, default=32)
     parser.add_argument("--steps", type=int, default=10, help="timed steps (median)")
     parser.add_argument("--warmup", type=int, default=2)
@@ -253,6 +267,7 @@ def main(argv: list[str] | None = None) -> int:
         "infer_scenes_per_s": round(ours["infer_scenes_per_s"], 2),
         "peak_rss_mb": round(ours["peak_rss_mb"], 1),
         "embed_dim": args.embed_dim,
+        "recipe_model": args.recipe_model,
         "batch_size": args.batch_size,
         "steps": args.steps,
         "repeat": args.repeat,
