@@ -139,3 +139,15 @@ def test_config_changes_name_every_table_and_skip_the_resumable():
     changed = config_changes(old, new, frozenset({"fl.rounds"}))
     assert [c.split(" ")[0] for c in changed] == ["cosim.egos", "cosim.seed", "data.seed", "model.dropout", "name"]
     assert "model.dropout (0.1 -> 0.2)" in changed
+
+
+def test_a_manifest_keeps_the_keys_other_writers_added():
+    from fltp.fl.experiments.run_dir import RunManifest
+
+    doc = {"format": "fltp-fl-run-v1", "config": {"rounds": 3}, "status": "finished", "runtime": {"name": "flower"},
+           "data": {"fingerprint": "ab"}, "init": None}
+    manifest = RunManifest.from_dict(doc)
+    assert manifest.extra == {"runtime": {"name": "flower"}} and manifest.data == {"fingerprint": "ab"}
+    back = manifest.to_dict()
+    assert back["runtime"] == {"name": "flower"} and "privacy" not in back and "resumed" not in back
+    assert RunManifest.from_dict(back) == manifest

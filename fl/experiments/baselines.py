@@ -32,7 +32,7 @@ from ..engine.config import FederatedConfig
 from ..engine.local_update import cpu_state, evaluate
 from ..engine.server import REFERENCE_METRICS, ModelFactory, Validation, initial_model
 from ..engine.warm_start import load_init
-from .run_dir import RUN_FORMAT, package_versions, write_manifest, write_rounds
+from .run_dir import RunManifest, package_versions, write_manifest, write_rounds
 from .training import RunResult, run_federated
 
 POOLED_ID = "centralised"
@@ -160,16 +160,16 @@ def _write_round_zero(
     run_dir = Path(run_dir)
     row = {"round": 0, "strategy": name, **{f"val_{k}": v for k, v in metrics.items()},
            **{f"cv_{k}": v for k, v in cv.items()}}
-    write_manifest(run_dir, {
-        "format": RUN_FORMAT,
+    write_manifest(run_dir, RunManifest.from_dict({
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
         "config": config.to_dict(),
+        "status": "finished",
         "strategy": {"name": name, "class": type(model).__name__, "params": params},
         "data": {"validation_scenes": len(validation),
                  "validation_fingerprint": fingerprint([], [s.scene_id for s in validation])},
         **extra,
         "versions": package_versions(),
-    })
+    }))
     write_rounds(run_dir, [row])
     return RunResult(run_dir=run_dir, weights=OrderedDict(), rounds=0, history=[row],
                      initial_metrics=metrics, final_metrics=metrics)

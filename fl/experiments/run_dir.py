@@ -21,6 +21,7 @@ import platform
 import sys
 from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -114,8 +115,51 @@ def git_revision() -> str:
         return "unknown"
 
 
-def write_manifest(run_dir: str | os.PathLike[str], manifest: Mapping[str, Any]) -> None:
-    atomic_write_text(Path(run_dir) / MANIFEST_FILE, json.dumps(manifest, indent=2, sort_keys=True, default=str) + "\n")
+@dataclass
+class RunManifest:
+    """``manifest.json``: what made a run (config, strategy, seeds, start weights, model,
+    precision, data fingerprints, package versions) and how far it got (``status``,
+    ``resumed``); keys other writers add (the Flower ServerApp's ``runtime``) stay in
+    :attr:`extra` as they are."""
+
+    config: dict[str, Any]
+    format: str = RUN_FORMAT
+    created: str = ""
+    status: str = "running"
+    strategy: dict[str, Any] = field(default_factory=dict)
+    seeds: dict[str, Any] = field(default_factory=dict)
+    #: where w_0 came from ([fl] init); None for a fresh model
+    init: dict[str, Any] | None = None
+    model: dict[str, Any] = field(default_factory=dict)
+    precision: dict[str, Any] = field(default_factory=dict)
+    data: dict[str, Any] = field(default_factory=dict)
+    versions: dict[str, Any] = field(default_factory=dict)
+    privacy: dict[str, Any] | None = None
+    resumed: list[dict[str, Any]] = field(default_factory=list)
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_dict(cls, doc: Mapping[str, Any]) -> RunManifest:
+        known = {f.name for f in fields(cls)} - {"extra"}
+        return cls(**{k: v for k, v in doc.items() if k in known},
+                   extra={k: v for k, v in doc.items() if k not in known})
+
+    @classmethod
+    def read(cls, run_dir: str | os.PathLike[str]) -> RunManifest:
+        return cls.from_dict(read_manifest(run_dir))
+
+    def to_dict(self) -> dict[str, Any]:
+        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "extra"}
+        if self.privacy is None:
+            del doc["privacy"]
+        if not self.resumed:
+            del doc["resumed"]
+        return {**doc, **self.extra}
+
+
+def write_manifest(run_dir: str | os.PathLike[str], manifest: Mapping[str, Any] | RunManifest) -> None:
+    doc = manifest.to_dict() if isinstance(manifest, RunManifest) else manifest
+    atomic_write_text(Path(run_dir) / MANIFEST_FILE, json.dumps(doc, indent=2, sort_keys=True, default=str) + "\n")
 
 
 def read_manifest(run_dir: str | os.PathLike[str]) -> dict[str, Any]:

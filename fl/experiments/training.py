@@ -33,7 +33,7 @@ from ..engine.runtimes.inprocess import ModelFactory
 from ..engine.server import FederatedServer, Validation
 from ..engine.strategies import Strategy
 from ..engine.warm_start import check_init_unchanged
-from .run_dir import RUN_FORMAT, package_versions, read_manifest, write_manifest, write_rounds
+from .run_dir import RunManifest, package_versions, read_manifest, write_manifest, write_rounds
 
 log = logging.getLogger(__name__)
 
@@ -83,21 +83,19 @@ def _now() -> str:
     return datetime.now(timezone.utc).isoformat(timespec="seconds")
 
 
-def new_manifest(config: FederatedConfig, server: FederatedServer) -> dict[str, Any]:
+def new_manifest(config: FederatedConfig, server: FederatedServer) -> RunManifest:
     """A fresh run's manifest (its data section is completed after round 1)."""
-    return {
-        "format": RUN_FORMAT,
-        "created": _now(),
-        "config": config.to_dict(),
-        "strategy": {"name": server.strategy.name, "class": type(server.strategy).__name__, "params": server.strategy.params()},
-        "seeds": {"seed": config.seed, "init": derive_seed(config.seed, 0, "init")},
-        "init": server.init,
-        "model": {"class": type(server.model).__name__, "parameters": sum(p.numel() for p in server.model.parameters()), "bytes": server.model_bytes},
-        "precision": _precision_record(config.precision, server.device),
-        "data": {"validation_scenes": len(server.validation_ids),
-                 "validation_fingerprint": server.validation_fingerprint},
-        "versions": package_versions(),
-    }
+    return RunManifest(
+        config=config.to_dict(), created=_now(),
+        strategy={"name": server.strategy.name, "class": type(server.strategy).__name__, "params": server.strategy.params()},
+        seeds={"seed": config.seed, "init": derive_seed(config.seed, 0, "init")},
+        init=server.init,
+        model={"class": type(server.model).__name__, "parameters": sum(p.numel() for p in server.model.parameters()),
+               "bytes": server.model_bytes},
+        precision=_precision_record(config.precision, server.device),
+        data={"validation_scenes": len(server.validation_ids), "validation_fingerprint": server.validation_fingerprint},
+        versions=package_versions(),
+    )
 
 
 @dataclass
@@ -106,18 +104,18 @@ class ManifestWriter:
     applies or changes; ``finish`` marks the run finished."""
 
     run_dir: Path
-    manifest: dict[str, Any]
+    manifest: RunManifest
 
     def start(self) -> None:
         # "running" until the last round is in: a run whose process died (a killed Flower
         # ServerApp, whose `flwr run` still exits 0) reads as incomplete
-        self.manifest["status"] = "running"
+        self.manifest.status = "running"
         write_manifest(self.run_dir, self.manifest)
 
     def __call__(self, server: FederatedServer, record: RoundRecord) -> None:
         if record.round == 1 and server.round1_infos is not None:
             infos = server.round1_infos
-            self.manifest["data"] = {
+            self.manifest.data = {
                 "fingerprint": fingerprint(infos, server.validation_ids),
                 "clients_round_1": len(infos),
                 "scenes_round_1": sum(i.num_scenes for i in infos),
@@ -125,17 +123,17 @@ class ManifestWriter:
                 "validation_fingerprint": server.validation_fingerprint,
             }
             write_manifest(self.run_dir, self.manifest)
-        if server.dp is not None and (self.manifest.get("privacy") or {}).get("amplification") != server.privacy_rule:
+        if server.dp is not None and (self.manifest.privacy or {}).get("amplification") != server.privacy_rule:
             privacy = {"mechanism": "DP-FedAvg (client-level, zero-out adjacency), RDP accountant",
                        "amplification": server.privacy_rule, "delta": server.config.privacy.delta}
             if server.config.privacy.value_noise > 0:  # the selection values' own Gaussian mechanism
                 privacy["values"] = {"value_noise": server.config.privacy.value_noise,
                                      "value_range": server.config.privacy.value_range, "std": server.dp.value_std}
-            self.manifest["privacy"] = privacy
+            self.manifest.privacy = privacy
             write_manifest(self.run_dir, self.manifest)
 
     def finish(self) -> None:
-        self.manifest["status"] = "finished"
+        self.manifest.status = "finished"
         write_manifest(self.run_dir, self.manifest)
 
 
@@ -220,15 +218,16 @@ def run_federated(
                 )
         server = FederatedServer(config, pool, validation, model_factory, runtime, strategy)
         resumed_from = 0
-        manifest: dict[str, Any]
+        manifest: RunManifest
         if state is not None:
-            manifest = read_manifest(run_dir) if (run_dir / "manifest.json").exists() else {}
-            _check_data(run_dir, manifest, pool, server.validation_ids)
-            check_init_unchanged(run_dir, manifest, server.init)
+            previous = read_manifest(run_dir) if (run_dir / "manifest.json").exists() else {}
+            _check_data(run_dir, previous, pool, server.validation_ids)
+            check_init_unchanged(run_dir, previous, server.init)
             server.load_state(state)
             resumed_from = server.round
-            manifest.setdefault("resumed", []).append({"after_round": resumed_from, "at": _now()})
-            manifest["config"] = config.to_dict()
+            manifest = RunManifest.from_dict({"config": config.to_dict(), **previous})
+            manifest.resumed.append({"after_round": resumed_from, "at": _now()})
+            manifest.config = config.to_dict()
             log.info("resuming %s after round %d", run_dir, resumed_from)
         else:
             manifest = new_manifest(config, server)

@@ -51,7 +51,7 @@ from typing import Any
 from fltp.fl.engine.config import FederatedConfig
 from fltp.fl.engine.runtimes.flower.runtime import DEFAULT_HELLO_TIMEOUT, FlowerRuntime
 from fltp.fl.engine.server import Validation
-from fltp.fl.experiments.run_dir import read_manifest, write_manifest
+from fltp.fl.experiments.run_dir import RunManifest, write_manifest
 from fltp.fl.experiments.tracking import Tracker, TrackingConfig, check_tracking
 from fltp.fl.experiments.training import RunResult, run_federated
 from fltp.model import Scene, load_scenes, synthetic_scenes
@@ -197,8 +197,8 @@ def serve(
         config, runtime.pool(hello_every), validation, run_dir, model_factory(model), resume, runtime=runtime, callbacks=callbacks,
         on_start=on_start,
     )
-    manifest = read_manifest(run_dir)
-    manifest["runtime"] = {
+    manifest = RunManifest.read(run_dir)
+    manifest.extra["runtime"] = {
         "name": "flower",
         "clients": {i.client_id: {"partition_id": i.partition_id, "source": i.source, **dict(i.versions)}
                     for i in runtime.infos.values()},
