@@ -252,10 +252,9 @@ def _attention_backward(
 KeyValueFn = Callable[..., tuple[Tensor, Tensor]]
 
 #: the most elements (8 MB in fp32) a layer's per-edge [E, D] tensors may hold for its key/value
-#: embedding to keep its activations for the backward pass; larger layers recompute them.
-#: Measured (1 thread): the recipe's 32-wide HiVT on 16 SUMO scenes (~18k lane-agent edges)
-#: trains 1.15-1.25x faster keeping them; HiVT-64 on 32 generated Argoverse-like scenes (~77k
-#: lane-agent edges) 1.07x faster but at 1.8x the peak memory.
+#: embedding to keep its activations for the backward pass; larger layers recompute them:
+#: keeping them pays for the small model's few edges, and costs large batches more memory
+#: than it saves time (the measurements: docs/performance.md)
 KEEP_EDGE_ELEMENTS = 1 << 21
 
 

@@ -25,11 +25,11 @@ products run on MKL and are unaffected. (ideep crashes with a capacity of 0: set
 glibc serves allocations above a threshold with fresh ``mmap`` pages and returns the free
 top of its heap to the system beyond another, so every large activation of every step used
 to arrive as new pages that the kernel faults in and zeroes: allocating an 18 MB tensor
-took 2-3 ms against 1 ms for filling it. fltp serves tensors of up to 32 MiB (glibc's
-largest threshold) from the heap and keeps up to 1 GiB of its free top
-(``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_TRIM_THRESHOLD_``), so freed activations are reused:
-a HiVT-64 training step runs about 1.1x faster at the same peak resident size; the process
-keeps its peak memory until it exits. glibc reads these at process start, so
+took longer than filling it. fltp serves tensors of up to 32 MiB (glibc's largest
+threshold) from the heap and keeps up to 1 GiB of its free top (``MALLOC_MMAP_THRESHOLD_``,
+``MALLOC_TRIM_THRESHOLD_``), so freed activations are reused and a training step runs
+faster at the same peak resident size (docs/performance.md); the process keeps its peak
+memory until it exits. glibc reads these at process start, so
 :func:`apply_cpu_memory_settings` also sets them in this process with ``mallopt``.
 """
 
