@@ -64,12 +64,16 @@ BENCHMARKS = (
         (("loss gap", "relative_loss_gap"), ("minFDE bf16 / fp32", "min_fde_ratio"), ("speed bf16 / fp32", "speedup")),
     ),
     Benchmark(
-        "Federated server overhead", "fl.json",
+        "Federated server overhead", "fl*.json",
         "HiVT-64, 100 clients, 5 a round, the sequential runtime: the round's wall time over the clients' own "
-        "training time, and peak memory.",
-        "python tools/bench_fl.py --json OUT.json",
-        "round overhead <= 1.05, peak RSS <= 2 GB",
-        (("round / client time", "round_overhead_ratio"), ("peak RSS MB", "peak_rss_mb"), ("clients", "clients")),
+        "training time, and peak memory; with --aggregations, the same for each aggregation and server optimiser.",
+        "python tools/bench_fl.py --json OUT.json [--aggregations median,trimmed_mean,krum,multi_krum,adam,yogi]",
+        "round overhead <= 1.05, peak RSS <= 2 GB; robust means <= 1.10, server optimisers <= 1.05",
+        (("round / client time", "round_overhead_ratio"), ("median", "round_overhead_ratio_median"),
+         ("trimmed mean", "round_overhead_ratio_trimmed_mean"), ("krum", "round_overhead_ratio_krum"),
+         ("multi-krum", "round_overhead_ratio_multi_krum"), ("FedAvgM", "round_overhead_ratio_sgd_momentum"),
+         ("FedAdam", "round_overhead_ratio_adam"), ("FedYogi", "round_overhead_ratio_yogi"),
+         ("peak RSS MB", "peak_rss_mb"), ("clients", "clients")),
     ),
     Benchmark(
         "SUMO recording", "cosim*.json",

@@ -11,7 +11,8 @@ same weights:
   (η √(1 - β2^(t+1)) / (1 - β1^(t+1)) in round t).
 
 Each is an update step on the aggregate (:mod:`fltp.fl.engine.update_steps`) whose moments
-are kept in float64 over the learned tensors and go into the server's checkpoint.
+are kept in float64, one flat vector over the learned tensors, and go into the server's
+checkpoint.
 """
 
 from __future__ import annotations
@@ -64,14 +65,16 @@ def check_server_optimizer(name: str, params: Mapping[str, Any]) -> dict[str, fl
 
 
 class ServerOptimizer:
-    """The update step that moves the global model by the optimiser's rule on the aggregate."""
+    """The update step that moves the global model by the optimiser's rule on the aggregate.
+    The learned tensors are moved as one flat float64 vector: a few passes over it instead
+    of a dozen small operations per tensor."""
 
     def __init__(self, name: str, params: Mapping[str, Any]) -> None:
         self.name = name
         self.params = check_server_optimizer(name, params)
         self.info = RoundInfo(0, ())
-        self.m: dict[str, Tensor] = {}
-        self.v: dict[str, Tensor] = {}
+        self.m: Tensor | None = None
+        self.v: Tensor | None = None
 
     def begin(self, info: RoundInfo) -> None:
         self.info = info
@@ -80,40 +83,45 @@ class ServerOptimizer:
         return weights
 
     def aggregate(self, reference: StateDict, weights: StateDict, shares: Sequence[float]) -> tuple[StateDict, dict[str, Any]]:
+        names = list(self.info.names)
+        w = torch.cat([reference[n].reshape(-1).to(torch.float64) for n in names])
+        moved = self._move(w, torch.cat([weights[n].reshape(-1).to(torch.float64) for n in names]) - w)
         out = OrderedDict(weights)
-        for name in self.info.names:
-            w = reference[name].to(torch.float64)
-            out[name] = self._move(name, w, weights[name].to(torch.float64) - w).to(reference[name].dtype)
+        at = 0
+        for n in names:
+            size = reference[n].numel()
+            out[n] = moved[at: at + size].view(reference[n].shape).to(reference[n].dtype)
+            at += size
         return out, {}
 
-    def _move(self, name: str, w: Tensor, delta: Tensor) -> Tensor:
+    def _move(self, w: Tensor, delta: Tensor) -> Tensor:
         p = self.params
         if self.name == "sgd_momentum":
             gradient = -delta
-            self.m[name] = p["momentum"] * self.m[name] + gradient if name in self.m else gradient
-            return w - p["lr"] * self.m[name]
-        m = self.m.get(name, torch.zeros_like(delta))
-        self.m[name] = p["beta1"] * m + (1 - p["beta1"]) * delta
-        v = self.v.get(name, torch.zeros_like(delta))
+            self.m = gradient if self.m is None else self.m.mul_(p["momentum"]).add_(gradient)
+            return w - p["lr"] * self.m
+        m = torch.zeros_like(delta) if self.m is None else self.m
+        self.m = m.mul_(p["beta1"]).add_(delta, alpha=1 - p["beta1"])
+        v = torch.zeros_like(delta) if self.v is None else self.v
         square = delta * delta
         if self.name == "adam":
-            self.v[name] = p["beta2"] * v + (1 - p["beta2"]) * square
+            self.v = v.mul_(p["beta2"]).add_(square, alpha=1 - p["beta2"])
             t = self.info.round + 1.0
             lr = p["lr"] * math.sqrt(1 - p["beta2"] ** t) / (1 - p["beta1"] ** t)
         elif self.name == "yogi":
-            self.v[name] = v - (1 - p["beta2"]) * square * torch.sign(v - square)
+            self.v = v.sub_(torch.sign(v - square).mul_(square), alpha=1 - p["beta2"])
             lr = p["lr"]
         else:  # adagrad
-            self.v[name] = v + square
+            self.v = v.add_(square)
             lr = p["lr"]
-        return w + lr * self.m[name] / (self.v[name].sqrt() + p["tau"])
+        return w.addcdiv_(self.m, self.v.sqrt().add_(p["tau"]), value=lr)
 
     def released_nothing(self) -> dict[str, Any]:
         return {}
 
     def state_dict(self) -> dict[str, Any]:
-        return {"m": dict(self.m), "v": dict(self.v)}
+        return {"m": self.m, "v": self.v}
 
     def load_state_dict(self, state: Mapping[str, Any]) -> None:
-        self.m = dict(state.get("m", {}))
-        self.v = dict(state.get("v", {}))
+        self.m = state.get("m")
+        self.v = state.get("v")
