@@ -44,9 +44,8 @@ def test_integer_tensors_come_from_the_first_reply_or_krums_choice():
     updates = _updates(5)
     for aggregator in (Median(), TrimmedMean(0.2)):
         assert _combined(aggregator, updates)["steps"].tolist() == [0]
-    krum = Krum(f=1)
-    chosen = int(_combined(krum, updates)["steps"])
-    assert torch.equal(_combined(Krum(f=1), updates)["a"], updates[chosen][0]["a"])
+    chosen = _combined(Krum(f=1), updates)
+    assert torch.equal(chosen["a"], updates[int(chosen["steps"])][0]["a"])
 
 
 def test_krum_leaves_out_a_planted_outlier_that_pulls_the_mean():

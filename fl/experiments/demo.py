@@ -29,7 +29,7 @@ from .tracking import TrackingConfig, check_tracking
 
 log = logging.getLogger(__name__)
 
-#: sized to finish within 8 minutes on 2 CPU cores after set-up, two runs at a time (README)
+#: sized for about 8 minutes on 2 CPU cores after set-up, two runs at a time (the README has the measurement)
 DEMO_DEFAULTS: dict[str, Any] = {
     "scenario": "grid", "egos": 20, "duration": 300.0, "stride": 1.0, "rounds": 6, "seed": 0,
     "pretrain_duration": 600.0, "pretrain_rounds": 5,

@@ -225,9 +225,8 @@ def run_federated(
             check_init_unchanged(run_dir, previous, server.init)
             server.load_state(state)
             resumed_from = server.round
-            manifest = RunManifest.from_dict({"config": config.to_dict(), **previous})
+            manifest = RunManifest.from_dict({**previous, "config": config.to_dict()})
             manifest.resumed.append({"after_round": resumed_from, "at": _now()})
-            manifest.config = config.to_dict()
             log.info("resuming %s after round %d", run_dir, resumed_from)
         else:
             manifest = new_manifest(config, server)

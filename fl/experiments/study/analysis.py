@@ -404,7 +404,7 @@ def participation(data: StudyData, client_info: Mapping[str, Mapping[str, Mappin
         pool = max(len(universe), int(df["num_available"].max()) if "num_available" in df else 0)
         train = [counts.get(c, 0) for c in universe] + [0] * (pool - len(universe))
         value_corr = _value_selection_correlation(df)
-        returned = sum(len(ids) for ids in df.get("returned", pd.Series(dtype=object)))
+        returned = sum(counts.values())
         hostile = float(df["byzantine_returned"].fillna(0).sum()) if "byzantine_returned" in df else math.nan
         rows.append({
             "run_id": run.run_id, "cell": run.cell.name, "seed": run.seed, "label": run.entry.label,
